@@ -1,0 +1,34 @@
+#include "engine/image/atomic_write.hpp"
+
+#include "engine/core/error.hpp"
+
+#include <system_error>
+
+namespace snell::image {
+namespace fs = std::filesystem;
+
+void write_atomically(const fs::path& file, const std::function<void(const fs::path& tmp)>& write) {
+  fs::path tmp = file;
+  tmp += ".tmp";
+  std::error_code ec;
+  try {
+    write(tmp);
+  } catch (const snell::Error& e) {
+    fs::remove(tmp, ec);
+    throw;
+  } catch (const std::exception& e) {
+    fs::remove(tmp, ec);
+    bad_input("cannot write '{}': {}", file.string(), e.what());
+  } catch (...) {
+    fs::remove(tmp, ec);
+    bad_input("cannot write '{}': unknown error", file.string());
+  }
+  fs::rename(tmp, file, ec);
+  if (ec) {
+    std::error_code ec2;
+    fs::remove(tmp, ec2);
+    bad_input("cannot write '{}': renaming '{}' into place failed: {}", file.string(), tmp.string(), ec.message());
+  }
+}
+
+} // namespace snell::image

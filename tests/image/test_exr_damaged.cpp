@@ -1,0 +1,173 @@
+// Every file in openexr-images/damaged/ (fuzzed / broken EXRs) is loaded with
+// read_envmap by the exr_probe helper in a child process limited to 2 GiB of
+// address space (RLIMIT_AS) and 10 s wall time. Each child must exit
+// normally, printing "ok WxH ..." (exit 0) or "error: <message naming the
+// file>" (exit 2): a crash, hang, abort or stray exception fails the file.
+#include "test_assets.hpp"
+
+#include <fcntl.h>
+#include <poll.h>
+#include <signal.h>
+#include <sys/resource.h>
+#include <sys/time.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct ProbeResult {
+  bool exited = false;
+  int exit_code = -1;
+  int signal = 0;
+  bool timed_out = false;
+  std::string output;
+  double seconds = 0;
+  long max_rss_kb = 0;
+};
+
+ProbeResult run_probe(const fs::path& file, double timeout_s, rlim_t mem_bytes) {
+  ProbeResult r;
+  int fds[2];
+  if (pipe(fds) != 0) {
+    r.output = "pipe failed";
+    return r;
+  }
+  const std::string probe = SNELL_EXR_PROBE, arg = file.string();
+  const auto t0 = std::chrono::steady_clock::now();
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const rlimit lim{mem_bytes, mem_bytes};
+    setrlimit(RLIMIT_AS, &lim);
+    const rlimit core{0, 0};
+    setrlimit(RLIMIT_CORE, &core);
+    dup2(fds[1], STDOUT_FILENO);
+    dup2(fds[1], STDERR_FILENO);
+    close(fds[0]);
+    close(fds[1]);
+    execl(probe.c_str(), probe.c_str(), arg.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  close(fds[1]);
+  fcntl(fds[0], F_SETFL, O_NONBLOCK);
+  int status = 0;
+  rusage ru{};
+  char buf[4096];
+  for (;;) {
+    ssize_t n;
+    while ((n = read(fds[0], buf, sizeof buf)) > 0) r.output.append(buf, size_t(n));
+    const pid_t w = wait4(pid, &status, WNOHANG, &ru);
+    if (w == pid) break;
+    const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (el > timeout_s) {
+      r.timed_out = true;
+      kill(pid, SIGKILL);
+      wait4(pid, &status, 0, &ru);
+      break;
+    }
+    pollfd p{fds[0], POLLIN, 0};
+    poll(&p, 1, 5);
+  }
+  ssize_t n;
+  while ((n = read(fds[0], buf, sizeof buf)) > 0) r.output.append(buf, size_t(n));
+  close(fds[0]);
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  r.max_rss_kb = ru.ru_maxrss;
+  if (!r.timed_out && WIFEXITED(status)) {
+    r.exited = true;
+    r.exit_code = WEXITSTATUS(status);
+  } else if (WIFSIGNALED(status)) {
+    r.signal = WTERMSIG(status);
+  }
+  while (!r.output.empty() && (r.output.back() == '\n' || r.output.back() == '\r')) r.output.pop_back();
+  return r;
+}
+
+// Checks one probe result; returns "" when fine, else what is wrong.
+std::string judge(const fs::path& file, const ProbeResult& r) {
+  if (r.timed_out) return "timed out";
+  if (!r.exited) return "killed by signal " + std::to_string(r.signal) + " (" + strsignal(r.signal) + ")";
+  if (r.exit_code == 0) return r.output.rfind("ok ", 0) == 0 ? "" : "exit 0 without 'ok': " + r.output;
+  if (r.exit_code != 2) return "exit code " + std::to_string(r.exit_code) + ": " + r.output;
+  if (r.output.rfind("error: ", 0) != 0) return "exit 2 without 'error: ': " + r.output;
+  if (r.output.size() <= 7) return "empty error message";
+  if (r.output.find(file.string()) == std::string::npos) return "error message does not name the file: " + r.output;
+  return "";
+}
+
+constexpr double kTimeout = 10.0;
+constexpr rlim_t kMem = rlim_t(2) << 30;
+
+} // namespace
+
+TEST(ExrDamaged, EveryFileLoadsOrFailsCleanly) {
+  const fs::path dir = snell::image::test::assets_dir() / "openexr-images" / "damaged";
+  SNELL_REQUIRE_ASSET_DIR(dir);
+  std::vector<fs::path> files;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.is_regular_file()) files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  ASSERT_GT(files.size(), 100u) << "expected 170+ files in " << dir;
+
+  // Two children at a time (the machine has 2 cores).
+  std::vector<ProbeResult> results(files.size());
+  std::atomic<size_t> next{0};
+  auto worker = [&] {
+    for (size_t i; (i = next++) < files.size();) results[i] = run_probe(files[i], kTimeout, kMem);
+  };
+  const auto t0 = std::chrono::steady_clock::now();
+  std::thread t1(worker), t2(worker);
+  t1.join();
+  t2.join();
+  const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  size_t loaded = 0, errors = 0, slowest = 0, biggest = 0;
+  for (size_t i = 0; i < files.size(); ++i) {
+    const std::string bad = judge(files[i], results[i]);
+    EXPECT_EQ(bad, "") << files[i].filename().string();
+    (results[i].exit_code == 0 ? loaded : errors)++;
+    if (results[i].seconds > results[slowest].seconds) slowest = i;
+    if (results[i].max_rss_kb > results[biggest].max_rss_kb) biggest = i;
+  }
+  std::printf("damaged corpus: %zu files, %zu loaded, %zu errors, %.2f s total (2 at a time)\n", files.size(), loaded,
+              errors, total);
+  std::printf("slowest: %s %.3f s\npeak memory: %s %.1f MiB max RSS\n", files[slowest].filename().c_str(),
+              results[slowest].seconds, files[biggest].filename().c_str(), results[biggest].max_rss_kb / 1024.0);
+}
+
+TEST(ExrDamaged, SharedEnvMapsLoadInTheProbe) {
+  const fs::path dir = snell::image::test::assets_dir() / "openexr-images" / "env";
+  SNELL_REQUIRE_ASSET_DIR(dir);
+  size_t n = 0;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    if (e.path().extension() != ".exr") continue;
+    const ProbeResult r = run_probe(e.path(), kTimeout, kMem);
+    EXPECT_EQ(judge(e.path(), r), "");
+    EXPECT_EQ(r.exit_code, 0) << e.path() << ": " << r.output;
+    ++n;
+  }
+  EXPECT_GE(n, 4u);
+}
+
+TEST(ExrDamaged, ProbeHarnessDetectsFailures) {
+  // The harness itself must be able to fail: a missing file is an error
+  // naming the file, and a child that hangs is reported as timed out.
+  const fs::path missing = fs::temp_directory_path() / "snell_missing_probe_input.exr";
+  const ProbeResult r = run_probe(missing, kTimeout, kMem);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(judge(missing, r), "");
+  EXPECT_NE(judge(fs::path("other_name.exr"), r), "");
+  ProbeResult hung;
+  hung.timed_out = true;
+  EXPECT_EQ(judge(missing, hung), "timed out");
+}
