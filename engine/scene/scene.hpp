@@ -1,0 +1,115 @@
+#pragma once
+// snell::scene: the typed scene a JSON scene file describes, and the loader API.
+// Every field (path, type, default, range, doc) is listed once, in the schema
+// table of scene_schema.cpp; the parser, validator, --set overrides,
+// scene_to_json and scene_fields_help() are all driven by that table.
+// Units: metres, seconds, degrees; right-handed, +Y up.
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <glm/vec3.hpp>
+#include <nlohmann/json.hpp>
+
+namespace snell::scene {
+
+struct Camera {
+  glm::dvec3 position{0, 3, -10};
+  glm::dvec3 target{0, 0, 0};
+  glm::dvec3 up{0, 1, 0};
+  double fov_y_deg = 60;  // vertical field of view
+  double near = 0.1;
+  double far = 5000;
+};
+
+struct Environment {
+  enum class Type { Exr, Sky } type = Type::Sky;
+  // Resolved on load: absolute stays, "$assets/..." is joined to assets_dir(),
+  // anything else is relative to the scene file's directory. Existence is not
+  // checked here (the image loader names a missing file). Empty = none given.
+  std::string path;
+  double intensity = 1.0;  // scale on the environment radiance
+  // Unit vector pointing TOWARD the sun: elevation 20 deg, in front of the
+  // default camera (which looks along +Z).
+  glm::dvec3 sun_direction{0.0, 0.3420201433256687, 0.9396926207859084};
+  double sun_intensity = 1.0;  // scale on the sky model's sun radiance
+  double turbidity = 3;        // sky model haze, 1 (clear) .. 10 (hazy)
+};
+
+struct Wave {
+  double amplitude_m = 0.5;
+  double wavelength_m = 10;
+  double direction_deg = 0;  // travel direction, 0 = +Z, 90 = +X
+  double speed_mps = 0;      // 0 = from deep-water dispersion sqrt(g*L/(2*pi))
+  double steepness = 0.5;    // Gerstner Q in [0,1]
+};
+
+// The default sum-of-sines wave set (also what an absent "water.waves" means).
+std::vector<Wave> default_waves();
+
+struct Water {
+  enum class Model { Sines, Gerstner, Fft } model = Model::Sines;
+  std::vector<Wave> waves = default_waves();
+  double height_m = 0;  // mean water level (y)
+  enum class Spectrum { Phillips, PiersonMoskowitz, Jonswap, Tma } spectrum = Spectrum::Jonswap;
+  double wind_speed = 10;  // U10 in m/s
+  double wind_direction_deg = 0;
+  double fetch_km = 100;
+  double depth_m = 1000;
+  enum class Spreading { Hasselmann, DonelanBanner } spreading = Spreading::Hasselmann;
+  double swell = 0;  // 0..1
+  double gamma = 3.3;  // JONSWAP peak enhancement
+  double patch_m = 256;
+  int resolution = 256;  // FFT grid, power of two
+  double choppiness = 1.0;
+  uint32_t seed = 1;
+  int cascades = 1;
+  bool enabled = true;
+};
+
+struct Render {
+  int width = 1280;
+  int height = 720;
+  double exposure = 1.0;
+};
+
+struct Scene {
+  std::string name;
+  Camera camera;
+  Environment environment;
+  Water water;
+  Render render;
+  std::filesystem::path source;  // the scene file (empty for load_scene_json)
+};
+
+// Loads and validates a scene file. overrides: "key.path=value" (as --set),
+// applied in order to the JSON before validation. Throws snell::Error
+// (BadInput) naming the file, field and value.
+Scene load_scene(const std::filesystem::path& file, const std::vector<std::string>& overrides = {});
+
+// Same from an already-parsed document. origin names it in messages; relative
+// environment.path values resolve against base_dir (empty = current directory).
+Scene load_scene_json(const nlohmann::json& j, const std::string& origin,
+                      const std::vector<std::string>& overrides = {},
+                      const std::filesystem::path& base_dir = {});
+
+// Full JSON of a scene, every field present (defaults filled in).
+// load_scene_json(scene_to_json(s), ...) reproduces s.
+nlohmann::json scene_to_json(const Scene& s);
+
+// Plain-text table of every field: path, type, default, range, doc.
+std::string scene_fields_help();
+// The same as a Markdown table (for the README).
+std::string scene_fields_markdown();
+
+// Env var SNELL_ASSETS_DIR if set and non-empty, else the compile-time default.
+std::filesystem::path assets_dir();
+
+// Names for the enums, as used in JSON ("sines", "pierson-moskowitz", ...).
+std::string to_string(Environment::Type);
+std::string to_string(Water::Model);
+std::string to_string(Water::Spectrum);
+std::string to_string(Water::Spreading);
+
+} // namespace snell::scene

@@ -1,0 +1,129 @@
+// load_scene / load_scene_json: read, parse, override, validate, convert.
+#include <algorithm>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#include <fmt/format.h>
+#include <glm/geometric.hpp>
+
+#include "engine/core/error.hpp"
+#include "engine/scene/scene_detail.hpp"
+#include "engine/scene/scene_schema.hpp"
+
+#ifndef SNELL_ASSETS_DIR
+#define SNELL_ASSETS_DIR "assets"
+#endif
+
+namespace snell::scene {
+namespace fs = std::filesystem;
+using json = nlohmann::json;
+
+namespace {
+
+std::string read_file(const fs::path& file) {
+  std::error_code ec;
+  if (!fs::exists(file, ec)) bad_input("{}: scene file not found", file.string());
+  if (fs::is_directory(file, ec)) bad_input("{}: is a directory, not a scene file", file.string());
+  std::ifstream in(file, std::ios::binary);
+  if (!in) bad_input("{}: cannot open scene file", file.string());
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+json parse_text(const std::string& text, const std::string& origin) {
+  try {
+    return json::parse(text, nullptr, /*allow_exceptions=*/true, /*ignore_comments=*/true);
+  } catch (const json::parse_error& e) {
+    // e.byte counts the characters read, the offending one included (1-based).
+    size_t idx = std::min<size_t>(e.byte > 0 ? e.byte - 1 : 0, text.size());
+    size_t line = 1 + static_cast<size_t>(std::count(text.begin(), text.begin() + idx, '\n'));
+    size_t line_start = text.rfind('\n', idx == 0 ? std::string::npos : idx - 1);
+    line_start = (line_start == std::string::npos || idx == 0) ? 0 : line_start + 1;
+    size_t column = idx - line_start + 1;
+    std::string what = e.what();
+    size_t p = what.find("parse error");
+    size_t colon = p == std::string::npos ? std::string::npos : what.find(": ", p);
+    std::string detail = colon == std::string::npos ? what : what.substr(colon + 2);
+    bad_input("{}:{}:{}: invalid JSON: {}", origin, line, column, detail);
+  }
+}
+
+const json* value_at(const json& doc, const std::string& path) {
+  const json* cur = &doc;
+  size_t start = 0;
+  while (true) {
+    size_t dot = path.find('.', start);
+    std::string part = path.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+    if (!cur->is_object() || !cur->contains(part)) return nullptr;
+    cur = &(*cur)[part];
+    if (dot == std::string::npos) return cur;
+    start = dot + 1;
+  }
+}
+
+std::string resolve_env_path(const std::string& p, const fs::path& base_dir, const std::string& ctx) {
+  if (p.empty()) return p;
+  const std::string var = "$assets";
+  if (p == var || p.rfind(var + "/", 0) == 0) {
+    std::string rest = p.size() > var.size() ? p.substr(var.size() + 1) : "";
+    return (assets_dir() / rest).lexically_normal().string();
+  }
+  if (p[0] == '$')
+    bad_input("{}: environment.path = \"{}\": unknown variable; only \"$assets/...\" is known", ctx, p);
+  fs::path path(p);
+  if (path.is_absolute()) return path.lexically_normal().string();
+  fs::path base = base_dir.empty() ? fs::current_path() : fs::absolute(base_dir);
+  return (base / path).lexically_normal().string();
+}
+
+std::string vec_text(const glm::dvec3& v) { return fmt::format("[{}, {}, {}]", v.x, v.y, v.z); }
+
+void check_cross_fields(const Scene& s, const std::string& ctx) {
+  const Camera& c = s.camera;
+  if (!(c.far > c.near))
+    bad_input("{}: camera.far = {} must be greater than camera.near = {}", ctx, c.far, c.near);
+  if (c.position == c.target)
+    bad_input("{}: camera.position and camera.target are both {}; they must differ", ctx,
+              vec_text(c.position));
+  glm::dvec3 view = glm::normalize(c.target - c.position);
+  if (glm::length(glm::cross(view, glm::normalize(c.up))) < 1e-6)
+    bad_input("{}: camera.up = {} is parallel to the view direction {} (target - position)", ctx,
+              vec_text(c.up), vec_text(view));
+  if (s.environment.type == Environment::Type::Exr && s.environment.path.empty())
+    bad_input("{}: environment.type = \"exr\" needs environment.path (an EXR file)", ctx);
+}
+} // namespace
+
+fs::path assets_dir() {
+  const char* env = std::getenv("SNELL_ASSETS_DIR");
+  if (env && *env) return fs::path(env).lexically_normal();
+  return fs::path(SNELL_ASSETS_DIR).lexically_normal();
+}
+
+Scene load_scene_json(const json& j, const std::string& origin, const std::vector<std::string>& overrides,
+                      const fs::path& base_dir) {
+  json doc = j;
+  if (!doc.is_object()) bad_input("{}: a scene must be a JSON object, got {}", origin, doc.type_name());
+  for (const std::string& o : overrides) detail::apply_override(doc, o, origin);
+  detail::validate_document(doc, origin);
+
+  Scene s;
+  for (const Field<Scene>& f : scene_fields())
+    if (const json* v = value_at(doc, f.path)) f.set(s, *v);
+  s.environment.path = resolve_env_path(s.environment.path, base_dir, origin);
+  check_cross_fields(s, origin);
+  return s;
+}
+
+Scene load_scene(const fs::path& file, const std::vector<std::string>& overrides) {
+  std::string origin = file.string();
+  json j = parse_text(read_file(file), origin);
+  fs::path base = fs::absolute(file).parent_path();
+  Scene s = load_scene_json(j, origin, overrides, base);
+  s.source = fs::absolute(file).lexically_normal();
+  return s;
+}
+
+} // namespace snell::scene
