@@ -14,6 +14,12 @@
 #include <new>
 #include <optional>
 
+// Robustness: check_exr_header() refuses every file of the shared damaged
+// corpus (openexr-images/damaged, 178 files) before decoding, or decoding
+// fails with OpenEXR's exception; the slowest takes ~0.2 s / 146 MiB.
+// Imf::checkOpenEXRFile(reduceMemory, reduceTime) was measured and NOT kept:
+// it adds 0.05-0.25 s per good env map (2-4x the load), flags no extra
+// corpus file, and with enableCoreCheck (3.1.5) rejects the valid shared maps.
 namespace snell::image {
 namespace {
 

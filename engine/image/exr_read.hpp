@@ -16,6 +16,7 @@ namespace snell::image {
 // R, G, B, A by name; a missing R/G/B reads 0 and a missing A reads 1; a
 // file with Y (luminance) but no R/G/B has Y replicated into R, G and B.
 // A file with none of R, G, B, Y is an error (the message lists its channels).
+// Pixel (0, 0) is the top-left of the file's data window (its origin is dropped).
 FloatImage read_exr_rgba(const std::filesystem::path& file, ExrLimits limits = {});
 
 // Environment map. The layout comes from the file's "envmap" attribute

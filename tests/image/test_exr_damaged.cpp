@@ -3,7 +3,11 @@
 // address space (RLIMIT_AS) and 10 s wall time. Each child must exit
 // normally, printing "ok WxH ..." (exit 0) or "error: <message naming the
 // file>" (exit 2): a crash, hang, abort or stray exception fails the file.
+#include "engine/image/exr_write.hpp"
 #include "test_assets.hpp"
+
+#include <fstream>
+#include <random>
 
 #include <fcntl.h>
 #include <poll.h>
@@ -170,4 +174,54 @@ TEST(ExrDamaged, ProbeHarnessDetectsFailures) {
   ProbeResult hung;
   hung.timed_out = true;
   EXPECT_EQ(judge(missing, hung), "timed out");
+}
+
+TEST(ExrDamaged, RandomByteFlipsOfValidFilesFailCleanly) {
+  // 120 mutants (1-8 bytes overwritten, mostly in the header and offset
+  // table) of a written scan-line EXR and, when present, of a shared tiled
+  // mip-mapped env map; each must load or fail cleanly like the corpus.
+  snell::image::test::TempDir tmp;
+  std::vector<std::pair<std::string, std::string>> sources; // name, bytes
+  {
+    snell::image::FloatImage im(64, 32, 4);
+    for (size_t i = 0; i < im.data.size(); ++i) im.data[i] = float(i % 97) * 0.01f;
+    const fs::path p = tmp.path / "src.exr";
+    snell::image::write_exr_rgba(p, im);
+    std::ifstream in(p, std::ios::binary);
+    sources.emplace_back("scanline", std::string(std::istreambuf_iterator<char>(in), {}));
+  }
+  const fs::path env = snell::image::test::assets_dir() / "openexr-images" / "env" / "WavyLinesCube.exr";
+  if (fs::exists(env)) {
+    std::ifstream in(env, std::ios::binary);
+    sources.emplace_back("tiled", std::string(std::istreambuf_iterator<char>(in), {}));
+  }
+  std::mt19937 rng(11);
+  std::vector<fs::path> files;
+  for (int i = 0; i < 120; ++i) {
+    std::string bytes = sources[size_t(i) % sources.size()].second;
+    const size_t hot = std::min<size_t>(bytes.size(), 2048);
+    const int flips = 1 + int(rng() % 8);
+    for (int k = 0; k < flips; ++k) {
+      const size_t at = (rng() % 4 != 0) ? rng() % hot : rng() % bytes.size();
+      bytes[at] = char(rng() % 256);
+    }
+    files.push_back(tmp.path / ("mutant_" + std::to_string(i) + "_" + sources[size_t(i) % sources.size()].first));
+    std::ofstream(files.back(), std::ios::binary).write(bytes.data(), std::streamsize(bytes.size()));
+  }
+  std::vector<ProbeResult> results(files.size());
+  std::atomic<size_t> next{0};
+  auto worker = [&] {
+    for (size_t i; (i = next++) < files.size();) results[i] = run_probe(files[i], kTimeout, kMem);
+  };
+  std::thread t1(worker), t2(worker);
+  t1.join();
+  t2.join();
+  size_t loaded = 0;
+  double slowest = 0;
+  for (size_t i = 0; i < files.size(); ++i) {
+    EXPECT_EQ(judge(files[i], results[i]), "") << files[i].filename().string();
+    loaded += results[i].exit_code == 0;
+    slowest = std::max(slowest, results[i].seconds);
+  }
+  std::printf("mutants: %zu files, %zu loaded, slowest %.3f s\n", files.size(), loaded, slowest);
 }

@@ -148,6 +148,28 @@ TEST(ExrIo, EnvmapLayoutFromAttributeOrShape) {
   expect_bad_input([&] { read_envmap(tmp.path / "badll.exr"); }, {"badll.exr", "6x4"});
 }
 
+TEST(ExrIo, DataWindowOriginIsDropped) {
+  test::TempDir tmp;
+  const fs::path p = tmp.path / "offset.exr";
+  const int w = 5, h = 3;
+  Imf::Header hd(Imath::Box2i(Imath::V2i(-4, -4), Imath::V2i(20, 20)), Imath::Box2i(Imath::V2i(-2, 7), Imath::V2i(-2 + w - 1, 7 + h - 1)));
+  hd.channels().insert("R", Imf::Channel(Imf::FLOAT));
+  std::vector<float> buf(w * h);
+  for (int i = 0; i < w * h; ++i) buf[i] = float(i);
+  Imf::FrameBuffer fb;
+  fb.insert("R", Imf::Slice::Make(Imf::FLOAT, buf.data(), hd.dataWindow(), sizeof(float), sizeof(float) * w));
+  {
+    Imf::OutputFile out(p.string().c_str(), hd);
+    out.setFrameBuffer(fb);
+    out.writePixels(h);
+  }
+  const FloatImage im = read_exr_rgba(p);
+  ASSERT_EQ(im.width, uint32_t(w));
+  ASSERT_EQ(im.height, uint32_t(h));
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) EXPECT_EQ(im.at(x, y, 0), float(y * w + x));
+}
+
 TEST(ExrIo, MissingFileErrorNamesTheFile) {
   const fs::path p = fs::temp_directory_path() / "snell_no_such_file_8d1f.exr";
   expect_bad_input([&] { read_exr_rgba(p); }, {p.string(), "does not exist"});
