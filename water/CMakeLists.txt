@@ -1,1 +1,21 @@
-# water/
+# water/: CPU half of snell's water (spectra, spreading, dispersion, initial
+# amplitudes h0, double-precision references). Pure C++, no Vulkan.
+add_library(snell_water STATIC
+  dispersion.cpp
+  phillips.cpp
+  pierson_moskowitz.cpp
+  jonswap.cpp
+  tma.cpp
+  spectrum.cpp
+  spreading.cpp
+  hs.cpp
+  rng.cpp
+  ocean_params.cpp
+  amplitudes.cpp
+  dft_reference.cpp
+  ocean_reference.cpp
+  phase.cpp
+  gerstner.cpp
+  sines.cpp
+)
+target_link_libraries(snell_water PUBLIC glm::glm fmt::fmt snell_base)
