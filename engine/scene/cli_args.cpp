@@ -47,6 +47,11 @@ Parser& Parser::positional(std::string name, std::string help, bool required) {
   return *this;
 }
 
+Parser& Parser::epilog(std::string text) {
+  epilog_ = std::move(text);
+  return *this;
+}
+
 const FlagSpec* Parser::find(std::string_view name) const {
   for (auto& f : flags_)
     if (f.name == name) return &f;
@@ -137,6 +142,7 @@ std::string Parser::usage() const {
     if (i == npos_rows) out += "\noptions:\n";
     out += fmt::format("  {:<{}}  {}\n", rows[i].first, w, rows[i].second);
   }
+  if (!epilog_.empty()) out += "\n" + epilog_ + (epilog_.back() == '\n' ? "" : "\n");
   return out;
 }
 

@@ -46,6 +46,8 @@ public:
   Parser(std::string program, std::string description);
   Parser& flag(std::string name, std::string placeholder, std::string help, bool repeatable = false);
   Parser& positional(std::string name, std::string help, bool required = true);
+  // Text appended to usage(), e.g. "scene fields:\n" + scene::scene_fields_help().
+  Parser& epilog(std::string text);
 
   // Accepts --name VALUE, --name=VALUE, switches, positionals and "--" (the rest
   // are positionals). With --help/-h it returns at once with help = true.
@@ -58,7 +60,7 @@ public:
 
 private:
   const FlagSpec* find(std::string_view name) const;
-  std::string program_, description_;
+  std::string program_, description_, epilog_;
   std::vector<FlagSpec> flags_;
   std::vector<PositionalSpec> positionals_;
 };

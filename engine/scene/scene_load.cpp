@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -32,9 +33,54 @@ std::string read_file(const fs::path& file) {
   return ss.str();
 }
 
+// Parser callback that rejects duplicate keys (nlohmann would keep the last silently).
+class DuplicateKeyCheck {
+public:
+  explicit DuplicateKeyCheck(const std::string& origin) : origin_(origin) {}
+  bool operator()(int /*depth*/, json::parse_event_t ev, json& parsed) {
+    using E = json::parse_event_t;
+    switch (ev) {
+    case E::object_start: frames_.push_back({false}); break;
+    case E::array_start: frames_.push_back({true}); break;
+    case E::key: {
+      Frame& f = frames_.back();
+      f.key = parsed.get<std::string>();
+      if (!f.seen.insert(f.key).second)
+        bad_input("{}: duplicate key '{}'", origin_, path());
+      break;
+    }
+    case E::object_end:
+    case E::array_end:
+      frames_.pop_back();
+      [[fallthrough]];
+    case E::value:
+      if (!frames_.empty() && frames_.back().arr) ++frames_.back().index;
+      break;
+    }
+    return true;
+  }
+
+private:
+  struct Frame {
+    bool arr;
+    size_t index = 0;
+    std::string key;
+    std::set<std::string> seen;
+  };
+  std::string path() const {
+    std::string p;
+    for (const Frame& f : frames_)
+      p += (p.empty() ? "" : ".") + (f.arr ? std::to_string(f.index) : f.key);
+    return p;
+  }
+  const std::string& origin_;
+  std::vector<Frame> frames_;
+};
+
 json parse_text(const std::string& text, const std::string& origin) {
   try {
-    return json::parse(text, nullptr, /*allow_exceptions=*/true, /*ignore_comments=*/true);
+    return json::parse(text, DuplicateKeyCheck(origin), /*allow_exceptions=*/true,
+                       /*ignore_comments=*/true);
   } catch (const json::parse_error& e) {
     // e.byte counts the characters read, the offending one included (1-based).
     size_t idx = std::min<size_t>(e.byte > 0 ? e.byte - 1 : 0, text.size());

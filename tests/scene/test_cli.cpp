@@ -76,6 +76,10 @@ TEST(CliParser, HelpIsGeneratedFromDeclarations) {
   expect_contains(u, {"usage: snell_render", "<scene>", "[extra]", "Renders a scene", "--out FILE",
                       "output image", "--set KEY=VALUE", "(repeatable)", "--verbose", "log more",
                       "-h, --help"});
+  EXPECT_EQ(u.find("fields:"), std::string::npos);
+  Parser p = make();
+  p.epilog("fields:\n  camera.fov_y_deg ...");
+  expect_contains(p.usage(), {"-h, --help", "fields:\n  camera.fov_y_deg ...\n"});
 }
 
 TEST(CliParser, ErrorsNameTheOffendingArgument) {

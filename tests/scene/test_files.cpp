@@ -35,6 +35,19 @@ TEST(SceneFile, ParseErrorGivesLineAndColumn) {
   expect_contains(m, {p.string() + ":1:14:"});
 }
 
+TEST(SceneFile, DuplicateKeysAreErrors) {
+  test::TempDir dir;
+  auto p = dir.write("d.json", R"({"camera": {"fov_y_deg": 40, "near": 1, "fov_y_deg": 50}})");
+  std::string m = error_of([&] { load_scene(p); });
+  expect_contains(m, {p.string(), "duplicate key 'camera.fov_y_deg'"});
+  p = dir.write("w.json", R"({"water": {"waves": [{"amplitude_m": 1}, [], {"steepness": 0.1, "steepness": 0.2}]}})");
+  m = error_of([&] { load_scene(p); });
+  expect_contains(m, {"duplicate key 'water.waves.2.steepness'"});
+  // The same key in different objects is fine.
+  p = dir.write("ok.json", R"({"water": {"waves": [{"amplitude_m": 1}, {"amplitude_m": 2}]}})");
+  EXPECT_EQ(load_scene(p).water.waves.size(), 2u);
+}
+
 TEST(SceneFile, CommentsAreAllowed) {
   test::TempDir dir;
   auto p = dir.write("c.json", "// a scene\n{ /* fov */ \"camera\": {\"fov_y_deg\": 45} }\n");
