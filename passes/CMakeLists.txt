@@ -1,1 +1,9 @@
-# passes/
+# passes/: one render-graph pass per file; each declares what it reads and writes.
+add_library(snell_passes STATIC
+  render_targets.cpp
+  water_waves_pass.cpp
+  background_pass.cpp
+  water_surface_pass.cpp
+  capture_pass.cpp
+  tonemap_pass.cpp)
+target_link_libraries(snell_passes PUBLIC snell_graph snell_vk snell_shaders snell_shader_headers glm::glm)

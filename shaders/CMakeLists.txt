@@ -1,1 +1,10 @@
-# shaders/
+# shaders/: GLSL compiled to SPIR-V at build time and embedded (cmake/SnellShaders.cmake).
+file(GLOB SNELL_SHADER_HEADERS ${CMAKE_CURRENT_SOURCE_DIR}/shared/*.h ${CMAKE_CURRENT_SOURCE_DIR}/*.glsl)
+set(SNELL_SHADER_HEADERS ${SNELL_SHADER_HEADERS})
+snell_add_shaders(TARGET snell_shaders SOURCES
+  water_waves.comp
+  fullscreen.vert background.frag
+  water_surface.vert water_surface.frag
+  tonemap.frag)
+add_library(snell_shader_headers INTERFACE)
+target_include_directories(snell_shader_headers INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})

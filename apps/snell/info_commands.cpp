@@ -1,0 +1,28 @@
+// snell devices / snell scene-fields: what the machine offers, what a scene may say.
+#include "apps/snell/commands.hpp"
+#include "engine/scene/cli_args.hpp"
+#include "engine/scene/scene.hpp"
+#include "engine/vk/context.hpp"
+
+#include <fmt/format.h>
+
+namespace snell::app {
+
+int devices_command(int argc, const char* const* argv) {
+  cli::Parser p("snell devices", "List the Vulkan devices; --device takes an index or a name from this list.");
+  p.parse_or_exit(argc, argv);
+  for (auto& d : vk::Context::list_devices())
+    fmt::print("[{}] {} (Vulkan {}.{}.{})\n", d.index, d.name, VK_API_VERSION_MAJOR(d.api_version),
+               VK_API_VERSION_MINOR(d.api_version), VK_API_VERSION_PATCH(d.api_version));
+  return 0;
+}
+
+int scene_fields_command(int argc, const char* const* argv) {
+  cli::Parser p("snell scene-fields", "Print every scene field: dotted path, type, default, range and meaning.");
+  p.flag("markdown", "", "print a Markdown table instead of plain text");
+  auto args = p.parse_or_exit(argc, argv);
+  fmt::print("{}", args.has("markdown") ? scene::scene_fields_markdown() : scene::scene_fields_help());
+  return 0;
+}
+
+} // namespace snell::app

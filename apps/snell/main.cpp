@@ -1,0 +1,46 @@
+// snell: command-line front end. `snell --help` lists the subcommands.
+// Exit codes: 0 success, 1 internal error, 2 bad input or unsupported device
+// request, 3 validation messages under --validate.
+#include "apps/snell/commands.hpp"
+#include "engine/core/error.hpp"
+
+#include <cstring>
+#include <exception>
+#include <fmt/format.h>
+#include <string_view>
+
+namespace {
+
+constexpr const char* kUsage = R"(usage: snell <command> [options]
+
+commands:
+  render SCENE.json --out DIR   render frames headless (EXR + PNG + passes.json)
+  devices                       list the Vulkan devices snell can use
+  scene-fields                  list every scene field with type, default and range
+
+`snell <command> --help` describes each command's options.
+exit codes: 0 ok, 1 internal error, 2 bad input / unsupported request, 3 validation messages (--validate)
+)";
+
+} // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2 || std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0) {
+    fmt::print(argc < 2 ? stderr : stdout, "{}", kUsage);
+    return argc < 2 ? 2 : 0;
+  }
+  const std::string_view cmd = argv[1];
+  try {
+    if (cmd == "render") return snell::app::render_command(argc - 1, argv + 1);
+    if (cmd == "devices") return snell::app::devices_command(argc - 1, argv + 1);
+    if (cmd == "scene-fields") return snell::app::scene_fields_command(argc - 1, argv + 1);
+    fmt::print(stderr, "snell: unknown command '{}'\n\n{}", cmd, kUsage);
+    return 2;
+  } catch (const snell::Error& e) {
+    fmt::print(stderr, "snell {}: error: {}\n", cmd, e.what());
+    return e.exit_code();
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "snell {}: internal error: {}\n", cmd, e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,130 @@
+// snell render SCENE.json --out DIR [...]: headless frame capture.
+#include "apps/snell/commands.hpp"
+#include "engine/core/error.hpp"
+#include "engine/image/exr_write.hpp"
+#include "engine/image/png_write.hpp"
+#include "engine/image/tonemap.hpp"
+#include "engine/render/renderer.hpp"
+#include "engine/scene/cli_args.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+
+namespace snell::app {
+namespace {
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+void write_text(const std::filesystem::path& file, const std::string& text) {
+  auto tmp = file;
+  tmp += ".tmp";
+  {
+    std::ofstream o(tmp, std::ios::binary);
+    o << text;
+    if (!o) bad_input("cannot write {}", file.string());
+  }
+  std::filesystem::rename(tmp, file);
+}
+
+std::string queue_name(graph::QueueType q) { return graph::to_string(q); }
+
+} // namespace
+
+int render_command(int argc, const char* const* argv) {
+  cli::Parser p("snell render", "Render a scene headless and write linear EXR, sRGB PNG and per-pass timings.");
+  p.positional("scene", "scene file (JSON)")
+      .flag("out", "DIR", "output directory (created if missing)")
+      .flag("size", "WxH", "override render.width/render.height")
+      .flag("frames", "N", "number of frames to render (default 1), 1/60 s apart")
+      .flag("time", "SECONDS", "simulation time of the first frame (default 0)")
+      .flag("set", "key.path=value", "override a scene field (JSON value or bare string)", true)
+      .flag("device", "NAME|INDEX", "Vulkan device to use (default: best GPU, else lavapipe)")
+      .flag("validate", "", "enable the Khronos validation layer with synchronization validation; exit 3 on any message")
+      .flag("dump-graph", "", "also write graph.dot and graph.json (the compiled render graph)");
+  auto args = p.parse_or_exit(argc, argv);
+  auto scene_path = args.positional("scene");
+  if (!scene_path) bad_input("snell render: missing SCENE.json (see --help)");
+  if (!args.value("out")) bad_input("snell render: --out DIR is required (see --help)");
+  const std::filesystem::path out_dir = *args.value("out");
+
+  auto overrides = args.all("set");
+  if (auto size = args.value("size")) {
+    auto s = cli::parse_size(*size);
+    overrides.push_back(fmt::format("render.width={}", s.width));
+    overrides.push_back(fmt::format("render.height={}", s.height));
+  }
+  int frames = 1;
+  if (auto f = args.value("frames")) {
+    try { size_t used; frames = std::stoi(*f, &used); if (used != f->size()) throw 1; } catch (...) {
+      bad_input("--frames: '{}' is not an integer", *f);
+    }
+    if (frames < 1 || frames > 100000) bad_input("--frames: {} is out of range 1..100000", frames);
+  }
+  double t0 = 0;
+  if (auto t = args.value("time")) {
+    try { size_t used; t0 = std::stod(*t, &used); if (used != t->size()) throw 1; } catch (...) {
+      bad_input("--time: '{}' is not a number", *t);
+    }
+    if (!std::isfinite(t0) || t0 < 0) bad_input("--time: {} must be finite and >= 0", *t);
+  }
+
+  auto scene = scene::load_scene(*scene_path, overrides);
+  vk::ContextOptions opts;
+  opts.validate = args.has("validate");
+  opts.device = args.get("device");
+  vk::Context ctx(opts);
+  render::Renderer renderer(ctx, scene);
+  for (auto& w : renderer.warnings()) fmt::print(stderr, "warning: {}\n", w);
+
+  std::filesystem::create_directories(out_dir);
+  std::map<std::string, std::vector<double>> gpu, cpu;
+  std::vector<std::string> order;
+  std::vector<double> frame_ms;
+  render::FrameCapture last;
+  for (int i = 0; i < frames; ++i) {
+    last = renderer.capture(t0 + i / 60.0);
+    const auto stem = out_dir / fmt::format("frame-{:04d}", i);
+    image::write_exr_rgba(stem.string() + ".exr", last.radiance);
+    image::write_png_srgb8(stem.string() + ".png", last.radiance.width, last.radiance.height,
+                           image::tonemap_to_srgb8(last.radiance, float(scene.render.exposure)));
+    frame_ms.push_back(last.frame_ms);
+    for (auto& pt : last.passes) {
+      if (!gpu.count(pt.name)) order.push_back(pt.name);
+      gpu[pt.name].push_back(pt.gpu_ms);
+      cpu[pt.name].push_back(pt.cpu_ms);
+    }
+  }
+
+  nlohmann::json pj;
+  pj["device"] = ctx.device_name();
+  pj["frames"] = frames;
+  pj["frame_ms"] = median(frame_ms);
+  pj["passes"] = nlohmann::json::array();
+  for (auto& pt : last.passes)
+    pj["passes"].push_back({{"name", pt.name}, {"queue", queue_name(pt.queue)}, {"gpu_ms", median(gpu[pt.name])},
+                            {"cpu_ms", median(cpu[pt.name])}});
+  pj["culled"] = last.culled;
+  write_text(out_dir / "passes.json", pj.dump(2) + "\n");
+  if (args.has("dump-graph")) {
+    write_text(out_dir / "graph.dot", last.dot);
+    write_text(out_dir / "graph.json", last.graph_json.dump(2) + "\n");
+  }
+  fmt::print("{}: {} frame(s) {}x{} on {} -> {} (median frame {:.2f} ms; culled: {})\n", scene_path->c_str(), frames,
+             scene.render.width, scene.render.height, ctx.device_name(), out_dir.string(), median(frame_ms),
+             last.culled.empty() ? "none" : fmt::format("{}", fmt::join(last.culled, ", ")));
+  if (opts.validate && ctx.validation_message_count() > 0) {
+    fmt::print(stderr, "snell render: {} validation message(s)\n", ctx.validation_message_count());
+    return 3;
+  }
+  return 0;
+}
+
+} // namespace snell::app

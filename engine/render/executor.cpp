@@ -1,0 +1,185 @@
+#include "engine/render/executor.hpp"
+#include "engine/core/error.hpp"
+
+#include <chrono>
+
+namespace snell::render {
+namespace {
+
+constexpr uint32_t kMaxTimedPasses = 128;
+
+vk::ImageSpec spec_of(const graph::ImageDesc& d, VkImageUsageFlags usage) {
+  return {d.format, d.width, d.height, d.layers, d.mips, d.samples, d.cube, usage};
+}
+
+VkImageSubresourceRange range_of(const vk::ImageSpec& s, const graph::Subresource& r) {
+  uint32_t mips = r.mip_count == graph::kAll ? s.mips - r.base_mip : r.mip_count;
+  uint32_t layers = r.layer_count == graph::kAll ? s.layers - r.base_layer : r.layer_count;
+  return {vk::aspect_of(s.format), r.base_mip, mips, r.base_layer, layers};
+}
+
+} // namespace
+
+class Executor::Resources final : public graph::PassResources {
+public:
+  explicit Resources(const Executor& e) : e_(e) {}
+  VkImage image(graph::ImageHandle h) const override { return e_.images_.at(h.index).image; }
+  VkImageView view(graph::ImageHandle h, graph::Subresource r) const override { return e_.view(h.index, r); }
+  VkBuffer buffer(graph::BufferHandle h) const override { return e_.buffers_.at(h.index); }
+
+private:
+  const Executor& e_;
+};
+
+Executor::Executor(const vk::Context& ctx) : ctx_(ctx), timer_(ctx, kMaxTimedPasses) {}
+Executor::~Executor() = default;
+
+void Executor::bind_image(graph::ImageHandle h, VkImage image, const vk::ImageSpec& spec) {
+  bound_images_[h.index] = {image, spec};
+}
+
+void Executor::bind_buffer(graph::BufferHandle h, VkBuffer buffer) { bound_buffers_[h.index] = buffer; }
+
+void Executor::resolve(const graph::Graph& g, const graph::CompiledGraph& c) {
+  images_.assign(c.images.size(), {});
+  image_names_.assign(c.images.size(), {});
+  for (uint32_t i = 0; i < c.images.size(); ++i) {
+    const auto& ci = c.images[i];
+    image_names_[i] = ci.name;
+    if (ci.imported || ci.history) {
+      auto it = bound_images_.find(i);
+      if (it == bound_images_.end()) {
+        if (!ci.lifetime.used()) continue;
+        fail(ErrorKind::Internal, "render graph: imported image '{}' used by a pass but not bound to the executor",
+             ci.name);
+      }
+      images_[i] = it->second;
+      continue;
+    }
+    if (ci.slot == graph::kNoSlot) continue;
+    const auto& slot = c.image_slots[ci.slot];
+    ImageKey key{slot.desc, slot.usage, slot.ordinal};
+    auto it = image_pool_.find(key);
+    if (it == image_pool_.end()) {
+      std::string name = ci.name;
+      for (size_t k = 1; k < slot.images.size(); ++k) name += "+" + c.images[slot.images[k]].name;
+      it = image_pool_.emplace(key, vk::Image(ctx_, spec_of(slot.desc, slot.usage), name)).first;
+    }
+    images_[i] = {it->second.get(), it->second.spec()};
+  }
+  buffers_.assign(c.buffers.size(), VK_NULL_HANDLE);
+  for (uint32_t i = 0; i < c.buffers.size(); ++i) {
+    const auto& cb = c.buffers[i];
+    if (cb.imported) {
+      auto it = bound_buffers_.find(i);
+      if (it == bound_buffers_.end()) {
+        if (!cb.lifetime.used()) continue;
+        fail(ErrorKind::Internal, "render graph: imported buffer '{}' used by a pass but not bound", cb.name);
+      }
+      buffers_[i] = it->second;
+      continue;
+    }
+    if (cb.slot == graph::kNoSlot) continue;
+    const auto& slot = c.buffer_slots[cb.slot];
+    BufferKey key{slot.desc.size, slot.usage, slot.ordinal};
+    auto it = buffer_pool_.find(key);
+    if (it == buffer_pool_.end())
+      it = buffer_pool_.emplace(key, vk::Buffer(ctx_, slot.desc.size, slot.usage, vk::MemoryUse::DeviceLocal, cb.name))
+               .first;
+    buffers_[i] = it->second.get();
+  }
+  (void)g;
+}
+
+VkImageView Executor::view(uint32_t image, graph::Subresource r) const {
+  const Physical& p = images_.at(image);
+  auto range = range_of(p.spec, r);
+  bool cube = p.spec.cube && range.baseArrayLayer % 6 == 0 && range.layerCount % 6 == 0 && range.levelCount >= 1 &&
+              r.layer_count == graph::kAll;
+  ViewKey key{p.image, range.baseMipLevel, range.levelCount, range.baseArrayLayer, range.layerCount, cube};
+  auto it = views_.find(key);
+  if (it == views_.end()) {
+    std::string name = fmt::format("{} view mip {}+{} layer {}+{}", image_names_.at(image), range.baseMipLevel,
+                                   range.levelCount, range.baseArrayLayer, range.layerCount);
+    it = views_.emplace(key, vk::make_view(ctx_, p.image, p.spec, range.baseMipLevel, range.levelCount,
+                                           range.baseArrayLayer, range.layerCount, cube, name))
+             .first;
+  }
+  return it->second.get();
+}
+
+namespace {
+
+void record_barriers(VkCommandBuffer cmd, const std::vector<graph::ImageBarrier>& ib,
+                     const std::vector<graph::BufferBarrier>& bb, const std::vector<VkImage>& images,
+                     const std::vector<vk::ImageSpec>& specs, const std::vector<VkBuffer>& buffers) {
+  if (ib.empty() && bb.empty()) return;
+  std::vector<VkImageMemoryBarrier2> imb;
+  std::vector<VkBufferMemoryBarrier2> bmb;
+  for (auto& b : ib) {
+    VkImageMemoryBarrier2 x{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
+    x.srcStageMask = b.src_stage;
+    x.srcAccessMask = b.src_access;
+    x.dstStageMask = b.dst_stage;
+    x.dstAccessMask = b.dst_access;
+    x.oldLayout = b.old_layout;
+    x.newLayout = b.new_layout;
+    x.srcQueueFamilyIndex = x.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+    x.image = images.at(b.image);
+    x.subresourceRange = range_of(specs.at(b.image), b.range);
+    imb.push_back(x);
+  }
+  for (auto& b : bb) {
+    VkBufferMemoryBarrier2 x{VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER_2};
+    x.srcStageMask = b.src_stage;
+    x.srcAccessMask = b.src_access;
+    x.dstStageMask = b.dst_stage;
+    x.dstAccessMask = b.dst_access;
+    x.srcQueueFamilyIndex = x.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+    x.buffer = buffers.at(b.buffer);
+    x.size = VK_WHOLE_SIZE;
+    bmb.push_back(x);
+  }
+  VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+  dep.imageMemoryBarrierCount = uint32_t(imb.size());
+  dep.pImageMemoryBarriers = imb.data();
+  dep.bufferMemoryBarrierCount = uint32_t(bmb.size());
+  dep.pBufferMemoryBarriers = bmb.data();
+  vkCmdPipelineBarrier2(cmd, &dep);
+}
+
+} // namespace
+
+void Executor::record(const graph::Graph& g, const graph::CompiledGraph& c, VkCommandBuffer cmd) {
+  resolve(g, c);
+  std::vector<VkImage> imgs(images_.size());
+  std::vector<vk::ImageSpec> specs(images_.size());
+  for (size_t i = 0; i < images_.size(); ++i) { imgs[i] = images_[i].image; specs[i] = images_[i].spec; }
+
+  const uint32_t timed = uint32_t(std::min<size_t>(c.passes.size(), kMaxTimedPasses));
+  timer_.reset(cmd, timed);
+  last_.clear();
+  Resources res(*this);
+  for (uint32_t i = 0; i < c.passes.size(); ++i) {
+    const auto& p = c.passes[i];
+    auto t0 = std::chrono::steady_clock::now();
+    record_barriers(cmd, p.image_barriers, p.buffer_barriers, imgs, specs, buffers_);
+    if (i < timed) timer_.begin(cmd, i);
+    g.execute_pass(p.pass, res, cmd);
+    if (i < timed) timer_.end(cmd, i);
+    auto t1 = std::chrono::steady_clock::now();
+    last_.push_back({p.name, p.queue, 0.0, std::chrono::duration<double, std::milli>(t1 - t0).count()});
+  }
+  record_barriers(cmd, c.final_image_barriers, c.final_buffer_barriers, imgs, specs, buffers_);
+  bound_images_.clear();
+  bound_buffers_.clear();
+}
+
+std::vector<PassTiming> Executor::timings() const {
+  auto out = last_;
+  auto ms = timer_.read(uint32_t(std::min<size_t>(out.size(), kMaxTimedPasses)));
+  for (size_t i = 0; i < ms.size(); ++i) out[i].gpu_ms = ms[i];
+  return out;
+}
+
+} // namespace snell::render

@@ -1,0 +1,68 @@
+#pragma once
+// Executor: records a compiled render graph into a command buffer. It owns the
+// physical transient images and buffers, pooled across frames by
+// (description, usage, slot ordinal), the views the passes ask for, and the
+// per-pass GPU timestamps and CPU record times.
+#include "engine/graph/graph.hpp"
+#include "engine/vk/memory.hpp"
+#include "engine/vk/timestamps.hpp"
+
+#include <map>
+#include <memory>
+#include <string>
+#include <tuple>
+#include <vector>
+
+namespace snell::render {
+
+struct PassTiming {
+  std::string name;
+  graph::QueueType queue;
+  double gpu_ms = 0;  // from vkCmdWriteTimestamp2 around the pass
+  double cpu_ms = 0;  // time to record the pass's commands
+};
+
+class Executor {
+public:
+  explicit Executor(const vk::Context& ctx);
+  ~Executor();
+
+  // Physical objects behind the graph's imported resources, for the next record().
+  void bind_image(graph::ImageHandle h, VkImage image, const vk::ImageSpec& spec);
+  void bind_buffer(graph::BufferHandle h, VkBuffer buffer);
+
+  // Records barriers, timestamps and each scheduled pass, in compiled order.
+  void record(const graph::Graph& g, const graph::CompiledGraph& c, VkCommandBuffer cmd);
+  // Per-pass timings of the last record(); call after its submission completed.
+  std::vector<PassTiming> timings() const;
+
+  size_t pooled_image_count() const { return image_pool_.size(); }
+  size_t pooled_buffer_count() const { return buffer_pool_.size(); }
+
+private:
+  class Resources;
+  struct Physical {
+    VkImage image = VK_NULL_HANDLE;
+    vk::ImageSpec spec;
+  };
+  using ImageKey = std::tuple<graph::ImageDesc, VkImageUsageFlags, uint32_t>;
+  using BufferKey = std::tuple<VkDeviceSize, VkBufferUsageFlags, uint32_t>;
+  using ViewKey = std::tuple<VkImage, uint32_t, uint32_t, uint32_t, uint32_t, bool>;
+
+  void resolve(const graph::Graph& g, const graph::CompiledGraph& c);
+  VkImageView view(uint32_t image, graph::Subresource r) const;
+
+  const vk::Context& ctx_;
+  std::map<ImageKey, vk::Image> image_pool_;
+  std::map<BufferKey, vk::Buffer> buffer_pool_;
+  std::map<uint32_t, Physical> bound_images_;
+  std::map<uint32_t, VkBuffer> bound_buffers_;
+  std::vector<Physical> images_;        // per graph image, this frame
+  std::vector<std::string> image_names_;
+  std::vector<VkBuffer> buffers_;       // per graph buffer, this frame
+  mutable std::map<ViewKey, vk::UniqueImageView> views_;
+  vk::GpuTimer timer_;
+  std::vector<PassTiming> last_;
+};
+
+} // namespace snell::render

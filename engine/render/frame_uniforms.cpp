@@ -1,0 +1,36 @@
+#include "engine/render/frame_uniforms.hpp"
+#include "engine/render/sky_model.hpp"
+
+#include <cmath>
+#include <glm/geometric.hpp>
+#include <glm/matrix.hpp>
+
+namespace snell::render {
+
+gpu::FrameUniforms make_frame_uniforms(const scene::Scene& s, const FrameLayout& l) {
+  gpu::FrameUniforms u{};
+  const auto cam = camera_matrices(s.camera, double(l.width) / double(l.height));
+  u.view_proj = glm::mat4(cam.view_proj);
+  u.inv_view_proj = glm::mat4(glm::inverse(cam.view_proj));
+  u.camera_pos = glm::vec4(glm::vec3(cam.position), 0.0f);
+
+  const auto& env = s.environment;
+  const bool sky = env.type == scene::Environment::Type::Sky;
+  const glm::dvec3 sun_dir = glm::normalize(env.sun_direction);
+  const glm::dvec3 sun = sky ? sun_radiance({sun_dir, env.turbidity}) : glm::dvec3(0);
+  u.sun_dir = glm::vec4(glm::vec3(sun_dir), sky ? float(env.sun_intensity) : 0.0f);
+  u.sun_color = glm::vec4(glm::vec3(sun), float(std::cos(kSunAngularRadius)));
+  u.env = glm::vec4(float(env.intensity), 0.0f, float(sky ? SNELL_ENV_SKY : SNELL_ENV_EXR), 0.0f);
+
+  u.water = glm::vec4(float(s.water.height_m), float(l.surface_size_m), float(l.surface_centre.x),
+                      float(l.surface_centre.y));
+  // Light scattered up out of the water body: a deep-ocean albedo (blue-green)
+  // times the mean sky radiance. Stands in for the refraction target.
+  const glm::dvec3 albedo(0.004, 0.016, 0.024);
+  u.water_color = glm::vec4(glm::vec3(albedo * l.env_mean * env.intensity), 0.02f);  // F0 of water (n = 1.333)
+  u.grid = glm::vec4(float(l.grid_extent_m), float(l.grid_cells), float(l.grid_centre.x), float(l.grid_centre.y));
+  u.viewport = glm::vec4(float(l.width), float(l.height), 1.0f / float(l.width), 1.0f / float(l.height));
+  return u;
+}
+
+} // namespace snell::render

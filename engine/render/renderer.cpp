@@ -1,0 +1,193 @@
+#include "engine/render/renderer.hpp"
+#include "engine/core/error.hpp"
+#include "engine/image/exr_read.hpp"
+#include "engine/render/env_cube.hpp"
+#include "engine/render/frame_uniforms.hpp"
+#include "engine/render/upload.hpp"
+#include "passes/background_pass.hpp"
+#include "passes/capture_pass.hpp"
+#include "passes/tonemap_pass.hpp"
+#include "passes/water_surface_pass.hpp"
+#include "passes/water_waves_pass.hpp"
+#include "shaders/shared/waves.h"
+#include "water/gerstner.hpp"
+#include "water/phase.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+
+namespace snell::render {
+namespace {
+
+using graph::ExternalState;
+
+constexpr uint32_t kSurfaceResolution = 512;  // sines / Gerstner surface images
+constexpr uint32_t kGridCells = 384;
+constexpr uint32_t kSkyCubeSize = 128;
+
+const ExternalState kSampledInFragment{VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT,
+                                       VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+const ExternalState kHostWritten{VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_WRITE_BIT, VK_IMAGE_LAYOUT_UNDEFINED};
+const ExternalState kHostRead{VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT, VK_IMAGE_LAYOUT_UNDEFINED};
+
+// The scene's waves as the CPU reference model sees them. Scene directions
+// are compass-style (0 = +Z, 90 = +X); water::make_wave measures from +X.
+std::vector<water::WaveComponent> scene_waves(const scene::Water& w) {
+  std::vector<water::WaveComponent> out;
+  for (const auto& s : w.waves) {
+    auto c = water::make_wave(s.amplitude_m, s.wavelength_m, 90.0 - s.direction_deg, s.steepness);
+    if (s.speed_mps > 0) c.phase_rate = s.speed_mps * c.wavenumber;
+    out.push_back(c);
+  }
+  return out;
+}
+
+double snap(double v, double step) { return std::floor(v / step) * step; }
+
+} // namespace
+
+Renderer::Renderer(const vk::Context& ctx, const scene::Scene& scene, VkFormat display_format)
+    : ctx_(ctx), scene_(scene), width_(uint32_t(scene.render.width)), height_(uint32_t(scene.render.height)),
+      executor_(ctx) {
+  if (scene_.water.enabled && scene_.water.model == scene::Water::Model::Fft)
+    fail(ErrorKind::Unsupported, "{}: water.model 'fft' is not available in this build yet; use 'sines' or 'gerstner'",
+         scene_.source.string());
+  if (scene_.water.waves.size() > SNELL_MAX_WAVES)
+    bad_input("{}: water.waves has {} entries; at most {} are supported", scene_.source.string(),
+              scene_.water.waves.size(), SNELL_MAX_WAVES);
+
+  linear_clamp_ = vk::make_sampler(ctx, "linear clamp", VK_FILTER_LINEAR, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE);
+  linear_repeat_ = vk::make_sampler(ctx, "linear repeat", VK_FILTER_LINEAR, VK_SAMPLER_ADDRESS_MODE_REPEAT);
+  upload_environment();
+
+  uniforms_ = vk::Buffer(ctx, sizeof(gpu::FrameUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, vk::MemoryUse::Upload,
+                         "frame_uniforms");
+  readback_ = vk::Buffer(ctx, VkDeviceSize(width_) * height_ * 16, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                         vk::MemoryUse::Readback, "capture_readback");
+  background_pass_ = std::make_unique<passes::BackgroundPass>(ctx);
+  tonemap_pass_ = std::make_unique<passes::TonemapPass>(ctx, display_format);
+  if (scene_.water.enabled) {
+    waves_ = vk::Buffer(ctx, sizeof(gpu::WaveSet), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, vk::MemoryUse::Upload, "waves");
+    waves_pass_ = std::make_unique<passes::WaterWavesPass>(ctx);
+    surface_pass_ = std::make_unique<passes::WaterSurfacePass>(ctx);
+    if (scene_.water.model == scene::Water::Model::Gerstner) {
+      auto lim = water::limit_steepness(scene_waves(scene_.water));
+      if (!lim.warning.empty()) warnings_.push_back(lim.warning);
+    }
+    double lambda_min = 1e9;
+    for (auto& w : scene_.water.waves) lambda_min = std::min(lambda_min, w.wavelength_m);
+    if (scene_.water.waves.empty()) lambda_min = 1.0;
+    // At least 4 texels per shortest wavelength, at most 2 km across.
+    surface_size_m_ = std::clamp(kSurfaceResolution * lambda_min / 4.0, 16.0, 2000.0);
+  }
+}
+
+Renderer::~Renderer() = default;
+
+void Renderer::upload_environment() {
+  const auto& env = scene_.environment;
+  CubeFaces cube;
+  if (env.type == scene::Environment::Type::Exr) {
+    if (env.path.empty()) bad_input("{}: environment.type is 'exr' but environment.path is empty", scene_.source.string());
+    auto map = image::read_envmap(env.path);
+    cube = cube_from_envmap(map, cube_size_for(map));
+  } else {
+    cube = cube_from_sky({glm::normalize(env.sun_direction), env.turbidity}, kSkyCubeSize);
+  }
+  env_mean_ = upper_hemisphere_mean(cube);
+  vk::ImageSpec spec{VK_FORMAT_R32G32B32A32_SFLOAT, cube.size, cube.size, 6, 1, VK_SAMPLE_COUNT_1_BIT, true,
+                     VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT};
+  environment_ = vk::Image(ctx_, spec, "environment");
+  upload_image(ctx_, executor_, environment_, cube.rgba.data(), cube.rgba.size() * sizeof(float), kSampledInFragment);
+}
+
+void Renderer::update_waves(double t) {
+  gpu::WaveSet set{};
+  auto waves = scene_waves(scene_.water);
+  const bool gerstner = scene_.water.model == scene::Water::Model::Gerstner;
+  if (gerstner) waves = water::limit_steepness(std::move(waves)).waves;
+  set.count = glm::ivec4(int(waves.size()), gerstner ? 1 : 0, 0, 0);
+  for (size_t i = 0; i < waves.size(); ++i) {
+    const auto& w = waves[i];
+    set.waves[i].dir_k = glm::vec4(float(w.direction.x), float(w.direction.y), float(w.wavenumber), float(w.amplitude_m));
+    set.waves[i].phase = glm::vec4(water::phase_f32(w.phase_rate, t), float(w.steepness), 0, 0);
+  }
+  std::memcpy(waves_.mapped(), &set, sizeof(set));
+}
+
+FrameGraph Renderer::build_frame(double t, bool capture, const std::optional<DisplayTarget>& display) {
+  using graph::ImageDesc;
+  FrameGraph f;
+  auto& g = f.graph;
+  const auto& es = environment_.spec();
+  env_h_ = g.import_image("environment", ImageDesc{es.format, es.width, es.height, 6, 1, VK_SAMPLE_COUNT_1_BIT, true},
+                          kSampledInFragment, kSampledInFragment, false);
+  uniforms_h_ = g.import_buffer("frame_uniforms", {sizeof(gpu::FrameUniforms)}, kHostWritten, {}, false);
+  passes::SceneInputs in{uniforms_h_, env_h_, linear_clamp_, linear_repeat_, width_, height_};
+
+  FrameLayout layout{width_, height_, env_mean_};
+  auto hdr = background_pass_->add(g, in);
+  if (scene_.water.enabled) {
+    const glm::dvec2 cam_xz(scene_.camera.position.x, scene_.camera.position.z);
+    const double texel = surface_size_m_ / kSurfaceResolution;
+    surface_centre_ = {snap(cam_xz.x, texel), snap(cam_xz.y, texel)};
+    layout.surface_size_m = surface_size_m_;
+    layout.surface_centre = surface_centre_;
+    layout.grid_extent_m = std::min(scene_.camera.far * 0.95, 8000.0);
+    layout.grid_cells = kGridCells;
+    const double cell = 2.0 * layout.grid_extent_m / kGridCells;
+    layout.grid_centre = {snap(cam_xz.x, cell), snap(cam_xz.y, cell)};
+    update_waves(t);
+    waves_h_ = g.import_buffer("waves", {sizeof(gpu::WaveSet)}, kHostWritten, {}, false);
+    auto surface = waves_pass_->add(g, waves_h_, kSurfaceResolution, surface_size_m_, surface_centre_);
+    hdr = surface_pass_->add(g, in, surface, hdr, kGridCells);
+  }
+  auto uniforms = make_frame_uniforms(scene_, layout);
+  std::memcpy(uniforms_.mapped(), &uniforms, sizeof(uniforms));
+
+  if (capture) {
+    readback_h_ = g.import_buffer("capture_readback", {readback_.size()}, {}, kHostRead, true);
+    passes::add_capture_pass(g, hdr, readback_h_, width_, height_);
+  }
+  display_ = display;
+  if (display) {
+    const auto& s = display->spec;
+    display_h_ = g.import_image("display", ImageDesc{s.format, s.width, s.height}, display->initial,
+                                display->final_state, true);
+  } else {
+    display_h_ = g.create_image("display", ImageDesc{VK_FORMAT_R8G8B8A8_UNORM, width_, height_});
+  }
+  tonemap_pass_->add(g, in, hdr, display_h_, float(scene_.render.exposure));
+  f.compiled = g.compile();
+  return f;
+}
+
+void Renderer::record(FrameGraph& f, VkCommandBuffer cmd) {
+  executor_.bind_image(env_h_, environment_.get(), environment_.spec());
+  executor_.bind_buffer(uniforms_h_, uniforms_.get());
+  if (scene_.water.enabled) executor_.bind_buffer(waves_h_, waves_.get());
+  executor_.bind_buffer(readback_h_, readback_.get());
+  if (display_) executor_.bind_image(display_h_, display_->image, display_->spec);
+  executor_.record(f.graph, f.compiled, cmd);
+}
+
+FrameCapture Renderer::capture(double t) {
+  auto frame = build_frame(t, true, std::nullopt);
+  auto t0 = std::chrono::steady_clock::now();
+  ctx_.submit_and_wait([&](VkCommandBuffer cmd) { record(frame, cmd); });
+  auto t1 = std::chrono::steady_clock::now();
+  FrameCapture out;
+  out.frame_ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
+  out.passes = executor_.timings();
+  out.culled = frame.compiled.culled;
+  out.dot = graph::to_dot(frame.compiled);
+  out.graph_json = graph::to_json(frame.compiled);
+  readback_.invalidate();
+  out.radiance = image::FloatImage(width_, height_, 4);
+  std::memcpy(out.radiance.data.data(), readback_.mapped(), out.radiance.data.size() * sizeof(float));
+  return out;
+}
+
+} // namespace snell::render

@@ -1,0 +1,88 @@
+#pragma once
+// Renderer: everything a scene needs on the GPU, built once per scene
+// (pipelines, environment cube, wave buffer), and the per-frame render graph
+// built from the passes in passes/. Only what the scene needs is declared: a
+// scene without water declares no water passes.
+#include "engine/image/float_image.hpp"
+#include "engine/render/executor.hpp"
+#include "engine/scene/scene.hpp"
+#include "engine/vk/pipeline.hpp"
+
+#include <glm/vec2.hpp>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace snell::passes {
+class WaterWavesPass;
+class BackgroundPass;
+class WaterSurfacePass;
+class TonemapPass;
+}
+
+namespace snell::render {
+
+struct DisplayTarget {
+  VkImage image;
+  vk::ImageSpec spec;  // format / size of the swapchain image
+  graph::ExternalState initial, final_state;
+};
+
+struct FrameGraph {
+  graph::Graph graph;
+  graph::CompiledGraph compiled;
+};
+
+struct FrameCapture {
+  image::FloatImage radiance;  // linear, RGBA float, top row first
+  std::vector<PassTiming> passes;
+  std::vector<std::string> culled;
+  double frame_ms = 0;   // wall clock from submit to fence
+  std::string dot;
+  nlohmann::json graph_json;
+};
+
+class Renderer {
+public:
+  Renderer(const vk::Context& ctx, const scene::Scene& scene, VkFormat display_format = VK_FORMAT_R8G8B8A8_UNORM);
+  ~Renderer();
+
+  // Builds and compiles the frame at time t (s). With capture, a readback of the
+  // HDR radiance is declared; with a display target, tonemap writes into it.
+  FrameGraph build_frame(double t, bool capture, const std::optional<DisplayTarget>& display);
+  // Writes per-frame constants and records the compiled frame into cmd.
+  void record(FrameGraph& frame, VkCommandBuffer cmd);
+  // Headless: build, record, submit, wait, read back.
+  FrameCapture capture(double t);
+
+  const std::vector<std::string>& warnings() const { return warnings_; }
+  Executor& executor() { return executor_; }
+
+private:
+  void upload_environment();
+  void update_waves(double t);
+
+  const vk::Context& ctx_;
+  scene::Scene scene_;
+  uint32_t width_, height_;
+  Executor executor_;
+  vk::UniqueSampler linear_clamp_, linear_repeat_;
+  vk::Image environment_;
+  glm::dvec3 env_mean_{0};
+  vk::Buffer uniforms_, waves_, readback_;
+  std::unique_ptr<passes::WaterWavesPass> waves_pass_;
+  std::unique_ptr<passes::BackgroundPass> background_pass_;
+  std::unique_ptr<passes::WaterSurfacePass> surface_pass_;
+  std::unique_ptr<passes::TonemapPass> tonemap_pass_;
+  std::vector<std::string> warnings_;
+  // bindings of this frame's imported resources
+  graph::ImageHandle env_h_, display_h_;
+  graph::BufferHandle uniforms_h_, waves_h_, readback_h_;
+  std::optional<DisplayTarget> display_;
+  double surface_size_m_ = 0;
+  glm::dvec2 surface_centre_{0};
+};
+
+} // namespace snell::render

@@ -1,0 +1,34 @@
+#include "engine/render/upload.hpp"
+
+#include <cstring>
+
+namespace snell::render {
+
+void upload_image(const vk::Context& ctx, Executor& executor, const vk::Image& image, const void* data, size_t bytes,
+                  const graph::ExternalState& final_state) {
+  vk::Buffer staging(ctx, bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, vk::MemoryUse::Upload, "upload staging");
+  std::memcpy(staging.mapped(), data, bytes);
+  const auto& s = image.spec();
+  graph::Graph g;
+  auto img = g.import_image("upload_target", {s.format, s.width, s.height, s.layers, s.mips, s.samples, s.cube}, {},
+                            final_state, true);
+  auto buf = g.import_buffer("upload_staging", {bytes},
+                             {VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_WRITE_BIT, VK_IMAGE_LAYOUT_UNDEFINED}, {},
+                             false);
+  auto pass = g.add_pass("upload", graph::QueueType::Transfer);
+  pass.read(buf, graph::Access::TransferSrc);
+  img = pass.write(img, graph::Access::TransferDst, {0, 1, 0, graph::kAll});
+  const uint32_t layers = s.layers;
+  pass.execute([img, buf, s, layers](const graph::PassResources& r, VkCommandBuffer cmd) {
+    VkBufferImageCopy region{};
+    region.imageSubresource = {vk::aspect_of(s.format), 0, 0, layers};
+    region.imageExtent = {s.width, s.height, 1};
+    vkCmdCopyBufferToImage(cmd, r.buffer(buf), r.image(img), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
+  });
+  auto compiled = g.compile();
+  executor.bind_image(img, image.get(), s);
+  executor.bind_buffer(buf, staging.get());
+  ctx.submit_and_wait([&](VkCommandBuffer cmd) { executor.record(g, compiled, cmd); });
+}
+
+} // namespace snell::render

@@ -1,0 +1,73 @@
+#pragma once
+// Pipelines with one push-descriptor set and a push-constant block: the only
+// shape snell's passes use, so each pass states its bindings and nothing else.
+#include "engine/vk/context.hpp"
+#include <span>
+#include <string>
+#include <vector>
+
+namespace snell::vk {
+
+struct Binding {
+  uint32_t binding;
+  VkDescriptorType type;
+  VkShaderStageFlags stages;
+};
+
+struct Pipeline {
+  UniqueDescriptorSetLayout set_layout;
+  UniquePipelineLayout layout;
+  UniquePipeline pipeline;
+  VkPipelineBindPoint bind_point = VK_PIPELINE_BIND_POINT_COMPUTE;
+  VkShaderStageFlags push_stages = 0;
+};
+
+Pipeline make_compute_pipeline(const Context& ctx, const std::string& name, std::span<const uint32_t> spirv,
+                               const std::vector<Binding>& bindings, uint32_t push_constant_bytes);
+
+struct GraphicsPipelineDesc {
+  std::span<const uint32_t> vertex_spirv;
+  std::span<const uint32_t> fragment_spirv;
+  std::vector<Binding> bindings;
+  uint32_t push_constant_bytes = 0;
+  std::vector<VkFormat> color_formats;
+  VkFormat depth_format = VK_FORMAT_UNDEFINED;
+  VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
+  VkPrimitiveTopology topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
+  VkCullModeFlags cull = VK_CULL_MODE_NONE;
+  bool depth_test = false;
+  bool depth_write = false;
+  VkCompareOp depth_compare = VK_COMPARE_OP_GREATER_OR_EQUAL; // reversed-Z
+  bool blend = false;               // premultiplied-alpha "over"
+  bool alpha_to_coverage = false;
+  uint32_t view_mask = 0;           // multiview
+};
+
+Pipeline make_graphics_pipeline(const Context& ctx, const std::string& name, const GraphicsPipelineDesc& d);
+
+// Collects descriptor writes for one vkCmdPushDescriptorSetKHR call.
+class PushDescriptors {
+public:
+  PushDescriptors& sampled(uint32_t binding, VkImageView view, VkSampler sampler,
+                           VkImageLayout layout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+  PushDescriptors& storage_image(uint32_t binding, VkImageView view);
+  PushDescriptors& storage_buffer(uint32_t binding, VkBuffer buffer, VkDeviceSize size = VK_WHOLE_SIZE);
+  PushDescriptors& uniform_buffer(uint32_t binding, VkBuffer buffer, VkDeviceSize size = VK_WHOLE_SIZE);
+  void push(const Context& ctx, VkCommandBuffer cmd, const Pipeline& p);
+
+private:
+  std::vector<VkDescriptorImageInfo> images_;
+  std::vector<VkDescriptorBufferInfo> buffers_;
+  struct Entry { uint32_t binding; VkDescriptorType type; size_t index; };
+  std::vector<Entry> entries_;
+};
+
+template <typename T>
+void push_constants(VkCommandBuffer cmd, const Pipeline& p, const T& value) {
+  vkCmdPushConstants(cmd, p.layout, p.push_stages, 0, sizeof(T), &value);
+}
+
+UniqueSampler make_sampler(const Context& ctx, const std::string& name, VkFilter filter,
+                           VkSamplerAddressMode address, float max_lod = VK_LOD_CLAMP_NONE);
+
+} // namespace snell::vk

@@ -1,0 +1,17 @@
+#pragma once
+// What most scene passes read: the frame constants, the environment cube and
+// the shared samplers. Built once per frame by engine/render/frame_graph.cpp.
+#include "engine/graph/graph.hpp"
+#include "engine/vk/context.hpp"
+
+namespace snell::passes {
+
+struct SceneInputs {
+  graph::BufferHandle uniforms;     // FrameUniforms (shaders/shared/frame.h)
+  graph::ImageHandle environment;   // cube map
+  VkSampler linear_clamp = VK_NULL_HANDLE;
+  VkSampler linear_repeat = VK_NULL_HANDLE;
+  uint32_t width = 0, height = 0;   // render target size
+};
+
+} // namespace snell::passes

@@ -1,0 +1,42 @@
+#include "passes/tonemap_pass.hpp"
+#include "passes/render_targets.hpp"
+
+#include <array>
+#include <cstdint>
+#include "shaders/fullscreen.vert.spv.h"
+#include "shaders/tonemap.frag.spv.h"
+
+namespace snell::passes {
+
+using graph::Access;
+
+TonemapPass::TonemapPass(const vk::Context& ctx, VkFormat display_format)
+    : pipeline_([&] {
+        vk::GraphicsPipelineDesc d;
+        d.vertex_spirv = snell_spv_fullscreen_vert;
+        d.fragment_spirv = snell_spv_tonemap_frag;
+        d.bindings = {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT}};
+        d.push_constant_bytes = 16;
+        d.color_formats = {display_format};
+        return vk::make_graphics_pipeline(ctx, "tonemap", d);
+      }()),
+      ctx_(ctx) {}
+
+graph::ImageHandle TonemapPass::add(graph::Graph& g, const SceneInputs& in, graph::ImageHandle hdr,
+                                    graph::ImageHandle display, float exposure) const {
+  auto pass = g.add_pass("tonemap", graph::QueueType::Graphics);
+  pass.read(hdr, Access::SampledFragment);
+  display = pass.write(display, Access::ColorAttachmentWrite);
+  const std::array<float, 4> push{exposure, 0, 0, 0};
+  pass.execute([this, in, hdr, display, push](const graph::PassResources& r, VkCommandBuffer cmd) {
+    begin_rendering(cmd, in.width, in.height, {r.view(display), VK_ATTACHMENT_LOAD_OP_DONT_CARE, {}});
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.pipeline);
+    vk::PushDescriptors().sampled(0, r.view(hdr), in.linear_clamp).push(ctx_, cmd, pipeline_);
+    vk::push_constants(cmd, pipeline_, push);
+    vkCmdDraw(cmd, 3, 1, 0, 0);
+    vkCmdEndRendering(cmd);
+  });
+  return display;
+}
+
+} // namespace snell::passes

@@ -1,0 +1,26 @@
+#pragma once
+// water_surface (graphics): the water grid, displaced by the surface images and
+// shaded with Fresnel reflection of the environment plus the sun. Reads the
+// frame constants, the environment and both surface images; loads and writes
+// the HDR radiance target; writes a transient depth buffer.
+#include "engine/vk/pipeline.hpp"
+#include "passes/scene_inputs.hpp"
+#include "passes/water_waves_pass.hpp"
+
+namespace snell::passes {
+
+class WaterSurfacePass {
+public:
+  explicit WaterSurfacePass(const vk::Context& ctx);
+  // Returns the new version of hdr.
+  graph::ImageHandle add(graph::Graph& g, const SceneInputs& in, const SurfaceImages& surface,
+                         graph::ImageHandle hdr, uint32_t grid_cells) const;
+
+  static constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
+
+private:
+  vk::Pipeline pipeline_;
+  const vk::Context& ctx_;
+};
+
+} // namespace snell::passes

@@ -1,0 +1,30 @@
+#pragma once
+// water_waves (compute): sum of sines or Gerstner waves into the surface
+// images. Reads the wave buffer; writes displacement (dx, h, dz) and
+// normal + Jacobian, both RGBA32F, resolution x resolution texels.
+#include "engine/vk/pipeline.hpp"
+#include "passes/scene_inputs.hpp"
+
+#include <glm/vec2.hpp>
+
+namespace snell::passes {
+
+struct SurfaceImages {
+  graph::ImageHandle displacement;
+  graph::ImageHandle normal;
+  double size_m = 0;       // side of the square the images cover
+  glm::dvec2 centre{0};    // world (x, z) of the image centre
+};
+
+class WaterWavesPass {
+public:
+  explicit WaterWavesPass(const vk::Context& ctx);
+  SurfaceImages add(graph::Graph& g, graph::BufferHandle waves, uint32_t resolution, double size_m,
+                    glm::dvec2 centre) const;
+
+private:
+  vk::Pipeline pipeline_;
+  const vk::Context& ctx_;
+};
+
+} // namespace snell::passes

@@ -1,0 +1,17 @@
+#version 460
+// Background: the environment seen through each pixel (camera rays from the
+// inverse view-projection), with the sun disk for the analytic sky.
+#extension GL_GOOGLE_include_directive : require
+#include "shared/frame.h"
+layout(std140, binding = 0) uniform Frame { FrameUniforms frame; };
+layout(binding = 1) uniform samplerCube env_cube;
+#include "environment.glsl"
+
+layout(location = 0) in vec2 uv;
+layout(location = 0) out vec4 radiance;
+
+void main() {
+  vec4 far_p = frame.inv_view_proj * vec4(uv * 2.0 - 1.0, 0.0, 1.0);   // reversed-Z: far plane at 0
+  vec3 dir = normalize(far_p.xyz / far_p.w - frame.camera_pos.xyz);
+  radiance = vec4(environment_radiance(env_cube, dir) + sun_disk(dir), 1.0);
+}

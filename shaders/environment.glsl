@@ -1,0 +1,16 @@
+// Environment radiance: the scene's cube map plus, for the analytic sky, the sun.
+#ifndef SNELL_ENVIRONMENT_GLSL
+#define SNELL_ENVIRONMENT_GLSL
+
+vec3 environment_radiance(samplerCube env_cube, vec3 dir) {
+  return texture(env_cube, dir).rgb * frame.env.x;
+}
+
+// Radiance of the sun disk seen along dir (0 outside it).
+vec3 sun_disk(vec3 dir) {
+  float c = dot(normalize(dir), frame.sun_dir.xyz);
+  float edge = frame.sun_color.w;
+  return frame.sun_color.rgb * frame.sun_dir.w * smoothstep(edge - 2e-5, edge + 2e-5, c);
+}
+
+#endif
