@@ -9,7 +9,7 @@
 namespace snell::gpu {
 #endif
 
-#define SNELL_MAX_WAVES 32
+#define SNELL_MAX_WAVES 64
 
 struct Wave {
   vec4 dir_k;    // xy: unit direction D (x, z); z: wavenumber w = 2*pi/wavelength (rad/m); w: amplitude A (m)

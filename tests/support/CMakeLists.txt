@@ -1,0 +1,4 @@
+# snell_test_support: the validation-on Vulkan fixture every GPU test uses.
+add_library(snell_test_support STATIC vulkan_fixture.cpp)
+target_link_libraries(snell_test_support PUBLIC snell_vk GTest::gtest)
+target_compile_definitions(snell_test_support PRIVATE SNELL_TEST_ASSETS_DIR="${SNELL_ASSETS_DIR}")
