@@ -37,4 +37,12 @@ double quantise_omega(double omega, double period) {
   return std::floor(omega / w0) * w0;
 }
 
+double wrap_time(double t, double period) {
+  if (!(period > 0.0)) return t;
+  double r = std::fmod(t, period); // exact in IEEE arithmetic
+  if (r < 0.0) r += period;
+  if (r >= period) r = 0.0;
+  return r;
+}
+
 } // namespace snell::water

@@ -19,4 +19,10 @@ float phase_f32(double omega, double t);
 // Components with omega < omega0 become 0 (standing, frozen).
 double quantise_omega(double omega, double period);
 
+// t mod period in [0, period) [s] (period <= 0: t unchanged). For a grid built
+// with loop_period_s = T the field at t equals the field at wrap_time(t, T), so
+// a GPU can take float(wrap_time(t, T)) and still get phases accurate to
+// ~omega T 6e-8 rad instead of ~omega t 6e-8.
+double wrap_time(double t, double period);
+
 } // namespace snell::water

@@ -79,7 +79,9 @@ TEST(Phase, LoopedFieldRepeats) {
     EXPECT_LT(max_rel_diff(a.height, b.height), 1e-6);
     EXPECT_LT(max_rel_diff(a.dx, b.dx), 1e-6);
   }
-  const OceanFields far = evaluate_ocean(g, 1e7, 1.0), near = evaluate_ocean(g, std::fmod(1e7, T), 1.0);
+  EXPECT_EQ(wrap_time(1e7, T), std::fmod(1e7, T));
+  EXPECT_NEAR(wrap_time(-1.0, T), T - 1.0, 1e-12);
+  const OceanFields far = evaluate_ocean(g, 1e7, 1.0), near = evaluate_ocean(g, wrap_time(1e7, T), 1.0);
   EXPECT_LT(max_rel_diff(far.height, near.height), 1e-6);
   EXPECT_LT(max_rel_diff(far.dz, near.dz), 1e-6);
   // Without quantisation the field does not repeat (the test can fail).
