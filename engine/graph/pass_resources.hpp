@@ -1,0 +1,24 @@
+#pragma once
+// What a pass's execute callback sees: physical objects behind the handles.
+// Implemented by the Vulkan executor; a no-op one in tests.
+#include "engine/graph/handles.hpp"
+#include "engine/graph/resource_desc.hpp"
+
+#include <vulkan/vulkan_core.h>
+
+#include <functional>
+
+namespace snell::graph {
+
+class PassResources {
+public:
+  virtual ~PassResources() = default;
+  virtual VkImage image(ImageHandle) const = 0;
+  // View of that subresource range (a cube view when the whole cube is asked for).
+  virtual VkImageView view(ImageHandle, Subresource = {}) const = 0;
+  virtual VkBuffer buffer(BufferHandle) const = 0;
+};
+
+using ExecuteFn = std::function<void(const PassResources&, VkCommandBuffer)>;
+
+} // namespace snell::graph
