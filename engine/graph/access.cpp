@@ -99,4 +99,15 @@ const char* to_string(QueueType q) {
   return "?";
 }
 
+VkPipelineStageFlags2 queue_stages(QueueType q) {
+  switch (q) {
+  case QueueType::Graphics: return ~VkPipelineStageFlags2{0};
+  case QueueType::Compute:
+    return VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT | kXfer |
+           VK_PIPELINE_STAGE_2_COPY_BIT | VK_PIPELINE_STAGE_2_CLEAR_BIT;
+  case QueueType::Transfer: return kXfer | VK_PIPELINE_STAGE_2_COPY_BIT;
+  }
+  return 0;
+}
+
 } // namespace snell::graph

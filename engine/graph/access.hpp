@@ -51,5 +51,8 @@ struct AccessInfo {
 const AccessInfo& access_info(Access a);
 const char* to_string(Access a);
 const char* to_string(QueueType q);
+// Stages a queue of that type supports; an access's stages are masked by it
+// (UniformBufferRead on a Compute pass syncs COMPUTE_SHADER only).
+VkPipelineStageFlags2 queue_stages(QueueType q);
 
 } // namespace snell::graph

@@ -165,7 +165,7 @@ void compute_barriers(const GraphData& g, const Analysis& an, const std::vector<
         for (uint32_t l = rg.l0; l < rg.l0 + rg.lc; ++l) {
           Use& x = u[m * layer_count(r) + l];
           x.used = true;
-          x.stage |= info.stage;
+          x.stage |= info.stage & queue_stages(cp.queue);
           x.access |= info.access;
           x.layout = r.is_image ? info.layout : VK_IMAGE_LAYOUT_UNDEFINED;
           x.writes = x.writes || a.write;

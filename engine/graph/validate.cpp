@@ -83,6 +83,10 @@ void validate_kind(const GraphData& g, const AccessRecord& a) {
   if (!r.is_image && !info.is_buffer)
     bad_input("graph: {} uses {} with image-only access {} at {}", pass_label(g, a.pass), access_label(g, a),
               info.name, where(a.loc));
+  const QueueType q = g.passes[a.pass].queue;
+  if (info.stage != 0 && (info.stage & queue_stages(q)) == 0)
+    bad_input("graph: {} runs on a {} queue but uses {} with access {} (stages {}) at {}", pass_label(g, a.pass),
+              to_string(q), access_label(g, a), info.name, stage_string(info.stage), where(a.loc));
   if (a.write && !info.writes)
     bad_input("graph: {} calls write() on {} with read-only access {} at {}; use read()", pass_label(g, a.pass),
               access_label(g, a), info.name, where(a.loc));

@@ -142,5 +142,23 @@ TEST(GraphBarriers, DepthLoadDependsOnPrepass) {
   EXPECT_EQ(h.compile().culled, (Names{"prepass"}));
 }
 
+TEST(GraphBarriers, ComputeQueueMasksGraphicsStages) {
+  Graph g;
+  auto params = g.import_buffer("params", BufferDesc{256}, ExternalState{}, ExternalState{}, false);
+  auto data = g.create_buffer("data", BufferDesc{1024});
+  auto out = g.import_buffer("out", BufferDesc{1024}, {}, {}, true);
+  auto upload = g.add_pass("upload", QueueType::Transfer);
+  auto sim = g.add_pass("sim", QueueType::Compute);
+  params = upload.write(params, A::TransferDst);
+  data = upload.write(data, A::TransferDst);
+  sim.read(params, A::UniformBufferRead);  // vertex|fragment|compute: only compute applies here
+  sim.read(data, A::StorageBufferReadCompute);
+  sim.write(out, A::StorageBufferWriteCompute);
+  const CompiledGraph cg = g.compile();
+  EXPECT_EQ(pass_named(cg, "sim").buffer_barriers,
+            (std::vector{bb(params.index, kXfer, kXferW, kComp, VK_ACCESS_2_UNIFORM_READ_BIT),
+                         bb(data.index, kXfer, kXferW, kComp, VK_ACCESS_2_SHADER_STORAGE_READ_BIT)}));
+}
+
 } // namespace
 } // namespace snell::graph::test

@@ -167,5 +167,15 @@ TEST(GraphErrors, StaleWriteAndWrongAccessKinds) {
   }
 }
 
+TEST(GraphErrors, AccessUnsupportedByQueue) {
+  Graph g;
+  auto img = g.create_image("target_img", kImg);
+  g.add_pass("compute_draw", QueueType::Compute).side_effect().write(img, A::ColorAttachmentWrite);
+  const std::string msg = compile_error(g);
+  EXPECT_CONTAINS(msg, "'compute_draw'");
+  EXPECT_CONTAINS(msg, "Compute queue");
+  EXPECT_CONTAINS(msg, "'target_img'");
+}
+
 } // namespace
 } // namespace snell::graph::test

@@ -84,6 +84,30 @@ TEST(GraphOrder, DiamondTiesFollowDeclarationOrder) {
   EXPECT_TRUE(cg.final_image_barriers.empty());
 }
 
+TEST(GraphOrder, ReaderOfOldVersionRunsBeforeOverwrite) {
+  Graph g;
+  auto x = g.create_image("x", kSmall);
+  auto y = g.create_image("y", kSmall);
+  auto out = g.import_image("out", kSmall, {}, {}, true);
+  auto pa = g.add_pass("A", QueueType::Graphics);
+  auto pw = g.add_pass("W", QueueType::Graphics);  // overwrites x, declared before its reader R
+  auto pr = g.add_pass("R", QueueType::Graphics);
+  auto pf = g.add_pass("F", QueueType::Graphics);
+  const ImageHandle x1 = pa.write(x, A::ColorAttachmentWrite);
+  const ImageHandle x2 = pw.write(x1, A::ColorAttachmentWrite);
+  pr.read(x1, A::SampledFragment);
+  y = pr.write(y, A::ColorAttachmentWrite);
+  pf.read(x2, A::SampledFragment);
+  pf.read(y, A::SampledFragment);
+  pf.write(out, A::ColorAttachmentWrite);
+
+  const CompiledGraph cg = g.compile();
+  EXPECT_EQ(order_names(cg), (Names{"A", "R", "W", "F"}));
+  // W waits for R's fragment read (write-after-read: execution dependency only).
+  EXPECT_EQ(pass_named(cg, "W").image_barriers,
+            (std::vector{ib(x.index, one(), kFrag, kNoAccess, kColorOut, kColorW, kReadL, kColorL)}));
+}
+
 // draw -> color -> blit -> target (output); debug reads color into dbg, which nothing reads.
 Graph culled_graph() {
   Graph g;
