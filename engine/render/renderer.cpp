@@ -38,7 +38,7 @@ std::vector<water::WaveComponent> scene_waves(const scene::Water& w) {
   std::vector<water::WaveComponent> out;
   for (const auto& s : w.waves) {
     auto c = water::make_wave(s.amplitude_m, s.wavelength_m, 90.0 - s.direction_deg, s.steepness);
-    if (s.speed_mps > 0) c.phase_rate = s.speed_mps * c.wavenumber;
+    if (s.speed_mps > 0) c.phase_rate = -s.speed_mps * c.wavenumber;  // travels along D (see make_wave)
     out.push_back(c);
   }
   return out;

@@ -1,0 +1,10 @@
+# GPU tests of the renderer (lavapipe in CI), validation + sync validation on.
+add_executable(snell_render_tests renderer_test.cpp waves_gpu_test.cpp environment_gpu_test.cpp golden_test.cpp)
+target_link_libraries(snell_render_tests PRIVATE snell_render snell_test_support GTest::gtest_main)
+target_compile_definitions(snell_render_tests PRIVATE SNELL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+gtest_discover_tests(snell_render_tests PROPERTIES LABELS "gpu;render" ENVIRONMENT "XDG_RUNTIME_DIR=/tmp"
+                     DISCOVERY_TIMEOUT 60)
+add_custom_target(update-golden
+  COMMAND ${CMAKE_COMMAND} -E env SNELL_UPDATE_GOLDEN=1 $<TARGET_FILE:snell_render_tests> --gtest_filter=GoldenTest.*
+  DEPENDS snell_render_tests
+  COMMENT "Regenerating golden images for this device in tests/golden/")
