@@ -1,0 +1,56 @@
+# Command-line tests: exit codes and messages for bad input, --help on every
+# command, the files `snell render` writes. Rendering runs with --validate.
+set(SNELL_BIN $<TARGET_FILE:snell>)
+set(EXPECT ${CMAKE_CURRENT_SOURCE_DIR}/expect.sh)
+set(SCENE ${CMAKE_SOURCE_DIR}/scenes/default.json)
+set(TMP ${CMAKE_CURRENT_BINARY_DIR}/tmp)
+file(MAKE_DIRECTORY ${TMP})
+file(WRITE ${TMP}/broken.json "{\n  \"camera\": {\n    \"fov_y_deg\": 60,,\n  }\n}\n")
+file(WRITE ${TMP}/unknown_key.json "{ \"camera\": { \"fovy\": 60 } }\n")
+
+function(snell_cli_test name code regex)
+  add_test(NAME cli.${name} COMMAND ${EXPECT} ${code} "${regex}" -- ${ARGN})
+  set_tests_properties(cli.${name} PROPERTIES LABELS "cli" ENVIRONMENT "XDG_RUNTIME_DIR=/tmp")
+endfunction()
+
+# --help everywhere
+snell_cli_test(help 0 "usage: snell" ${SNELL_BIN} --help)
+snell_cli_test(render_help 0 "--out" ${SNELL_BIN} render --help)
+snell_cli_test(devices_help 0 "usage" ${SNELL_BIN} devices --help)
+snell_cli_test(scene_fields_help 0 "usage" ${SNELL_BIN} scene-fields --help)
+snell_cli_test(scene_fields 0 "camera.fov_y_deg" ${SNELL_BIN} scene-fields)
+snell_cli_test(devices 0 "\\[0\\]" ${SNELL_BIN} devices)
+
+# bad input: exit 2, message naming file / field / value
+snell_cli_test(missing_scene 2 "no-such-scene.json" ${SNELL_BIN} render ${TMP}/no-such-scene.json --out ${TMP}/o)
+snell_cli_test(invalid_json 2 "broken.json:3:" ${SNELL_BIN} render ${TMP}/broken.json --out ${TMP}/o)
+snell_cli_test(unknown_key 2 "unknown_key.json.*camera.fovy" ${SNELL_BIN} render ${TMP}/unknown_key.json --out ${TMP}/o)
+snell_cli_test(unknown_set_path 2 "camera.fovv" ${SNELL_BIN} render ${SCENE} --out ${TMP}/o --set camera.fovv=3)
+snell_cli_test(set_out_of_range 2 "render.exposure.*-1" ${SNELL_BIN} render ${SCENE} --out ${TMP}/o --set render.exposure=-1)
+snell_cli_test(set_wrong_type 2 "camera.position" ${SNELL_BIN} render ${SCENE} --out ${TMP}/o --set camera.position=up)
+snell_cli_test(missing_exr 2 "/nonexistent/env.exr" ${SNELL_BIN} render ${SCENE} --out ${TMP}/o
+               --set environment.type=exr --set environment.path=/nonexistent/env.exr)
+snell_cli_test(no_device 2 "no-such-gpu.*available" ${SNELL_BIN} render ${SCENE} --out ${TMP}/o --device no-such-gpu)
+snell_cli_test(device_index 2 "--device 7" ${SNELL_BIN} render ${SCENE} --out ${TMP}/o --device 7)
+snell_cli_test(bad_size 2 "--size" ${SNELL_BIN} render ${SCENE} --out ${TMP}/o --size 0x5)
+snell_cli_test(bad_frames 2 "--frames" ${SNELL_BIN} render ${SCENE} --out ${TMP}/o --frames many)
+snell_cli_test(bad_time 2 "--time" ${SNELL_BIN} render ${SCENE} --out ${TMP}/o --time -4)
+snell_cli_test(unknown_flag 2 "--bogus" ${SNELL_BIN} render ${SCENE} --out ${TMP}/o --bogus)
+snell_cli_test(missing_out 2 "--out" ${SNELL_BIN} render ${SCENE})
+snell_cli_test(unknown_command 2 "unknown command" ${SNELL_BIN} rendr)
+
+# A few damaged EXR files through the whole program (the full corpus runs in snell_image_tests).
+set(DAMAGED ${SNELL_ASSETS_DIR}/openexr-images/damaged)
+if(EXISTS ${DAMAGED})
+  foreach(f NULL_pointer asan_heap-oob_7f4d5072b39d_561_5f5e4ef49a581edaf7bf0858fbfcfdd1_exr
+          clusterfuzz-testcase-minimized-openexr_exrenvmap_fuzzer-5733310685511680 autofuzz_141647077)
+    snell_cli_test(damaged_${f} 2 "${f}" ${SNELL_BIN} render ${SCENE} --out ${TMP}/o --size 32x16
+                   --set environment.type=exr --set environment.path=${DAMAGED}/${f})
+  endforeach()
+else()
+  message(STATUS "tests/cli: ${DAMAGED} not found; damaged-EXR CLI tests not registered")
+endif()
+
+add_test(NAME cli.render_outputs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render_outputs.sh ${SNELL_BIN} ${SCENE} ${TMP}/render)
+add_test(NAME cli.no_overwrite COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/no_overwrite.sh ${SNELL_BIN} ${SCENE} ${TMP}/keep)
+set_tests_properties(cli.render_outputs cli.no_overwrite PROPERTIES LABELS "cli;gpu" ENVIRONMENT "XDG_RUNTIME_DIR=/tmp")
