@@ -2,3 +2,13 @@
 add_executable(snell snell/main.cpp snell/render_command.cpp snell/info_commands.cpp)
 target_link_libraries(snell PRIVATE snell_render snell_scene snell_image fmt::fmt)
 set_target_properties(snell PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+# snell-demo: the scene live in a GLFW window (apps/demo/).
+if(SNELL_BUILD_DEMO)
+  find_package(glfw3 REQUIRED)
+  add_executable(snell-demo demo/main.cpp demo/demo_app.cpp demo/glfw_window.cpp demo/surface.cpp
+    demo/swapchain.cpp demo/fly_camera.cpp demo/pass_stats.cpp)
+  target_link_libraries(snell-demo PRIVATE snell_render snell_scene glfw fmt::fmt)
+  target_compile_definitions(snell-demo PRIVATE SNELL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  set_target_properties(snell-demo PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+endif()

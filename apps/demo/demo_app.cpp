@@ -1,0 +1,287 @@
+#include "apps/demo/demo_app.hpp"
+#include "engine/core/error.hpp"
+#include "engine/vk/check.hpp"
+
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+
+#include <cstdio>
+#include <fmt/format.h>
+
+namespace snell::demo {
+namespace {
+
+constexpr double kReportInterval_s = 1.0;
+constexpr double kCameraRebuildInterval_s = 0.25;  // fallback path only, see apply_camera
+
+vk::ContextOptions context_options(const DemoOptions& o, const GlfwLibrary& glfw) {
+  vk::ContextOptions c;
+  c.validate = o.validate;
+  c.device = o.device;
+  c.instance_extensions = glfw.required_instance_extensions();
+  c.swapchain = true;
+  return c;
+}
+
+// Moves the renderer's camera without rebuilding it, if the Renderer offers
+// set_camera(const scene::Camera&); returns false when it does not.
+template <class R>
+bool apply_camera(R& renderer, const scene::Camera& camera) {
+  if constexpr (requires { renderer.set_camera(camera); }) {
+    renderer.set_camera(camera);
+    return true;
+  } else {
+    return false;
+  }
+}
+
+const char* kWindowTitle = "snell-demo";
+
+} // namespace
+
+DemoApp::DemoApp(const DemoOptions& options)
+    : opts_(options),
+      initial_(scene::load_scene(opts_.scene, opts_.overrides)),
+      window_(glfw_, opts_.width > 0 ? opts_.width : initial_.render.width,
+              opts_.height > 0 ? opts_.height : initial_.render.height, kWindowTitle),
+      ctx_(context_options(opts_, glfw_)),
+      surface_(ctx_, window_.handle()),
+      swapchain_(ctx_, surface_.get(), uint32_t(opts_.width > 0 ? opts_.width : initial_.render.width),
+                 uint32_t(opts_.height > 0 ? opts_.height : initial_.render.height)),
+      camera_(initial_.camera),
+      model_(initial_.water.model) {
+  const VkDevice dev = ctx_.device();
+  VkCommandPoolCreateInfo pi{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
+  pi.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
+  pi.queueFamilyIndex = ctx_.queue_family();
+  VkCommandPool pool = VK_NULL_HANDLE;
+  SNELL_VK(vkCreateCommandPool(dev, &pi, nullptr, &pool));
+  pool_ = vk::UniqueCommandPool(dev, pool);
+  VkCommandBufferAllocateInfo ai{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
+  ai.commandPool = pool_;
+  ai.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+  ai.commandBufferCount = 1;
+  SNELL_VK(vkAllocateCommandBuffers(dev, &ai, &cmd_));
+  ctx_.name(cmd_, VK_OBJECT_TYPE_COMMAND_BUFFER, "demo frame");
+
+  VkSemaphoreCreateInfo si{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
+  VkSemaphore sem = VK_NULL_HANDLE;
+  SNELL_VK(vkCreateSemaphore(dev, &si, nullptr, &sem));
+  image_available_ = vk::UniqueSemaphore(dev, sem);
+  ctx_.name(sem, VK_OBJECT_TYPE_SEMAPHORE, "image available");
+  VkFenceCreateInfo fi{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+  fi.flags = VK_FENCE_CREATE_SIGNALED_BIT;
+  VkFence fence = VK_NULL_HANDLE;
+  SNELL_VK(vkCreateFence(dev, &fi, nullptr, &fence));
+  in_flight_ = vk::UniqueFence(dev, fence);
+  ctx_.name(fence, VK_OBJECT_TYPE_FENCE, "frame in flight");
+
+  fmt::print("snell-demo: {} on {} ({}x{} {}), water.model {}\n", opts_.scene.string(), ctx_.device_name(),
+             swapchain_.extent().width, swapchain_.extent().height,
+             swapchain_.format() == VK_FORMAT_B8G8R8A8_UNORM ? "B8G8R8A8_UNORM" : "R8G8B8A8_UNORM",
+             scene::to_string(model_));
+  if (swapchain_.valid()) rebuild_renderer();
+}
+
+DemoApp::~DemoApp() {
+  // Nothing may be in use when the renderer, swapchain and sync objects go.
+  if (ctx_.device() != VK_NULL_HANDLE) vkDeviceWaitIdle(ctx_.device());
+}
+
+scene::Scene DemoApp::make_scene(scene::Water::Model model) const {
+  auto overrides = opts_.overrides;
+  overrides.push_back(fmt::format("render.width={}", swapchain_.extent().width));
+  overrides.push_back(fmt::format("render.height={}", swapchain_.extent().height));
+  overrides.push_back(fmt::format("water.model={}", scene::to_string(model)));
+  auto s = scene::load_scene(opts_.scene, overrides);
+  s.camera = camera_.camera();
+  return s;
+}
+
+void DemoApp::rebuild_renderer() {
+  // Build the new one first: if it throws, the old renderer stays usable.
+  auto fresh = std::make_unique<render::Renderer>(ctx_, make_scene(model_), swapchain_.format());
+  SNELL_VK(vkDeviceWaitIdle(ctx_.device()));
+  collect_timings();
+  renderer_ = std::move(fresh);
+  for (const auto& w : renderer_->warnings()) fmt::print(stderr, "warning: {}\n", w);
+  camera_dirty_ = false;
+  last_rebuild_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+}
+
+void DemoApp::switch_model(scene::Water::Model model) {
+  if (model == model_) return;
+  const auto previous = model_;
+  model_ = model;
+  try {
+    rebuild_renderer();
+    fmt::print("snell-demo: water.model {}\n", scene::to_string(model_));
+  } catch (const Error& e) {
+    model_ = previous;
+    fmt::print(stderr, "snell-demo: cannot switch to water.model {}: {} (staying on {})\n", scene::to_string(model),
+               e.what(), scene::to_string(previous));
+  }
+}
+
+void DemoApp::recreate_swapchain() {
+  need_recreate_ = false;
+  SNELL_VK(vkDeviceWaitIdle(ctx_.device()));
+  collect_timings();
+  renderer_.reset();  // its executor holds views of the old swapchain images
+  int w = 0, h = 0;
+  window_.framebuffer_size(w, h);
+  if (swapchain_.recreate(uint32_t(w), uint32_t(h))) rebuild_renderer();
+}
+
+void DemoApp::handle_input(double dt) {
+  FlyInput in;
+  auto axis = [&](int plus, int minus) { return (window_.key_down(plus) ? 1.0 : 0.0) - (window_.key_down(minus) ? 1.0 : 0.0); };
+  in.forward = axis(GLFW_KEY_W, GLFW_KEY_S);
+  in.right = axis(GLFW_KEY_D, GLFW_KEY_A);
+  in.up = axis(GLFW_KEY_Q, GLFW_KEY_E);
+  in.fast = window_.key_down(GLFW_KEY_LEFT_SHIFT) || window_.key_down(GLFW_KEY_RIGHT_SHIFT);
+  if (window_.mouse_down()) {
+    double x = 0, y = 0;
+    window_.cursor(x, y);
+    if (dragging_) {
+      in.drag_dx = x - drag_x_;
+      in.drag_dy = y - drag_y_;
+    }
+    dragging_ = true;
+    drag_x_ = x;
+    drag_y_ = y;
+  } else {
+    dragging_ = false;
+  }
+  if (camera_.update(in, dt)) camera_dirty_ = true;
+}
+
+void DemoApp::collect_timings() {
+  if (!timings_pending_ || !renderer_) return;
+  timings_pending_ = false;
+  stats_.add(renderer_->executor().timings());
+}
+
+bool DemoApp::draw_frame(double t) {
+  const VkDevice dev = ctx_.device();
+  VkFence fence = in_flight_;
+  SNELL_VK(vkWaitForFences(dev, 1, &fence, VK_TRUE, UINT64_MAX));
+  collect_timings();
+
+  if (camera_dirty_) {
+    if (apply_camera(*renderer_, camera_.camera())) {
+      camera_dirty_ = false;
+    } else if (t - last_rebuild_s_ >= kCameraRebuildInterval_s) {
+      rebuild_renderer();  // slow fallback until Renderer::set_camera exists
+    }
+  }
+
+  uint32_t index = 0;
+  VkResult acquired = vkAcquireNextImageKHR(dev, swapchain_.get(), UINT64_MAX, image_available_, VK_NULL_HANDLE, &index);
+  if (acquired == VK_ERROR_OUT_OF_DATE_KHR) {
+    need_recreate_ = true;
+    return false;
+  }
+  if (acquired == VK_SUBOPTIMAL_KHR) need_recreate_ = true;  // present this one, then recreate
+  else SNELL_VK(acquired);
+
+  render::DisplayTarget target{swapchain_.image(index), swapchain_.spec(),
+                               {VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, 0, VK_IMAGE_LAYOUT_UNDEFINED},
+                               {VK_PIPELINE_STAGE_2_NONE, 0, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR}};
+  auto frame = renderer_->build_frame(t, /*capture*/ false, target);
+
+  SNELL_VK(vkResetFences(dev, 1, &fence));
+  SNELL_VK(vkResetCommandBuffer(cmd_, 0));
+  VkCommandBufferBeginInfo bi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+  bi.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
+  SNELL_VK(vkBeginCommandBuffer(cmd_, &bi));
+  renderer_->record(frame, cmd_);  // every barrier, including the one to PRESENT_SRC, comes from the graph
+  SNELL_VK(vkEndCommandBuffer(cmd_));
+
+  VkSemaphoreSubmitInfo wait{VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO};
+  wait.semaphore = image_available_;
+  wait.stageMask = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
+  VkSemaphoreSubmitInfo signal{VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO};
+  signal.semaphore = swapchain_.render_finished(index);
+  signal.stageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
+  VkCommandBufferSubmitInfo cb{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
+  cb.commandBuffer = cmd_;
+  VkSubmitInfo2 submit{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
+  submit.waitSemaphoreInfoCount = 1;
+  submit.pWaitSemaphoreInfos = &wait;
+  submit.commandBufferInfoCount = 1;
+  submit.pCommandBufferInfos = &cb;
+  submit.signalSemaphoreInfoCount = 1;
+  submit.pSignalSemaphoreInfos = &signal;
+  SNELL_VK(vkQueueSubmit2(ctx_.queue(), 1, &submit, fence));
+  timings_pending_ = true;
+
+  VkSemaphore finished = swapchain_.render_finished(index);
+  VkSwapchainKHR sc = swapchain_.get();
+  VkPresentInfoKHR pi{VK_STRUCTURE_TYPE_PRESENT_INFO_KHR};
+  pi.waitSemaphoreCount = 1;
+  pi.pWaitSemaphores = &finished;
+  pi.swapchainCount = 1;
+  pi.pSwapchains = &sc;
+  pi.pImageIndices = &index;
+  VkResult presented = vkQueuePresentKHR(ctx_.queue(), &pi);
+  if (presented == VK_ERROR_OUT_OF_DATE_KHR || presented == VK_SUBOPTIMAL_KHR) need_recreate_ = true;
+  else SNELL_VK(presented);
+  return true;
+}
+
+void DemoApp::report(double now_s) {
+  if (now_s - last_report_s_ < kReportInterval_s) return;
+  const double fps = (presented_ - presented_at_report_) / (now_s - last_report_s_);
+  const auto line = fmt::format("{} | {:.1f} fps | {}", scene::to_string(model_), fps, stats_.summary());
+  window_.set_title(fmt::format("{} | {}", kWindowTitle, line));
+  fmt::print("{}\n", line);
+  std::fflush(stdout);
+  stats_.clear();
+  last_report_s_ = now_s;
+  presented_at_report_ = presented_;
+}
+
+int DemoApp::run() {
+  start_ = std::chrono::steady_clock::now();
+  last_rebuild_s_ = last_report_s_ = 0;
+  auto seconds = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); };
+  double previous = 0;
+  long attempts = 0;
+  while (!window_.should_close()) {
+    auto events = window_.take_events();
+    for (int key : events.pressed) {
+      if (key == GLFW_KEY_ESCAPE) window_.request_close();
+      if (key == GLFW_KEY_1) switch_model(scene::Water::Model::Sines);
+      if (key == GLFW_KEY_2) switch_model(scene::Water::Model::Gerstner);
+      if (key == GLFW_KEY_3) switch_model(scene::Water::Model::Fft);
+    }
+    if (events.resized) need_recreate_ = true;
+    const double now = seconds();
+    handle_input(now - previous);
+    previous = now;
+    if (need_recreate_ || !swapchain_.valid()) recreate_swapchain();
+    if (!swapchain_.valid()) {  // minimised: nothing to draw into
+      window_.wait_events();
+      continue;
+    }
+    if (draw_frame(now)) ++presented_;
+    report(now);
+    if (opts_.frames > 0 && presented_ >= opts_.frames) break;
+    if (opts_.frames > 0 && ++attempts > 100L * opts_.frames + 1000)
+      fail(ErrorKind::Internal, "--frames {}: only {} frame(s) presented after {} attempts", opts_.frames, presented_,
+           attempts);
+  }
+  SNELL_VK(vkDeviceWaitIdle(ctx_.device()));
+  collect_timings();
+  if (stats_.frames() > 0)
+    fmt::print("{} | {} frame(s) presented | last interval: {}\n", scene::to_string(model_), presented_,
+               stats_.summary());
+  if (opts_.validate && ctx_.validation_message_count() > 0) {
+    fmt::print(stderr, "snell-demo: {} validation message(s)\n", ctx_.validation_message_count());
+    return 3;
+  }
+  return 0;
+}
+
+} // namespace snell::demo

@@ -1,0 +1,80 @@
+// snell-demo: the water/glass scene live in a window (GLFW + Vulkan swapchain).
+// Exit codes as `snell`: 0 ok, 1 internal error, 2 bad input or unsupported
+// device/display, 3 validation messages under --validate.
+#include "apps/demo/demo_app.hpp"
+#include "engine/core/error.hpp"
+#include "engine/scene/cli_args.hpp"
+
+#include <exception>
+#include <fmt/format.h>
+#include <string>
+
+#ifndef SNELL_SOURCE_DIR
+#error "SNELL_SOURCE_DIR must be defined (the repository root, for scenes/default.json)"
+#endif
+
+namespace {
+
+constexpr const char* kControls = R"(controls:
+  mouse drag (left or right button)  look around (rotates about the camera position)
+  W / S, A / D                       fly forward / back, left / right
+  Q / E                              fly up / down
+  Shift                              5x speed
+  1 / 2 / 3                          water.model sines / gerstner / fft
+  Esc                                quit
+Per-pass GPU milliseconds are shown in the window title and printed once a second.
+exit codes: 0 ok, 1 internal error, 2 bad input / unsupported device or display, 3 validation messages (--validate)
+)";
+
+int parse_frames(const std::string& text) {
+  int frames = 0;
+  try {
+    size_t used = 0;
+    frames = std::stoi(text, &used);
+    if (used != text.size()) throw 1;
+  } catch (...) {
+    snell::bad_input("--frames: '{}' is not an integer", text);
+  }
+  if (frames < 1 || frames > 1000000) snell::bad_input("--frames: {} is out of range 1..1000000", frames);
+  return frames;
+}
+
+int run(int argc, char** argv) {
+  using namespace snell;
+  cli::Parser p("snell-demo", "Show a snell scene live in a window (Vulkan swapchain, one frame in flight).");
+  p.positional("scene", "scene file (JSON); default " SNELL_SOURCE_DIR "/scenes/default.json", false)
+      .flag("set", "key.path=value", "override a scene field (JSON value or bare string)", true)
+      .flag("device", "NAME|INDEX", "Vulkan device to use (default: best GPU, else lavapipe)")
+      .flag("validate", "", "enable the Khronos validation layer with synchronization validation; exit 3 on any message")
+      .flag("frames", "N", "present N frames, then exit (for tests); default: run until the window closes")
+      .flag("size", "WxH", "window size (default: the scene's render.width x render.height)")
+      .epilog(kControls);
+  auto args = p.parse_or_exit(argc, argv);
+  demo::DemoOptions o;
+  o.scene = args.positional("scene").value_or(SNELL_SOURCE_DIR "/scenes/default.json");
+  o.overrides = args.all("set");
+  o.device = args.get("device");
+  o.validate = args.has("validate");
+  if (auto f = args.value("frames")) o.frames = parse_frames(*f);
+  if (auto s = args.value("size")) {
+    auto size = cli::parse_size(*s);
+    o.width = size.width;
+    o.height = size.height;
+  }
+  demo::DemoApp app(o);
+  return app.run();
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const snell::Error& e) {
+    fmt::print(stderr, "snell-demo: error: {}\n", e.what());
+    return e.exit_code();
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "snell-demo: internal error: {}\n", e.what());
+    return 1;
+  }
+}
