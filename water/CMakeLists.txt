@@ -17,5 +17,6 @@ add_library(snell_water STATIC
   phase.cpp
   gerstner.cpp
   sines.cpp
+  projected_grid.cpp
 )
 target_link_libraries(snell_water PUBLIC glm::glm fmt::fmt snell_base)
