@@ -217,5 +217,33 @@ TEST(ProjectedGrid, PitchSweepAboveAndBelow) {
     }
 }
 
+// A rolled camera (the projector has no roll): still finite, every vertex on the
+// plane, and the base plane on screen (measured fraction printed; >= 0.2 required:
+// the zero-roll projector's rectangle covers a rotated footprint).
+TEST(ProjectedGrid, RolledCamera) {
+  for (double roll_deg : {30.0, 90.0, 150.0}) {
+    const double r = radians(roll_deg);
+    const glm::dvec3 eye(0, 5, 0);
+    const glm::dvec3 dir = glm::normalize(glm::dvec3(0, -0.3, -1));
+    const glm::dvec3 right0 = glm::normalize(glm::cross(dir, glm::dvec3(0, 1, 0)));
+    const glm::dvec3 up0 = glm::cross(right0, dir);
+    const glm::dvec3 up = std::cos(r) * up0 + std::sin(r) * right0;
+    const TestCamera base = make_camera(eye, 0, 0, 60, kAspect, 0.1, 3000);
+    // Same projection as make_camera, rolled view.
+    const glm::dmat4 proj = base.view_proj * glm::inverse(glm::lookAtRH(eye, eye + glm::dvec3(0, 0, -1), glm::dvec3(0, 1, 0)));
+    const glm::dmat4 vp = proj * glm::lookAtRH(eye, eye + dir, up);
+    const water::ProjectedGrid g = water::build_projected_grid(vp, eye, kCalm);
+    ASSERT_TRUE(g.visible) << roll_deg;
+    ASSERT_TRUE(finite(g.grid_to_world_ray));
+    for (int k = 0; k < 64; ++k) {
+      glm::dvec3 p;
+      EXPECT_TRUE(water::grid_point_on_plane(g, (k % 8) / 7.0, (k / 8) / 7.0, 0.0, p)) << roll_deg;
+    }
+    const double frac = water::on_screen_fraction(g, vp, 0.0, 64);
+    std::printf("[ fraction ] rolled_%-21.0f %.4f\n", roll_deg, frac);
+    EXPECT_GE(frac, 0.2) << roll_deg;
+  }
+}
+
 } // namespace
 } // namespace snell::test_grid
