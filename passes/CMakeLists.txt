@@ -5,5 +5,6 @@ add_library(snell_passes STATIC
   background_pass.cpp
   water_surface_pass.cpp
   capture_pass.cpp
-  tonemap_pass.cpp)
+  tonemap_pass.cpp
+  fft_pass.cpp)
 target_link_libraries(snell_passes PUBLIC snell_graph snell_vk snell_shaders snell_shader_headers glm::glm)

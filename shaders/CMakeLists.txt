@@ -5,6 +5,8 @@ snell_add_shaders(TARGET snell_shaders SOURCES
   water_waves.comp
   fullscreen.vert background.frag
   water_surface.vert water_surface.frag
-  tonemap.frag)
+  tonemap.frag
+  fft_lines.comp
+  fft_lines_array.comp)
 add_library(snell_shader_headers INTERFACE)
 target_include_directories(snell_shader_headers INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,0 +1,168 @@
+#include "passes/fft_pass.hpp"
+#include "engine/core/error.hpp"
+#include "engine/vk/check.hpp"
+
+#include <array>
+#include <cmath>
+#include <cstring>
+#include <numbers>
+#include <vector>
+#include "shaders/fft_lines.comp.spv.h"
+#include "shaders/fft_lines_array.comp.spv.h"
+
+namespace snell::passes {
+namespace {
+
+using graph::Access;
+
+constexpr uint32_t kElemsPerInvocation = 8;  // radix-8 stages: n/8 invocations per line
+constexpr VkFormat kFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
+
+uint32_t checked_n(const vk::Context& ctx, uint32_t n) {
+  if (n < 16 || n > 4096 || (n & (n - 1)) != 0)
+    bad_input("FftPass: n = {} is not supported (n must be a power of two in 16..4096)", n);
+  const auto& lim = ctx.properties().limits;
+  const uint32_t shared_bytes = n * 16;  // one vec4 (two complex) per element
+  if (shared_bytes > lim.maxComputeSharedMemorySize)
+    fail(ErrorKind::Unsupported, "FftPass: n = {} needs {} bytes of shared memory > maxComputeSharedMemorySize = {} on '{}'",
+         n, shared_bytes, lim.maxComputeSharedMemorySize, ctx.device_name());
+  const uint32_t threads = n / kElemsPerInvocation;
+  if (threads > lim.maxComputeWorkGroupInvocations)
+    fail(ErrorKind::Unsupported, "FftPass: n = {} needs {} invocations > maxComputeWorkGroupInvocations = {}", n,
+         threads, lim.maxComputeWorkGroupInvocations);
+  if (threads > lim.maxComputeWorkGroupSize[0])
+    fail(ErrorKind::Unsupported, "FftPass: n = {} needs {} invocations > maxComputeWorkGroupSize[0] = {}", n, threads,
+         lim.maxComputeWorkGroupSize[0]);
+  if (n > lim.maxComputeWorkGroupCount[0])
+    fail(ErrorKind::Unsupported, "FftPass: n = {} workgroups > maxComputeWorkGroupCount[0] = {}", n,
+         lim.maxComputeWorkGroupCount[0]);
+  return n;
+}
+
+vk::Pipeline make_pipeline(const vk::Context& ctx, const std::string& name, std::span<const uint32_t> spirv,
+                           uint32_t n, bool columns) {
+  vk::Pipeline p;
+  p.bind_point = VK_PIPELINE_BIND_POINT_COMPUTE;
+  p.push_stages = VK_SHADER_STAGE_COMPUTE_BIT;
+  const VkDescriptorSetLayoutBinding b[3] = {
+      {0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr},
+      {1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr},
+      {2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr}};
+  VkDescriptorSetLayoutCreateInfo dci{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
+  dci.flags = VK_DESCRIPTOR_SET_LAYOUT_CREATE_PUSH_DESCRIPTOR_BIT_KHR;
+  dci.bindingCount = 3;
+  dci.pBindings = b;
+  VkDescriptorSetLayout dsl;
+  SNELL_VK(vkCreateDescriptorSetLayout(ctx.device(), &dci, nullptr, &dsl));
+  p.set_layout = vk::UniqueDescriptorSetLayout(ctx.device(), dsl);
+  ctx.name(dsl, VK_OBJECT_TYPE_DESCRIPTOR_SET_LAYOUT, name + " set layout");
+
+  VkPushConstantRange range{VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(float)};
+  VkPipelineLayoutCreateInfo lci{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
+  lci.setLayoutCount = 1;
+  lci.pSetLayouts = &dsl;
+  lci.pushConstantRangeCount = 1;
+  lci.pPushConstantRanges = &range;
+  VkPipelineLayout pl;
+  SNELL_VK(vkCreatePipelineLayout(ctx.device(), &lci, nullptr, &pl));
+  p.layout = vk::UniquePipelineLayout(ctx.device(), pl);
+  ctx.name(pl, VK_OBJECT_TYPE_PIPELINE_LAYOUT, name + " layout");
+
+  VkShaderModuleCreateInfo mci{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
+  mci.codeSize = spirv.size_bytes();
+  mci.pCode = spirv.data();
+  VkShaderModule m;
+  SNELL_VK(vkCreateShaderModule(ctx.device(), &mci, nullptr, &m));
+  vk::UniqueShaderModule module(ctx.device(), m);
+
+  uint32_t log2n = 0;
+  while ((1u << log2n) < n) ++log2n;
+  // Specialisation: local size, N, radix-8 stage count, remainder radix, columns.
+  const std::array<uint32_t, 5> spec = {n / kElemsPerInvocation, n, log2n / 3, 1u << (log2n % 3),
+                                        columns ? 1u : 0u};
+  std::array<VkSpecializationMapEntry, 5> entries{};
+  for (uint32_t i = 0; i < 5; ++i) entries[i] = {i, i * 4, 4};
+  VkSpecializationInfo si{5, entries.data(), sizeof(spec), spec.data()};
+  VkComputePipelineCreateInfo ci{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
+  ci.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_COMPUTE_BIT, module,
+              "main", &si};
+  ci.layout = p.layout;
+  VkPipeline pipe;
+  SNELL_VK(vkCreateComputePipelines(ctx.device(), VK_NULL_HANDLE, 1, &ci, nullptr, &pipe));
+  p.pipeline = vk::UniquePipeline(ctx.device(), pipe);
+  ctx.name(pipe, VK_OBJECT_TYPE_PIPELINE, name);
+  return p;
+}
+
+} // namespace
+
+FftPass::FftPass(const vk::Context& ctx, uint32_t n)
+    : ctx_(ctx),
+      n_(checked_n(ctx, n)),
+      twiddles_(ctx, VkDeviceSize(n) * 2 * sizeof(float), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, vk::MemoryUse::Upload,
+                fmt::format("fft{} twiddles", n)) {
+  // e^{+2 pi i m/n} from the exact rational angle m/n, in double, rounded once.
+  std::vector<float> tw(2 * size_t(n));
+  for (uint32_t m = 0; m < n; ++m) {
+    const double a = 2.0 * std::numbers::pi * double(m) / double(n);
+    tw[2 * m] = float(std::cos(a));
+    tw[2 * m + 1] = float(std::sin(a));
+  }
+  std::memcpy(twiddles_.mapped(), tw.data(), tw.size() * sizeof(float));
+  for (int arr = 0; arr < 2; ++arr)
+    for (int col = 0; col < 2; ++col) {
+      auto spirv = arr ? std::span<const uint32_t>(snell_spv_fft_lines_array_comp)
+                       : std::span<const uint32_t>(snell_spv_fft_lines_comp);
+      pipe_[arr][col] = make_pipeline(ctx, fmt::format("fft{}_{}{}", n, col ? "cols" : "rows", arr ? "_array" : ""),
+                                      spirv, n, col != 0);
+    }
+}
+
+graph::ImageHandle FftPass::add(graph::Graph& g, graph::ImageHandle in, uint32_t layers, bool inverse,
+                                const std::string& name) const {
+  const graph::ImageDesc& d = g.image_desc(in.index);
+  const std::string& img = g.image_name(in.index);
+  if (d.format != kFormat)
+    bad_input("FftPass '{}': image '{}' has format {} (need VK_FORMAT_R32G32B32A32_SFLOAT = {})", name, img,
+              int(d.format), int(kFormat));
+  if (d.width != n_ || d.height != n_)
+    bad_input("FftPass '{}': image '{}' is {}x{}, this FftPass is for {}x{}", name, img, d.width, d.height, n_, n_);
+  if (layers == 0 || layers > d.layers)
+    bad_input("FftPass '{}': layers = {} for image '{}' with {} layer(s)", name, layers, img, d.layers);
+  if (layers > ctx_.properties().limits.maxComputeWorkGroupCount[2])
+    fail(ErrorKind::Unsupported, "FftPass '{}': layers = {} > maxComputeWorkGroupCount[2] = {}", name, layers,
+         ctx_.properties().limits.maxComputeWorkGroupCount[2]);
+
+  const graph::Subresource sub{0, 1, 0, layers};
+  auto tmp = g.create_image(name + "_tmp", {kFormat, n_, n_, layers});
+  const float conj = inverse ? 1.0f : -1.0f;
+  const vk::Pipeline* rows = &pipe_[layers > 1][0];
+  const vk::Pipeline* cols = &pipe_[layers > 1][1];
+  VkBuffer tw = twiddles_.get();
+  const uint32_t n = n_;
+  const vk::Context* ctx = &ctx_;
+  auto record = [ctx, tw, n, layers, conj](const vk::Pipeline* p, VkImageView src, VkImageView dst,
+                                           VkCommandBuffer cmd) {
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, p->pipeline);
+    vk::PushDescriptors().storage_image(0, src).storage_image(1, dst).storage_buffer(2, tw).push(*ctx, cmd, *p);
+    vk::push_constants(cmd, *p, conj);
+    vkCmdDispatch(cmd, n, 1, layers);
+  };
+
+  auto r = g.add_pass(name + "_rows", graph::QueueType::Compute);
+  r.read(in, Access::StorageImageReadCompute, sub);
+  tmp = r.write(tmp, Access::StorageImageWriteCompute);
+  r.execute([record, rows, in, tmp, sub](const graph::PassResources& res, VkCommandBuffer cmd) {
+    record(rows, res.view(in, sub), res.view(tmp), cmd);
+  });
+
+  auto c = g.add_pass(name + "_cols", graph::QueueType::Compute);
+  c.read(tmp, Access::StorageImageReadCompute);
+  auto out = c.write(in, Access::StorageImageWriteCompute, sub);
+  c.execute([record, cols, out, tmp, sub](const graph::PassResources& res, VkCommandBuffer cmd) {
+    record(cols, res.view(tmp), res.view(out, sub), cmd);
+  });
+  return out;
+}
+
+} // namespace snell::passes

@@ -1,0 +1,51 @@
+// FftPass rejects impossible sizes with snell::Error naming the value.
+#include "engine/core/error.hpp"
+#include "passes/fft_pass.hpp"
+#include "tests/support/vulkan_fixture.hpp"
+
+#include <string>
+
+namespace snell::test {
+namespace {
+
+class FftErrors : public VulkanTest {};
+
+TEST_F(FftErrors, ImpossibleSizesThrowBadInputWithTheValue) {
+  for (uint32_t n : {100u, 8u, 8192u, 0u, 1u}) {
+    try {
+      passes::FftPass fft(ctx(), n);
+      ADD_FAILURE() << "n = " << n << " accepted";
+    } catch (const Error& e) {
+      EXPECT_EQ(e.kind(), ErrorKind::BadInput) << e.what();
+      EXPECT_NE(std::string(e.what()).find("n = " + std::to_string(n)), std::string::npos) << e.what();
+    }
+  }
+}
+
+// 4096 is in the accepted range but needs 64 KiB of shared memory: Unsupported
+// on a device with less (lavapipe: 32 KiB), naming the limit.
+TEST_F(FftErrors, OverDeviceLimitIsUnsupportedNamingTheLimit) {
+  if (ctx().properties().limits.maxComputeSharedMemorySize >= 4096u * 16u) GTEST_SKIP() << "device has 64 KiB";
+  try {
+    passes::FftPass fft(ctx(), 4096);
+    ADD_FAILURE() << "n = 4096 accepted";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::Unsupported) << e.what();
+    EXPECT_NE(std::string(e.what()).find("maxComputeSharedMemorySize"), std::string::npos) << e.what();
+  }
+}
+
+TEST_F(FftErrors, WrongImageIsBadInput) {
+  passes::FftPass fft(ctx(), 64);
+  graph::Graph g;
+  auto wrong_size = g.create_image("x", {VK_FORMAT_R32G32B32A32_SFLOAT, 128, 128});
+  EXPECT_THROW(fft.add(g, wrong_size, 1, true), Error);
+  auto wrong_format = g.create_image("y", {VK_FORMAT_R16G16B16A16_SFLOAT, 64, 64});
+  EXPECT_THROW(fft.add(g, wrong_format, 1, true), Error);
+  auto ok = g.create_image("z", {VK_FORMAT_R32G32B32A32_SFLOAT, 64, 64, 2});
+  EXPECT_THROW(fft.add(g, ok, 3, true), Error);
+  EXPECT_THROW(fft.add(g, ok, 0, true), Error);
+}
+
+} // namespace
+} // namespace snell::test
