@@ -272,6 +272,7 @@ void Context::submit_and_wait(const std::function<void(VkCommandBuffer)>& record
   ai.commandBufferCount = 1;
   VkCommandBuffer cmd;
   SNELL_VK(vkAllocateCommandBuffers(device_, &ai, &cmd));
+  name(cmd, VK_OBJECT_TYPE_COMMAND_BUFFER, "snell one-off commands");
   struct Free {
     VkDevice d; VkCommandPool p; VkCommandBuffer c;
     ~Free() { vkFreeCommandBuffers(d, p, 1, &c); }
@@ -285,6 +286,7 @@ void Context::submit_and_wait(const std::function<void(VkCommandBuffer)>& record
   VkFence f;
   SNELL_VK(vkCreateFence(device_, &fci, nullptr, &f));
   UniqueFence fence(device_, f);
+  name(f, VK_OBJECT_TYPE_FENCE, "snell one-off fence");
   VkCommandBufferSubmitInfo cbi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
   cbi.commandBuffer = cmd;
   VkSubmitInfo2 si{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
