@@ -29,7 +29,7 @@ WaterSurfacePass::WaterSurfacePass(const vk::Context& ctx)
       ctx_(ctx) {}
 
 graph::ImageHandle WaterSurfacePass::add(graph::Graph& g, const SceneInputs& in, const SurfaceImages& surface,
-                                         graph::ImageHandle hdr, uint32_t cells) const {
+                                         graph::ImageHandle hdr, glm::ivec2 grid) const {
   auto depth = g.create_image("scene_depth", {kDepthFormat, in.width, in.height});
   auto pass = g.add_pass("water_surface", graph::QueueType::Graphics);
   pass.read(in.uniforms, Access::UniformBufferRead);
@@ -38,7 +38,8 @@ graph::ImageHandle WaterSurfacePass::add(graph::Graph& g, const SceneInputs& in,
   pass.read(surface.normal, Access::SampledFragment);
   hdr = pass.write(hdr, Access::ColorAttachmentReadWrite);
   depth = pass.write(depth, Access::DepthStencilWrite);
-  pass.execute([this, in, surface, hdr, depth, cells](const graph::PassResources& r, VkCommandBuffer cmd) {
+  const uint32_t vertices = uint32_t(grid.x - 1) * uint32_t(grid.y - 1) * 6;
+  pass.execute([this, in, surface, hdr, depth, vertices](const graph::PassResources& r, VkCommandBuffer cmd) {
     begin_rendering(cmd, in.width, in.height, {r.view(hdr), VK_ATTACHMENT_LOAD_OP_LOAD, {}},
                     {r.view(depth), VK_ATTACHMENT_LOAD_OP_CLEAR, 0.0f});
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.pipeline);
@@ -48,7 +49,7 @@ graph::ImageHandle WaterSurfacePass::add(graph::Graph& g, const SceneInputs& in,
         .sampled(2, r.view(surface.displacement), in.linear_clamp)
         .sampled(3, r.view(surface.normal), in.linear_clamp)
         .push(ctx_, cmd, pipeline_);
-    vkCmdDraw(cmd, cells * cells * 6, 1, 0, 0);
+    vkCmdDraw(cmd, vertices, 1, 0, 0);
     vkCmdEndRendering(cmd);
   });
   return hdr;

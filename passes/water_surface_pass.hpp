@@ -1,11 +1,13 @@
 #pragma once
-// water_surface (graphics): the water grid, displaced by the surface images and
+// water_surface (graphics): the projected water grid (grid_vertices.x * .y vertices), displaced by the surface images and
 // shaded with Fresnel reflection of the environment plus the sun. Reads the
 // frame constants, the environment and both surface images; loads and writes
 // the HDR radiance target; writes a transient depth buffer.
 #include "engine/vk/pipeline.hpp"
 #include "passes/scene_inputs.hpp"
 #include "passes/water_waves_pass.hpp"
+
+#include <glm/vec2.hpp>
 
 namespace snell::passes {
 
@@ -14,7 +16,7 @@ public:
   explicit WaterSurfacePass(const vk::Context& ctx);
   // Returns the new version of hdr.
   graph::ImageHandle add(graph::Graph& g, const SceneInputs& in, const SurfaceImages& surface,
-                         graph::ImageHandle hdr, uint32_t grid_cells) const;
+                         graph::ImageHandle hdr, glm::ivec2 grid_vertices) const;
 
   static constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
 

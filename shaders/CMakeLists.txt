@@ -3,6 +3,7 @@ file(GLOB SNELL_SHADER_HEADERS ${CMAKE_CURRENT_SOURCE_DIR}/shared/*.h ${CMAKE_CU
 set(SNELL_SHADER_HEADERS ${SNELL_SHADER_HEADERS})
 snell_add_shaders(TARGET snell_shaders SOURCES
   water_waves.comp
+  ocean_spectrum.comp ocean_combine.comp
   fullscreen.vert background.frag
   water_surface.vert water_surface.frag
   tonemap.frag

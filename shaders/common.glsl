@@ -11,6 +11,18 @@ float fresnel_schlick(float cos_theta, float f0) {
   return f0 + (1.0 - f0) * m2 * m2 * m;
 }
 
+// Exact dielectric Fresnel reflectance for unpolarised light, from the medium
+// the view ray is in (relative index eta = n_from / n_to); 1 under total
+// internal reflection. cos_i = dot(n, v) >= 0.
+float fresnel_exact(float cos_i, float eta) {
+  float sin2_t = eta * eta * max(1.0 - cos_i * cos_i, 0.0);
+  if (sin2_t >= 1.0) return 1.0;
+  float cos_t = sqrt(1.0 - sin2_t);
+  float rs = (eta * cos_i - cos_t) / (eta * cos_i + cos_t);
+  float rp = (cos_i - eta * cos_t) / (cos_i + eta * cos_t);
+  return 0.5 * (rs * rs + rp * rp);
+}
+
 // ACES filmic fit (Narkowicz 2015); same curve as engine/image/tonemap.cpp.
 vec3 aces_fitted(vec3 x) {
   const float a = 2.51, b = 0.03, c = 2.43, d = 0.59, e = 0.14;

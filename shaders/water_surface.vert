@@ -1,31 +1,26 @@
 #version 460
-// Water grid: a square grid around the camera, generated from gl_VertexIndex,
-// denser near the centre (quadratic warp), displaced by the surface image.
+// Water grid: Johanson's projected grid (shared/projected_grid.h) placed on
+// the base plane, then displaced by the surface images.
 #extension GL_GOOGLE_include_directive : require
 #include "shared/frame.h"
 layout(std140, binding = 0) uniform Frame { FrameUniforms frame; };
 layout(binding = 2) uniform sampler2D displacement_tex;
+#include "water_surface.glsl"
 
 layout(location = 0) out vec3 world_pos;
 layout(location = 1) out vec2 base_xz;
 
-// Weight of the surface image at p: 1 inside, fading to 0 at its border.
-float surface_weight(vec2 p) {
-  vec2 d = abs(p - frame.water.zw) / (0.5 * frame.water.y);
-  return 1.0 - smoothstep(0.7, 1.0, max(d.x, d.y));
-}
-
 void main() {
-  int cells = int(frame.grid.y);
+  ivec2 dims = frame.grid.dims.xy;
   int quad = gl_VertexIndex / 6;
   int corner = gl_VertexIndex % 6;
   const ivec2 offs[6] = ivec2[](ivec2(0, 0), ivec2(1, 0), ivec2(1, 1), ivec2(0, 0), ivec2(1, 1), ivec2(0, 1));
-  ivec2 ij = ivec2(quad % cells, quad / cells) + offs[corner];
-  vec2 u = vec2(ij) / float(cells) * 2.0 - 1.0;
-  vec2 xz = frame.grid.zw + sign(u) * u * u * frame.grid.x;
-  base_xz = xz;
-  vec2 suv = (xz - frame.water.zw) / frame.water.y + 0.5;
-  vec3 disp = textureLod(displacement_tex, suv, 0.0).xyz * surface_weight(xz);
-  world_pos = vec3(xz.x, frame.water.x, xz.y) + disp;
+  ivec2 ij = ivec2(quad % (dims.x - 1), quad / (dims.x - 1)) + offs[corner];
+  vec2 uv = vec2(ij) / vec2(dims - 1);
+  bool clamped;
+  vec3 p = projected_grid_point(frame.grid, uv, clamped) + frame.grid.origin.xyz;
+  base_xz = p.xz;
+  vec3 disp = textureLod(displacement_tex, surface_uv(p.xz), 0.0).xyz * surface_weight(p.xz);
+  world_pos = p + disp;
   gl_Position = frame.view_proj * vec4(world_pos, 1.0);
 }

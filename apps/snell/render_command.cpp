@@ -112,6 +112,8 @@ int render_command(int argc, const char* const* argv) {
     pj["passes"].push_back({{"name", pt.name}, {"queue", queue_name(pt.queue)}, {"gpu_ms", median(gpu[pt.name])},
                             {"cpu_ms", median(cpu[pt.name])}});
   pj["culled"] = last.culled;
+  if (scene.water.enabled)
+    pj["water_grid"] = {{"visible", last.grid_visible}, {"on_screen_fraction", last.grid_on_screen}};
   write_text(out_dir / "passes.json", pj.dump(2) + "\n");
   if (args.has("dump-graph")) {
     write_text(out_dir / "graph.dot", last.dot);

@@ -28,7 +28,8 @@ gpu::FrameUniforms make_frame_uniforms(const scene::Scene& s, const FrameLayout&
   // times the mean sky radiance. Stands in for the refraction target.
   const glm::dvec3 albedo(0.004, 0.016, 0.024);
   u.water_color = glm::vec4(glm::vec3(albedo * l.env_mean * env.intensity), 0.02f);  // F0 of water (n = 1.333)
-  u.grid = glm::vec4(float(l.grid_extent_m), float(l.grid_cells), float(l.grid_centre.x), float(l.grid_centre.y));
+  u.surface = glm::vec4(l.surface_tiles ? 1.0f : 0.0f, l.has_water ? 1.0f : 0.0f, 0.0f, 0.0f);
+  u.grid = l.grid;
   u.viewport = glm::vec4(float(l.width), float(l.height), 1.0f / float(l.width), 1.0f / float(l.height));
   return u;
 }

@@ -12,9 +12,9 @@ struct FrameLayout {
   glm::dvec3 env_mean{0};         // mean upper-hemisphere radiance of the environment
   double surface_size_m = 0;      // side of the water surface images
   glm::dvec2 surface_centre{0};
-  double grid_extent_m = 0;       // half side of the water grid
-  uint32_t grid_cells = 0;
-  glm::dvec2 grid_centre{0};
+  bool surface_tiles = false;     // FFT patches repeat; sines/Gerstner images fade at their edge
+  bool has_water = false;
+  gpu::ProjectedGrid grid{};      // water/projected_grid.hpp to_gpu()
 };
 
 gpu::FrameUniforms make_frame_uniforms(const scene::Scene& s, const FrameLayout& l);

@@ -12,6 +12,8 @@
 #include "shaders/shared/waves.h"
 #include "water/gerstner.hpp"
 #include "water/phase.hpp"
+#include "water/projected_grid.hpp"
+#include "engine/render/camera.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -24,7 +26,7 @@ namespace {
 using graph::ExternalState;
 
 constexpr uint32_t kSurfaceResolution = 512;  // sines / Gerstner surface images
-constexpr uint32_t kGridCells = 384;
+const glm::ivec2 kGridVertices{256, 320};  // projected grid: across, into the distance
 constexpr uint32_t kSkyCubeSize = 128;
 
 const ExternalState kSampledInFragment{VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT,
@@ -76,6 +78,15 @@ Renderer::Renderer(const vk::Context& ctx, const scene::Scene& scene, VkFormat d
       auto lim = water::limit_steepness(scene_waves(scene_.water));
       if (!lim.warning.empty()) warnings_.push_back(lim.warning);
     }
+    // Displacement bounds of the wave set, for the projected grid's range.
+    double amp = 0, horizontal = 0;
+    auto bounded = scene_waves(scene_.water);
+    if (scene_.water.model == scene::Water::Model::Gerstner) bounded = water::limit_steepness(bounded).waves;
+    for (auto& w : bounded) {
+      amp += std::abs(w.amplitude_m);
+      if (scene_.water.model == scene::Water::Model::Gerstner) horizontal += std::abs(w.steepness * w.amplitude_m);
+    }
+    volume_ = {scene_.water.height_m, amp, amp, horizontal};
     double lambda_min = 1e9;
     for (auto& w : scene_.water.waves) lambda_min = std::min(lambda_min, w.wavelength_m);
     if (scene_.water.waves.empty()) lambda_min = 1.0;
@@ -121,6 +132,11 @@ FrameGraph Renderer::build_frame(double t, bool capture, const std::optional<Dis
   using graph::ImageDesc;
   FrameGraph f;
   auto& g = f.graph;
+  grid_visible_ = false;
+  grid_on_screen_ = 0;
+  waves_h_ = {};
+  readback_h_ = {};
+  display_h_ = {};
   const auto& es = environment_.spec();
   env_h_ = g.import_image("environment", ImageDesc{es.format, es.width, es.height, 6, 1, VK_SAMPLE_COUNT_1_BIT, true},
                           kSampledInFragment, kSampledInFragment, false);
@@ -128,21 +144,26 @@ FrameGraph Renderer::build_frame(double t, bool capture, const std::optional<Dis
   passes::SceneInputs in{uniforms_h_, env_h_, linear_clamp_, linear_repeat_, width_, height_};
 
   FrameLayout layout{width_, height_, env_mean_};
+  layout.has_water = scene_.water.enabled;
   auto hdr = background_pass_->add(g, in);
   if (scene_.water.enabled) {
-    const glm::dvec2 cam_xz(scene_.camera.position.x, scene_.camera.position.z);
-    const double texel = surface_size_m_ / kSurfaceResolution;
-    surface_centre_ = {snap(cam_xz.x, texel), snap(cam_xz.y, texel)};
-    layout.surface_size_m = surface_size_m_;
-    layout.surface_centre = surface_centre_;
-    layout.grid_extent_m = std::min(scene_.camera.far * 0.95, 8000.0);
-    layout.grid_cells = kGridCells;
-    const double cell = 2.0 * layout.grid_extent_m / kGridCells;
-    layout.grid_centre = {snap(cam_xz.x, cell), snap(cam_xz.y, cell)};
-    update_waves(t);
-    waves_h_ = g.import_buffer("waves", {sizeof(gpu::WaveSet)}, kHostWritten, {}, false);
-    auto surface = waves_pass_->add(g, waves_h_, kSurfaceResolution, surface_size_m_, surface_centre_);
-    hdr = surface_pass_->add(g, in, surface, hdr, kGridCells);
+    const auto cam = camera_matrices(scene_.camera, double(width_) / double(height_));
+    const auto grid = water::build_projected_grid(cam.view_proj, cam.position, volume_);
+    layout.grid = water::to_gpu(grid, volume_, cam.position, kGridVertices);
+    grid_visible_ = grid.visible;
+    grid_on_screen_ = grid.visible ? water::on_screen_fraction(grid, cam.view_proj, volume_.height_m, 64) : 0.0;
+    // Nothing is declared when the frustum misses the water volume.
+    if (grid.visible) {
+      const glm::dvec2 cam_xz(scene_.camera.position.x, scene_.camera.position.z);
+      const double texel = surface_size_m_ / kSurfaceResolution;
+      surface_centre_ = {snap(cam_xz.x, texel), snap(cam_xz.y, texel)};
+      layout.surface_size_m = surface_size_m_;
+      layout.surface_centre = surface_centre_;
+      update_waves(t);
+      waves_h_ = g.import_buffer("waves", {sizeof(gpu::WaveSet)}, kHostWritten, {}, false);
+      auto surface = waves_pass_->add(g, waves_h_, kSurfaceResolution, surface_size_m_, surface_centre_);
+      hdr = surface_pass_->add(g, in, surface, hdr, kGridVertices);
+    }
   }
   auto uniforms = make_frame_uniforms(scene_, layout);
   std::memcpy(uniforms_.mapped(), &uniforms, sizeof(uniforms));
@@ -167,8 +188,8 @@ FrameGraph Renderer::build_frame(double t, bool capture, const std::optional<Dis
 void Renderer::record(FrameGraph& f, VkCommandBuffer cmd) {
   executor_.bind_image(env_h_, environment_.get(), environment_.spec());
   executor_.bind_buffer(uniforms_h_, uniforms_.get());
-  if (scene_.water.enabled) executor_.bind_buffer(waves_h_, waves_.get());
-  executor_.bind_buffer(readback_h_, readback_.get());
+  if (waves_h_.valid()) executor_.bind_buffer(waves_h_, waves_.get());
+  if (readback_h_.valid()) executor_.bind_buffer(readback_h_, readback_.get());
   if (display_) executor_.bind_image(display_h_, display_->image, display_->spec);
   executor_.record(f.graph, f.compiled, cmd);
 }
@@ -184,6 +205,8 @@ FrameCapture Renderer::capture(double t) {
   out.culled = frame.compiled.culled;
   out.dot = graph::to_dot(frame.compiled);
   out.graph_json = graph::to_json(frame.compiled);
+  out.grid_visible = grid_visible_;
+  out.grid_on_screen = grid_on_screen_;
   readback_.invalidate();
   out.radiance = image::FloatImage(width_, height_, 4);
   std::memcpy(out.radiance.data.data(), readback_.mapped(), out.radiance.data.size() * sizeof(float));

@@ -7,6 +7,7 @@
 #include "engine/render/executor.hpp"
 #include "engine/scene/scene.hpp"
 #include "engine/vk/pipeline.hpp"
+#include "water/projected_grid.hpp"
 
 #include <glm/vec2.hpp>
 #include <memory>
@@ -42,6 +43,8 @@ struct FrameCapture {
   double frame_ms = 0;   // wall clock from submit to fence
   std::string dot;
   nlohmann::json graph_json;
+  bool grid_visible = false;        // the projected grid met the water volume
+  double grid_on_screen = 0;        // fraction of its vertices that land on screen (64x64 sample)
 };
 
 class Renderer {
@@ -81,7 +84,10 @@ private:
   graph::ImageHandle env_h_, display_h_;
   graph::BufferHandle uniforms_h_, waves_h_, readback_h_;
   std::optional<DisplayTarget> display_;
+  water::WaterVolume volume_{};
   double surface_size_m_ = 0;
+  bool grid_visible_ = false;
+  double grid_on_screen_ = 0;
   glm::dvec2 surface_centre_{0};
 };
 

@@ -2,7 +2,8 @@
 // std140). Written by the host before each submit (engine/render/frame_uniforms.cpp).
 #ifndef SNELL_FRAME_H
 #define SNELL_FRAME_H
-#include "shared/glsl_cpp.h"
+#include "glsl_cpp.h"
+#include "projected_grid.h"
 
 #ifdef __cplusplus
 namespace snell::gpu {
@@ -21,12 +22,13 @@ struct FrameUniforms {
   vec4 env;              // x: intensity, y: unused, z: kind (SNELL_ENV_*), w: unused
   vec4 water;            // x: mean water height (m), y: surface image size (m), zw: image centre (x, z) in m
   vec4 water_color;      // rgb: radiance scattered up from the water body (stands in for refraction); w: F0
-  vec4 grid;             // x: grid half-extent (m), y: cells per side, zw: grid centre (x, z)
+  vec4 surface;          // x: 1 = surface images tile periodically (FFT), 0 = fade out at their edge; y: 1 = scene has water
   vec4 viewport;         // xy: size in pixels, zw: 1/size
+  ProjectedGrid grid;    // the water grid (Johanson 2004), relative to grid.origin
 };
 
 #ifdef __cplusplus
-static_assert(sizeof(FrameUniforms) == 2 * 64 + 8 * 16, "std140 layout of FrameUniforms");
+static_assert(sizeof(FrameUniforms) == 3 * 64 + 11 * 16, "std140 layout of FrameUniforms");
 }
 #endif
 #endif

@@ -3,7 +3,7 @@
 // mod 2*pi in double on the CPU each frame (water/phase), so huge times stay exact.
 #ifndef SNELL_WAVES_H
 #define SNELL_WAVES_H
-#include "shared/glsl_cpp.h"
+#include "glsl_cpp.h"
 
 #ifdef __cplusplus
 namespace snell::gpu {

@@ -59,6 +59,20 @@ TEST_F(RendererTest, SceneWithoutWaterDeclaresNoWaterPasses) {
   for (auto& c : cap.culled) EXPECT_EQ(c.find("water"), std::string::npos) << c;
 }
 
+TEST_F(RendererTest, ProjectedGridIsReportedAndSkippedWhenWaterIsOutOfView) {
+  render::Renderer r(ctx(), default_scene(64, 32));
+  auto cap = r.capture(0.0);
+  EXPECT_TRUE(cap.grid_visible);
+  EXPECT_GT(cap.grid_on_screen, 0.3);
+  // Looking straight up with a narrow field of view: the frustum misses the water volume.
+  render::Renderer up(ctx(), default_scene(64, 32, {"camera.position=[0,5,0]", "camera.target=[0,10,0.001]",
+                                                    "camera.fov_y_deg=20"}));
+  auto c2 = up.capture(0.0);
+  EXPECT_FALSE(c2.grid_visible);
+  auto scheduled = names(c2.passes);
+  EXPECT_EQ(scheduled, (std::vector<std::string>{"background", "capture"}));
+}
+
 TEST_F(RendererTest, TransientImagesArePooledAcrossFrames) {
   render::Renderer r(ctx(), default_scene(64, 32));
   r.capture(0.0);

@@ -1,0 +1,22 @@
+#pragma once
+// ocean_combine (compute): unpacks the inverse-FFT'd ocean fields (n x n x 2
+// RGBA32F, packing of ocean_spectrum) into the surface images: displacement
+// (dx, h, dz, 0) and normal (nx, ny, nz, Jacobian), both n x n RGBA32F.
+#include "engine/graph/graph.hpp"
+#include "engine/vk/pipeline.hpp"
+#include "passes/water_waves_pass.hpp"
+
+namespace snell::passes {
+
+class OceanCombinePass {
+public:
+  explicit OceanCombinePass(const vk::Context& ctx);
+  // size_m / centre are copied into the result (see SurfaceImages).
+  SurfaceImages add(graph::Graph& g, graph::ImageHandle fields, uint32_t n, double size_m, glm::dvec2 centre) const;
+
+private:
+  vk::Pipeline pipeline_;
+  const vk::Context& ctx_;
+};
+
+} // namespace snell::passes
