@@ -6,5 +6,6 @@ namespace snell::app {
 int render_command(int argc, const char* const* argv);
 int devices_command(int argc, const char* const* argv);
 int scene_fields_command(int argc, const char* const* argv);
+int water_command(int argc, const char* const* argv);
 
 } // namespace snell::app

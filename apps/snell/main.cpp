@@ -16,6 +16,7 @@ constexpr const char* kUsage = R"(usage: snell <command> [options]
 commands:
   render SCENE.json --out DIR   render frames headless (EXR + PNG + passes.json)
   devices                       list the Vulkan devices snell can use
+  water SCENE.json --out F.exr  simulate one FFT ocean patch (height/dx/dz/jacobian EXR + JSON)
   scene-fields                  list every scene field with type, default and range
 
 `snell <command> --help` describes each command's options.
@@ -33,6 +34,7 @@ int main(int argc, char** argv) {
   try {
     if (cmd == "render") return snell::app::render_command(argc - 1, argv + 1);
     if (cmd == "devices") return snell::app::devices_command(argc - 1, argv + 1);
+    if (cmd == "water") return snell::app::water_command(argc - 1, argv + 1);
     if (cmd == "scene-fields") return snell::app::scene_fields_command(argc - 1, argv + 1);
     fmt::print(stderr, "snell: unknown command '{}'\n\n{}", cmd, kUsage);
     return 2;

@@ -1,0 +1,3 @@
+add_executable(snell_ocean_tests test_ocean_gpu.cpp test_ocean_params.cpp)
+target_link_libraries(snell_ocean_tests PRIVATE snell_render snell_water snell_test_support GTest::gtest_main)
+gtest_discover_tests(snell_ocean_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT XDG_RUNTIME_DIR=/tmp)

@@ -1,0 +1,193 @@
+// GPU FFT ocean (render::Ocean) against the double-precision CPU reference
+// (water/ocean_reference.hpp), the Pierson-Moskowitz calibration (Stewart,
+// Introduction to Physical Oceanography, section 16: U10 = 10 m/s -> Hs ~ 2.25 m),
+// Jacobian identities, loop time and extreme parameters.
+#include "tests/ocean/ocean_test_util.hpp"
+#include "tests/support/vulkan_fixture.hpp"
+#include "water/hs.hpp"
+
+#include <gtest/gtest.h>
+
+namespace snell::test {
+namespace {
+
+using render::Ocean;
+
+water::OceanParams base_params(int n = 64, double patch = 200.0) {
+  water::OceanParams p;
+  p.spectrum = water::SpectrumKind::Jonswap;
+  p.wind_speed = 10.0;
+  p.wind_direction_deg = 30.0;
+  p.patch_m = patch;
+  p.resolution = n;
+  p.choppiness = 1.0;
+  p.seed = 3;
+  return p;
+}
+
+class OceanGpu : public VulkanTest {
+protected:
+  render::OceanSurface surface(const Ocean& o, double t) { return render::read_ocean_surface(ctx(), executor_, o, t); }
+  render::Executor executor_{ctx()};
+};
+
+// Tolerance: relative RMS <= 1e-4 (float FFT and float h0 vs double reference);
+// for J the error is normalised by RMS(J - 1).
+constexpr double kRelRms = 1e-4;
+
+void expect_matches_reference(const render::OceanSurface& s, const water::OceanFields& ref) {
+  EXPECT_LE(relative_rms(s.height, ref.height), kRelRms);
+  EXPECT_LE(relative_rms(s.dx, ref.dx), kRelRms);
+  EXPECT_LE(relative_rms(s.dz, ref.dz), kRelRms);
+  EXPECT_LE(relative_rms(s.jacobian, ref.jacobian, 1.0), kRelRms);
+  double nerr = 0;
+  for (size_t i = 0; i < ref.normal.size(); ++i)
+    nerr = std::max({nerr, std::fabs(s.nx[i] - ref.normal[i].x), std::fabs(s.ny[i] - ref.normal[i].y),
+                     std::fabs(s.nz[i] - ref.normal[i].z)});
+  EXPECT_LE(nerr, 1e-4);
+  std::printf("rel RMS h %.2e dx %.2e dz %.2e J %.2e, max normal err %.2e\n", relative_rms(s.height, ref.height),
+              relative_rms(s.dx, ref.dx), relative_rms(s.dz, ref.dz), relative_rms(s.jacobian, ref.jacobian, 1.0),
+              nerr);
+}
+
+TEST_F(OceanGpu, MatchesDoubleReference) {
+  Ocean o(ctx(), executor_, base_params(64, 200.0), "test");
+  for (double t : {0.0, 37.25}) {
+    auto s = surface(o, t);
+    auto ref = water::evaluate_ocean(o.reference_grid(), t, 1.0);
+    ASSERT_GT(max_abs(s.height), 0.05);  // a real sea, not a flat one
+    expect_matches_reference(s, ref);
+  }
+}
+
+TEST_F(OceanGpu, MatchesReferenceAtLargeTime) {
+  auto p = base_params(32, 100.0);
+  Ocean o(ctx(), executor_, p, "test");
+  const double t = 1e7 + 0.375;
+  expect_matches_reference(surface(o, t), water::evaluate_ocean(o.reference_grid(), t, 1.0));
+}
+
+TEST_F(OceanGpu, PiersonMoskowitzHs) {
+  // U10 = 10 m/s (U19.5 = 10.26 m/s): Hs = 0.21 U19.5^2 / g = 2.25 m (Stewart 16.3).
+  auto p = base_params(256, 2000.0);
+  p.spectrum = water::SpectrumKind::PiersonMoskowitz;
+  p.wind_direction_deg = 0.0;
+  const water::Spectrum spec(water::spectrum_params(p));
+  const double full = water::hs(spec), band = water::band_hs(spec, p.patch_m, p.resolution);
+  EXPECT_NEAR(full, 2.25, 0.02 * 2.25);
+  double sum = 0;
+  for (uint64_t seed = 1; seed <= 4; ++seed) {
+    p.seed = seed;
+    Ocean o(ctx(), executor_, p, "test");
+    auto s = surface(o, 10.0 * seed);
+    sum += measured_hs(s.height);
+  }
+  const double measured = sum / 4.0;
+  std::printf("PM U10=10: full Hs %.4f m, band Hs %.4f m (energy kept %.1f %%), measured %.4f m\n", full, band,
+              100.0 * band * band / (full * full), measured);
+  EXPECT_NEAR(measured / band, 1.0, 0.05);
+  // Within the band's stated energy loss of the full-spectrum 2.25 m (plus the 5 % sampling tolerance).
+  EXPECT_NEAR(measured / 2.25, band / full, 0.05);
+}
+
+TEST_F(OceanGpu, NoChoppinessGivesUnitJacobian) {
+  // Not bit-exact: dx, dz and the derivatives share complex transforms with
+  // real fields (A + iB packing), so float rounding of their Hermitian
+  // symmetry leaks ~1e-7 relative into the zero fields.
+  auto p = base_params(32, 100.0);
+  p.choppiness = 0.0;
+  Ocean o(ctx(), executor_, p, "test");
+  auto s = surface(o, 5.0);
+  const double scale = max_abs(s.height);
+  ASSERT_GT(scale, 0.01);
+  for (size_t i = 0; i < s.jacobian.size(); ++i) {
+    ASSERT_NEAR(s.jacobian[i], 1.0f, 1e-5) << i;
+    ASSERT_LE(std::fabs(s.dx[i]), 1e-6 * scale) << i;
+    ASSERT_LE(std::fabs(s.dz[i]), 1e-6 * scale) << i;
+  }
+}
+
+TEST_F(OceanGpu, MeanJacobianIsOne) {
+  // mean J - 1 = sum |h~|^2 (kx^2 kz^2 - (kx kz)^2) / k^2 = 0 (Parseval), while J itself varies.
+  Ocean o(ctx(), executor_, base_params(64, 200.0), "test");
+  auto s = surface(o, 3.0);
+  double mean = 0, lo = 1e9;
+  for (float j : s.jacobian) mean += j, lo = std::min(lo, double(j));
+  mean /= double(s.jacobian.size());
+  EXPECT_NEAR(mean, 1.0, 1e-4);
+  EXPECT_LT(lo, 0.9);  // the test has teeth: the field is choppy
+}
+
+TEST_F(OceanGpu, LoopPeriodRepeatsAndLargeTimeIsClean) {
+  auto p = base_params(32, 100.0);
+  Ocean o(ctx(), executor_, p, "test");
+  const double period = o.loop_period_s();
+  ASSERT_GE(period, 200.0);
+  auto a = surface(o, 12.5), b = surface(o, 12.5 + period), c = surface(o, 12.5 + 7.0 * period);
+  const double scale = max_abs(a.height);
+  EXPECT_LE(max_abs_diff(a.height, b.height), 1e-6 * scale);
+  EXPECT_LE(max_abs_diff(a.height, c.height), 1e-6 * scale);
+  auto big = surface(o, 1e7), wrapped = surface(o, std::fmod(1e7, period));
+  EXPECT_LE(max_abs_diff(big.height, wrapped.height), 1e-6 * scale);
+  EXPECT_LE(max_abs_diff(big.dx, wrapped.dx), 1e-6 * scale);
+  EXPECT_LE(max_abs_diff(big.jacobian, wrapped.jacobian), 1e-6);
+  EXPECT_GT(max_abs_diff(a.height, surface(o, 13.5).height), 1e-3 * scale);  // time does move the sea
+}
+
+TEST_F(OceanGpu, ExtremeParametersStayFinite) {
+  struct Case { double wind, depth, patch; };
+  for (auto c : {Case{0.0, 1000.0, 100.0}, Case{60.0, 1000.0, 100.0}, Case{10.0, 0.05, 100.0},
+                 Case{10.0, 1000.0, 1.0}, Case{10.0, 1000.0, 1e4}, Case{60.0, 0.05, 1e4}}) {
+    auto p = base_params(16, c.patch);
+    p.wind_speed = c.wind;
+    p.depth_m = c.depth;
+    Ocean o(ctx(), executor_, p, "test");
+    auto s = surface(o, 1234.5);
+    EXPECT_TRUE(all_finite(s)) << "wind " << c.wind << " depth " << c.depth << " patch " << c.patch;
+    if (c.wind == 0.0) EXPECT_EQ(max_abs(s.height), 0.0);
+  }
+}
+
+TEST_F(OceanGpu, WavesTravelDownwindInSceneCompassDirections) {
+  // Narrow swell lobe, no choppiness: the sea is rougher along the wind, and
+  // dh/dt = -c dh/dx' along the travel direction x', so the height change over
+  // a short dt correlates with n.x' (n ~ (-dh/dx, 1, -dh/dz)) positively.
+  for (double compass : {90.0, 0.0}) {  // 90 = toward +X, 0 = toward +Z
+    scene::Water w;
+    w.model = scene::Water::Model::Fft;
+    w.wind_direction_deg = compass;
+    w.swell = 1.0;
+    w.choppiness = 0.0;
+    w.patch_m = 200.0;
+    w.resolution = 64;
+    Ocean o(ctx(), executor_, w, "scene.json");
+    auto a = surface(o, 1.0), b = surface(o, 1.05);
+    const auto& along = compass == 90.0 ? a.nx : a.nz;
+    const auto& across = compass == 90.0 ? a.nz : a.nx;
+    double va = 0, vc = 0, corr = 0, dh2 = 0;
+    for (size_t i = 0; i < along.size(); ++i) {
+      va += along[i] * along[i], vc += across[i] * across[i];
+      const double dh = b.height[i] - a.height[i];
+      corr += dh * along[i], dh2 += dh * dh;
+    }
+    EXPECT_GT(va, 4.0 * vc) << compass;
+    EXPECT_GT(corr / std::sqrt(dh2 * va), 0.5) << compass;
+  }
+}
+
+TEST_F(OceanGpu, BadResolutionNamesTheField) {
+  scene::Water w;
+  w.model = scene::Water::Model::Fft;
+  w.resolution = 100;
+  try {
+    Ocean o(ctx(), executor_, w, "scene.json");
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::BadInput);
+    EXPECT_NE(std::string(e.what()).find("water.resolution"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("100"), std::string::npos) << e.what();
+  }
+}
+
+} // namespace
+} // namespace snell::test
