@@ -217,6 +217,8 @@ void compute_barriers(const GraphData& g, const Analysis& an, const std::vector<
       const VkImageLayout target = (r.is_image && f.layout != VK_IMAGE_LAYOUT_UNDEFINED) ? f.layout : st[s].layout;
       const bool transition = r.is_image && target != st[s].layout;
       if (!transition && !(st[s].touched && (f.stage || f.access))) continue;
+      // Read-only this frame, read next: same layout, nothing to make visible, no hazard.
+      if (!transition && st[s].write_access == 0 && write_access_bits(f.access) == 0) continue;
       Bar b{0, f.stage, 0, f.access, st[s].layout, target};
       source(st[s], b);
       bars[s] = b;

@@ -106,5 +106,21 @@ TEST(GraphImport, PersistentTextureNeedsNoBarrier) {
   EXPECT_TRUE(cg.final_image_barriers.empty());
 }
 
+// A texture sampled every frame, declared with its real stage and access both
+// before and after: read after read in one layout needs no barrier at either end.
+TEST(GraphImport, PersistentSampledTextureWithStagesNeedsNoFinalBarrier) {
+  Graph g;
+  const ExternalState sampled{VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, kReadL};
+  auto envmap = g.import_image("envmap", kImg, sampled, sampled, false);
+  auto out = g.import_image("out", kImg, {}, {}, true);
+  auto sky = g.add_pass("sky", QueueType::Graphics);
+  sky.read(envmap, A::SampledFragment);
+  sky.write(out, A::ColorAttachmentWrite);
+  const CompiledGraph cg = g.compile();
+  EXPECT_EQ(cg.passes[0].image_barriers,
+            (Bars{ib(out.index, one(), kNoStage, kNoAccess, kColorOut, kColorW, kUndef, kColorL)}));
+  EXPECT_TRUE(cg.final_image_barriers.empty());
+}
+
 } // namespace
 } // namespace snell::graph::test
