@@ -133,26 +133,15 @@ void DemoApp::recreate_swapchain() {
   if (swapchain_.recreate(uint32_t(w), uint32_t(h))) rebuild_renderer();
 }
 
-void DemoApp::handle_input(double dt) {
+void DemoApp::handle_input(const InputEvents& events, double dt) {
   FlyInput in;
   auto axis = [&](int plus, int minus) { return (window_.key_down(plus) ? 1.0 : 0.0) - (window_.key_down(minus) ? 1.0 : 0.0); };
   in.forward = axis(GLFW_KEY_W, GLFW_KEY_S);
   in.right = axis(GLFW_KEY_D, GLFW_KEY_A);
   in.up = axis(GLFW_KEY_Q, GLFW_KEY_E);
   in.fast = window_.key_down(GLFW_KEY_LEFT_SHIFT) || window_.key_down(GLFW_KEY_RIGHT_SHIFT);
-  if (window_.mouse_down()) {
-    double x = 0, y = 0;
-    window_.cursor(x, y);
-    if (dragging_) {
-      in.drag_dx = x - drag_x_;
-      in.drag_dy = y - drag_y_;
-    }
-    dragging_ = true;
-    drag_x_ = x;
-    drag_y_ = y;
-  } else {
-    dragging_ = false;
-  }
+  in.drag_dx = events.drag_dx;
+  in.drag_dy = events.drag_dy;
   if (camera_.update(in, dt)) camera_dirty_ = true;
 }
 
@@ -233,7 +222,10 @@ bool DemoApp::draw_frame(double t) {
 void DemoApp::report(double now_s) {
   if (now_s - last_report_s_ < kReportInterval_s) return;
   const double fps = (presented_ - presented_at_report_) / (now_s - last_report_s_);
-  const auto line = fmt::format("{} | {:.1f} fps | {}", scene::to_string(model_), fps, stats_.summary());
+  const auto& p = camera_.camera().position;
+  const auto line = fmt::format("{} | {:.1f} fps | {} | camera ({:.1f}, {:.1f}, {:.1f}) yaw {:.0f} pitch {:.0f}",
+                                scene::to_string(model_), fps, stats_.summary(), p.x, p.y, p.z, camera_.yaw_deg(),
+                                camera_.pitch_deg());
   window_.set_title(fmt::format("{} | {}", kWindowTitle, line));
   fmt::print("{}\n", line);
   std::fflush(stdout);
@@ -258,7 +250,7 @@ int DemoApp::run() {
     }
     if (events.resized) need_recreate_ = true;
     const double now = seconds();
-    handle_input(now - previous);
+    handle_input(events, now - previous);
     previous = now;
     if (need_recreate_ || !swapchain_.valid()) recreate_swapchain();
     if (!swapchain_.valid()) {  // minimised: nothing to draw into

@@ -45,7 +45,7 @@ private:
   void rebuild_renderer();
   void switch_model(scene::Water::Model model);
   void recreate_swapchain();
-  void handle_input(double dt);
+  void handle_input(const InputEvents& events, double dt);
   bool draw_frame(double t);  // false if no image was presented
   void collect_timings();
   void report(double now_s);
@@ -69,8 +69,6 @@ private:
   bool timings_pending_ = false;  // the last submit's timestamps are not read yet
   bool camera_dirty_ = false;
   double last_rebuild_s_ = -1;
-  bool dragging_ = false;
-  double drag_x_ = 0, drag_y_ = 0;
   PassStats stats_;
   double last_report_s_ = 0;
   int presented_ = 0, presented_at_report_ = 0;

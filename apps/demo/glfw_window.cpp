@@ -47,6 +47,9 @@ Window::Window(const GlfwLibrary&, int width, int height, const std::string& tit
   glfwSetWindowUserPointer(window_.get(), this);
   glfwSetKeyCallback(window_.get(), &Window::on_key);
   glfwSetFramebufferSizeCallback(window_.get(), &Window::on_resize);
+  glfwSetMouseButtonCallback(window_.get(), &Window::on_mouse_button);
+  glfwSetCursorPosCallback(window_.get(), &Window::on_cursor);
+  glfwGetCursorPos(window_.get(), &cursor_x_, &cursor_y_);
 }
 
 Window::~Window() = default;
@@ -56,11 +59,6 @@ void Window::request_close() { glfwSetWindowShouldClose(window_.get(), GLFW_TRUE
 void Window::set_title(const std::string& title) { glfwSetWindowTitle(window_.get(), title.c_str()); }
 void Window::framebuffer_size(int& width, int& height) const { glfwGetFramebufferSize(window_.get(), &width, &height); }
 bool Window::key_down(int key) const { return glfwGetKey(window_.get(), key) == GLFW_PRESS; }
-bool Window::mouse_down() const {
-  return glfwGetMouseButton(window_.get(), GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS ||
-         glfwGetMouseButton(window_.get(), GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS;
-}
-void Window::cursor(double& x, double& y) const { glfwGetCursorPos(window_.get(), &x, &y); }
 
 InputEvents Window::take_events() {
   glfwPollEvents();
@@ -76,6 +74,28 @@ void Window::on_key(GLFWwindow* w, int key, int, int action, int) {
 
 void Window::on_resize(GLFWwindow* w, int, int) {
   static_cast<Window*>(glfwGetWindowUserPointer(w))->events_.resized = true;
+}
+
+void Window::on_mouse_button(GLFWwindow* w, int button, int action, int) {
+  if (button != GLFW_MOUSE_BUTTON_LEFT && button != GLFW_MOUSE_BUTTON_RIGHT) return;
+  auto* self = static_cast<Window*>(glfwGetWindowUserPointer(w));
+  // cursor_x_/y_ already hold the position at the press (from on_cursor, in
+  // event order); glfwGetCursorPos here would give the position at poll time.
+  if (action == GLFW_PRESS) {
+    ++self->buttons_held_;
+  } else if (action == GLFW_RELEASE && self->buttons_held_ > 0) {
+    --self->buttons_held_;
+  }
+}
+
+void Window::on_cursor(GLFWwindow* w, double x, double y) {
+  auto* self = static_cast<Window*>(glfwGetWindowUserPointer(w));
+  if (self->buttons_held_ > 0) {
+    self->events_.drag_dx += x - self->cursor_x_;
+    self->events_.drag_dy += y - self->cursor_y_;
+  }
+  self->cursor_x_ = x;
+  self->cursor_y_ = y;
 }
 
 } // namespace snell::demo

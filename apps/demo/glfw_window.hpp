@@ -1,7 +1,8 @@
 #pragma once
 // GLFW for the demo: the library (glfwInit/glfwTerminate) and one resizable
 // window without a client API (Vulkan draws into it), with the input the
-// demo reads: key presses since the last poll, mouse drag, resize flag.
+// demo reads: key presses and mouse drags since the last poll (from the
+// callbacks, so short presses and drags are not lost), keys held, resize flag.
 #include <memory>
 #include <string>
 #include <vector>
@@ -25,6 +26,7 @@ public:
 struct InputEvents {
   std::vector<int> pressed;  // GLFW key codes pressed since the last take_events()
   bool resized = false;      // framebuffer size changed since the last take_events()
+  double drag_dx = 0, drag_dy = 0;  // cursor motion with a mouse button held, pixels (+x right, +y down)
 };
 
 class Window {
@@ -40,8 +42,6 @@ public:
   void set_title(const std::string& title);
   void framebuffer_size(int& width, int& height) const;
   bool key_down(int key) const;
-  bool mouse_down() const;  // left or right button
-  void cursor(double& x, double& y) const;
 
   // Polls GLFW and returns what happened since the last call.
   InputEvents take_events();
@@ -54,9 +54,13 @@ private:
   };
   static void on_key(GLFWwindow*, int key, int scancode, int action, int mods);
   static void on_resize(GLFWwindow*, int width, int height);
+  static void on_mouse_button(GLFWwindow*, int button, int action, int mods);
+  static void on_cursor(GLFWwindow*, double x, double y);
 
   std::unique_ptr<GLFWwindow, Destroy> window_;
   InputEvents events_;
+  int buttons_held_ = 0;  // left/right buttons currently down
+  double cursor_x_ = 0, cursor_y_ = 0;
 };
 
 } // namespace snell::demo
