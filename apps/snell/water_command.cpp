@@ -1,15 +1,21 @@
 // snell water SCENE.json --time T --out FILE.exr [...]: one FFT ocean patch at
 // simulation resolution, read back and written as an EXR of float channels
 // height, dx, dz (m) and jacobian, plus a JSON sidecar FILE.json with the
-// patch, spectrum parameters and theoretical vs measured Hs.
+// patch, spectrum parameters and theoretical vs measured Hs. Models sines and
+// gerstner go through the water_waves pass over the same patch.
 #include "apps/snell/commands.hpp"
 #include "engine/core/error.hpp"
 #include "engine/image/exr_write.hpp"
 #include "engine/render/ocean.hpp"
 #include "engine/scene/cli_args.hpp"
+#include "passes/water_waves_pass.hpp"
+#include "shaders/shared/waves.h"
+#include "water/gerstner.hpp"
 #include "water/hs.hpp"
+#include "water/phase.hpp"
 
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 
@@ -36,12 +42,53 @@ void write_text(const std::filesystem::path& file, const std::string& text) {
   std::filesystem::rename(tmp, file);
 }
 
+// Sines / Gerstner: the water_waves pass over water.patch_m at water.resolution,
+// centred on (0, 0). Returns the surface and the theoretical Hs = 4 sqrt(sum a^2 / 2).
+render::OceanSurface waves_surface(const vk::Context& ctx, render::Executor& executor, const scene::Water& w, double t,
+                                   double& hs_theory, std::vector<std::string>& warnings) {
+  if (w.waves.size() > SNELL_MAX_WAVES)
+    bad_input("water.waves has {} entries; at most {} are supported", w.waves.size(), SNELL_MAX_WAVES);
+  std::vector<water::WaveComponent> waves;
+  for (const auto& s : w.waves) {  // scene compass (0 = +Z, 90 = +X) -> from +X
+    auto c = water::make_wave(s.amplitude_m, s.wavelength_m, 90.0 - s.direction_deg, s.steepness);
+    if (s.speed_mps > 0) c.phase_rate = s.speed_mps * c.wavenumber;
+    waves.push_back(c);
+  }
+  const bool gerstner = w.model == scene::Water::Model::Gerstner;
+  if (gerstner) {
+    auto lim = water::limit_steepness(std::move(waves));
+    if (!lim.warning.empty()) warnings.push_back(lim.warning);
+    waves = std::move(lim.waves);
+  }
+  gpu::WaveSet set{};
+  set.count = glm::ivec4(int(waves.size()), gerstner ? 1 : 0, 0, 0);
+  double var = 0;
+  for (size_t i = 0; i < waves.size(); ++i) {
+    const auto& c = waves[i];
+    set.waves[i].dir_k = glm::vec4(float(c.direction.x), float(c.direction.y), float(c.wavenumber), float(c.amplitude_m));
+    set.waves[i].phase = glm::vec4(water::phase_f32(c.phase_rate, t), float(c.steepness), 0, 0);
+    var += 0.5 * c.amplitude_m * c.amplitude_m;
+  }
+  hs_theory = water::hs_from_m0(var);
+  vk::Buffer buf(ctx, sizeof(set), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, vk::MemoryUse::Upload, "waves");
+  std::memcpy(buf.mapped(), &set, sizeof(set));
+  passes::WaterWavesPass pass(ctx);
+  graph::Graph g;
+  const graph::ExternalState host{VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_WRITE_BIT, VK_IMAGE_LAYOUT_UNDEFINED};
+  auto wh = g.import_buffer("waves", {sizeof(set)}, host, {}, false);
+  const auto n = uint32_t(w.resolution);
+  auto surface = pass.add(g, wh, n, w.patch_m, glm::dvec2(0.0));
+  return render::read_surface_images(ctx, executor, g, surface, n, [&](render::Executor& e) { e.bind_buffer(wh, buf.get()); });
+}
+
 } // namespace
 
 int water_command(int argc, const char* const* argv) {
   cli::Parser p("snell water",
-                "Simulate one FFT ocean patch (water.model fft) at time T and write its height, dx, dz and Jacobian "
-                "as float EXR channels, plus a JSON sidecar with theoretical and measured Hs.");
+                "Simulate one water patch at time T at simulation resolution (model fft: the FFT ocean over water.patch_m at "
+                "water.resolution; sines/gerstner: the wave sum over the same square, centred on 0) and write its "
+                "height, dx, dz and Jacobian as float EXR channels, plus a JSON sidecar FILE.json with the patch, "
+                "spectrum parameters and theoretical vs measured Hs.");
   p.positional("scene", "scene file (JSON)")
       .flag("out", "FILE.exr", "output EXR (the sidecar is FILE.json)")
       .flag("time", "SECONDS", "simulation time (default 0)")
@@ -58,18 +105,33 @@ int water_command(int argc, const char* const* argv) {
 
   auto scene = scene::load_scene(*scene_path, args.all("set"));
   if (!scene.water.enabled) bad_input("{}: water.enabled is false: nothing to simulate", scene_path->c_str());
-  if (scene.water.model != scene::Water::Model::Fft)
-    bad_input("{}: water.model is '{}': snell water simulates model 'fft' only", scene_path->c_str(),
-              scene::to_string(scene.water.model));
+  const bool fft = scene.water.model == scene::Water::Model::Fft;
 
   vk::ContextOptions opts;
   opts.validate = args.has("validate");
   opts.device = args.get("device");
   vk::Context ctx(opts);
   render::Executor executor(ctx);
-  render::Ocean ocean(ctx, executor, scene.water, *scene_path);
-  for (auto& w : ocean.warnings()) fmt::print(stderr, "warning: {}\n", w);
-  auto surface = render::read_ocean_surface(ctx, executor, ocean, t);
+  nlohmann::json j;
+  std::vector<std::string> warnings;
+  render::OceanSurface surface;
+  if (fft) {
+    render::Ocean ocean(ctx, executor, scene.water, *scene_path);
+    warnings = ocean.warnings();
+    surface = render::read_ocean_surface(ctx, executor, ocean, t);
+    const water::Spectrum spectrum(water::spectrum_params(ocean.params()));
+    j["layout"] = "row-major, row = z index, column = x index; texel (i, j) at world (x, z) = (i, j) * patch_m / resolution";
+    j["loop_period_s"] = ocean.loop_period_s();
+    j["hs_full_spectrum_m"] = water::hs(spectrum);
+    j["hs_band_m"] = water::band_hs(spectrum, ocean.patch_m(), int(surface.n));
+  } else {
+    double hs_theory = 0;
+    surface = waves_surface(ctx, executor, scene.water, t, hs_theory, warnings);
+    j["layout"] = "row-major, row = z index, column = x index; texel (i, j) centre at world (x, z) = "
+                  "((i, j) + 0.5) * patch_m / resolution - patch_m / 2";
+    j["hs_waves_m"] = hs_theory;  // 4 sqrt(sum a^2 / 2)
+  }
+  for (auto& w : warnings) fmt::print(stderr, "warning: {}\n", w);
 
   const uint32_t n = surface.n;
   if (out.has_parent_path()) std::filesystem::create_directories(out.parent_path());
@@ -85,29 +147,22 @@ int water_command(int argc, const char* const* argv) {
   mean /= double(surface.height.size());
   for (float h : surface.height) sq += (h - mean) * (h - mean);
   const double measured_hs = 4.0 * std::sqrt(sq / double(surface.height.size()));
-  const water::Spectrum spectrum(water::spectrum_params(ocean.params()));
-
-  nlohmann::json j;
   j["scene"] = scene_path->c_str();
   j["device"] = ctx.device_name();
   j["time_s"] = t;
-  j["patch_m"] = ocean.patch_m();
+  j["patch_m"] = surface.patch_m;
   j["resolution"] = n;
-  j["texel_m"] = ocean.patch_m() / n;
-  j["layout"] = "row-major, row = z index, column = x index; texel (i, j) at world (x, z) = (i, j) * patch_m / resolution";
-  j["loop_period_s"] = ocean.loop_period_s();
+  j["texel_m"] = surface.patch_m / n;
   j["water"] = scene::scene_to_json(scene)["water"];
-  j["hs_full_spectrum_m"] = water::hs(spectrum);
-  j["hs_band_m"] = water::band_hs(spectrum, ocean.patch_m(), int(n));
   j["hs_measured_m"] = measured_hs;
   j["mean_height_m"] = mean;
   j["min_jacobian"] = jmin;
   auto sidecar = out;
   sidecar.replace_extension(".json");
   write_text(sidecar, j.dump(2) + "\n");
-  fmt::print("{}: {}x{} patch {} m at t = {} s on {} -> {} (Hs measured {:.3f} m, band {:.3f} m, full {:.3f} m)\n",
-             scene_path->c_str(), n, n, ocean.patch_m(), t, ctx.device_name(), out.string(), measured_hs,
-             j["hs_band_m"].get<double>(), j["hs_full_spectrum_m"].get<double>());
+  fmt::print("{}: {} {}x{} patch {} m at t = {} s on {} -> {} (Hs measured {:.3f} m, theory {:.3f} m)\n",
+             scene_path->c_str(), scene::to_string(scene.water.model), n, n, surface.patch_m, t, ctx.device_name(),
+             out.string(), measured_hs, fft ? j["hs_band_m"].get<double>() : j["hs_waves_m"].get<double>());
   if (opts.validate && ctx.validation_message_count() > 0) {
     fmt::print(stderr, "snell water: {} validation message(s)\n", ctx.validation_message_count());
     return 3;

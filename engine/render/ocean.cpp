@@ -176,18 +176,23 @@ void Ocean::bind(Executor& executor) const {
 }
 
 OceanSurface read_ocean_surface(const vk::Context& ctx, Executor& executor, const Ocean& ocean, double t) {
-  const uint32_t n = ocean.resolution();
+  graph::Graph g;
+  auto surface = ocean.add(g, t);
+  return read_surface_images(ctx, executor, g, surface, ocean.resolution(), [&](Executor& e) { ocean.bind(e); });
+}
+
+OceanSurface read_surface_images(const vk::Context& ctx, Executor& executor, graph::Graph& g,
+                                 const passes::SurfaceImages& surface, uint32_t n,
+                                 const std::function<void(Executor&)>& bind) {
   const VkDeviceSize bytes = VkDeviceSize(n) * n * 4 * sizeof(float);
   vk::Buffer disp(ctx, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::MemoryUse::Readback, "ocean_displacement_readback");
   vk::Buffer nrm(ctx, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::MemoryUse::Readback, "ocean_normal_readback");
-  graph::Graph g;
-  auto surface = ocean.add(g, t);
   auto disp_h = g.import_buffer("ocean_displacement_readback", {bytes}, {}, kHostRead, true);
   auto nrm_h = g.import_buffer("ocean_normal_readback", {bytes}, {}, kHostRead, true);
   passes::add_capture_pass(g, surface.displacement, disp_h, n, n);
   passes::add_capture_pass(g, surface.normal, nrm_h, n, n);
   auto compiled = g.compile();
-  ocean.bind(executor);
+  bind(executor);
   executor.bind_buffer(disp_h, disp.get());
   executor.bind_buffer(nrm_h, nrm.get());
   ctx.submit_and_wait([&](VkCommandBuffer cmd) { executor.record(g, compiled, cmd); });
@@ -196,7 +201,7 @@ OceanSurface read_ocean_surface(const vk::Context& ctx, Executor& executor, cons
 
   OceanSurface out;
   out.n = n;
-  out.patch_m = ocean.patch_m();
+  out.patch_m = surface.size_m;
   const size_t cells = size_t(n) * n;
   for (auto* v : {&out.dx, &out.height, &out.dz, &out.nx, &out.ny, &out.nz, &out.jacobian}) v->resize(cells);
   const auto* d = static_cast<const float*>(disp.mapped());

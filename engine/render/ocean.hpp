@@ -28,6 +28,7 @@
 #include "water/amplitudes.hpp"
 
 #include <array>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -109,5 +110,12 @@ struct OceanSurface {
 // Renders the ocean passes alone at time t and reads the surface images back
 // through a graph transfer pass into a Readback buffer (headless; waits).
 OceanSurface read_ocean_surface(const vk::Context& ctx, Executor& executor, const Ocean& ocean, double t);
+
+// The same for any surface producer: adds the readback to g (whose passes
+// produced `surface`, n x n), calls bind(executor) for g's imported
+// resources, submits and waits.
+OceanSurface read_surface_images(const vk::Context& ctx, Executor& executor, graph::Graph& g,
+                                 const passes::SurfaceImages& surface, uint32_t n,
+                                 const std::function<void(Executor&)>& bind);
 
 } // namespace snell::render

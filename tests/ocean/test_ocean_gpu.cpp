@@ -175,6 +175,16 @@ TEST_F(OceanGpu, WavesTravelDownwindInSceneCompassDirections) {
   }
 }
 
+TEST_F(OceanGpu, ExtraCascadesAreReportedNotIgnoredSilently) {
+  scene::Water w;
+  w.model = scene::Water::Model::Fft;
+  w.resolution = 16;
+  w.cascades = 3;
+  Ocean o(ctx(), executor_, w, "scene.json");
+  ASSERT_EQ(o.warnings().size(), 1u);
+  EXPECT_NE(o.warnings()[0].find("water.cascades = 3"), std::string::npos) << o.warnings()[0];
+}
+
 TEST_F(OceanGpu, BadResolutionNamesTheField) {
   scene::Water w;
   w.model = scene::Water::Model::Fft;
