@@ -13,6 +13,7 @@ PACKAGES=(
   libfmt-dev nlohmann-json3-dev libstb-dev libtinygltf-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libvkfft-dev
+  xvfb xauth
 )
 
 missing=()

@@ -60,6 +60,9 @@ public:
   // Headless: build, record, submit, wait, read back.
   FrameCapture capture(double t);
 
+  // Moves the camera for the next build_frame (the demo's fly camera).
+  void set_camera(const scene::Camera& camera) { scene_.camera = camera; }
+
   const std::vector<std::string>& warnings() const { return warnings_; }
   Executor& executor() { return executor_; }
 
