@@ -12,7 +12,6 @@ namespace snell::demo {
 namespace {
 
 constexpr double kReportInterval_s = 1.0;
-constexpr double kCameraRebuildInterval_s = 0.25;  // fallback path only, see apply_camera
 
 vk::ContextOptions context_options(const DemoOptions& o, const GlfwLibrary& glfw) {
   vk::ContextOptions c;
@@ -21,18 +20,6 @@ vk::ContextOptions context_options(const DemoOptions& o, const GlfwLibrary& glfw
   c.instance_extensions = glfw.required_instance_extensions();
   c.swapchain = true;
   return c;
-}
-
-// Moves the renderer's camera without rebuilding it, if the Renderer offers
-// set_camera(const scene::Camera&); returns false when it does not.
-template <class R>
-bool apply_camera(R& renderer, const scene::Camera& camera) {
-  if constexpr (requires { renderer.set_camera(camera); }) {
-    renderer.set_camera(camera);
-    return true;
-  } else {
-    return false;
-  }
 }
 
 const char* kWindowTitle = "snell-demo";
@@ -106,7 +93,6 @@ void DemoApp::rebuild_renderer() {
   renderer_ = std::move(fresh);
   for (const auto& w : renderer_->warnings()) fmt::print(stderr, "warning: {}\n", w);
   camera_dirty_ = false;
-  last_rebuild_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
 }
 
 void DemoApp::switch_model(scene::Water::Model model) {
@@ -158,11 +144,8 @@ bool DemoApp::draw_frame(double t) {
   collect_timings();
 
   if (camera_dirty_) {
-    if (apply_camera(*renderer_, camera_.camera())) {
-      camera_dirty_ = false;
-    } else if (t - last_rebuild_s_ >= kCameraRebuildInterval_s) {
-      rebuild_renderer();  // slow fallback until Renderer::set_camera exists
-    }
+    renderer_->set_camera(camera_.camera());
+    camera_dirty_ = false;
   }
 
   uint32_t index = 0;
@@ -236,7 +219,7 @@ void DemoApp::report(double now_s) {
 
 int DemoApp::run() {
   start_ = std::chrono::steady_clock::now();
-  last_rebuild_s_ = last_report_s_ = 0;
+  last_report_s_ = 0;
   auto seconds = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); };
   double previous = 0;
   long attempts = 0;

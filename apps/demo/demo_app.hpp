@@ -68,7 +68,6 @@ private:
   bool need_recreate_ = false;
   bool timings_pending_ = false;  // the last submit's timestamps are not read yet
   bool camera_dirty_ = false;
-  double last_rebuild_s_ = -1;
   PassStats stats_;
   double last_report_s_ = 0;
   int presented_ = 0, presented_at_report_ = 0;
