@@ -17,6 +17,7 @@ using graph::Access;
 
 constexpr uint32_t kElemsPerInvocation = 8;  // radix-8 stages: n/8 invocations per line
 constexpr VkFormat kFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
+constexpr uint32_t kTmpPad = 4;  // texels (64 bytes) added to each row of the intermediate image
 
 uint32_t checked_n(const vk::Context& ctx, uint32_t n) {
   if (n < 16 || n > 4096 || (n & (n - 1)) != 0)
@@ -134,7 +135,10 @@ graph::ImageHandle FftPass::add(graph::Graph& g, graph::ImageHandle in, uint32_t
          ctx_.properties().limits.maxComputeWorkGroupCount[2]);
 
   const graph::Subresource sub{0, 1, 0, layers};
-  auto tmp = g.create_image(name + "_tmp", {kFormat, n_, n_, layers});
+  // The intermediate rows are padded by one 64-byte cache line: the column pass
+  // walks it with a row pitch that is not a power of two, so on CPU devices
+  // (lavapipe) a column does not map onto a handful of cache sets.
+  auto tmp = g.create_image(name + "_tmp", {kFormat, n_ + kTmpPad, n_, layers});
   const float conj = inverse ? 1.0f : -1.0f;
   const vk::Pipeline* rows = &pipe_[layers > 1][0];
   const vk::Pipeline* cols = &pipe_[layers > 1][1];

@@ -34,31 +34,29 @@ vec4 cmul(vec4 v, vec2 w) { return vec4(v.x * w.x - v.y * w.y, v.x * w.y + v.y *
 vec4 mul_i(vec4 v) { return vec4(-v.y, v.x, -v.w, v.z); }
 
 const uint T = N / 8;
-vec4 v[8];
 
-void dft2(uint o) {
-  vec4 a = v[o], b = v[o + 1];
-  v[o] = a + b; v[o + 1] = a - b;
+// All indices into v[] are compile-time constants (no scratch memory on CPU drivers).
+void dft2(inout vec4 a, inout vec4 b) {
+  vec4 t = a; a = t + b; b = t - b;
 }
-void dft4(uint o) {
-  vec4 t0 = v[o] + v[o + 2], t1 = v[o] - v[o + 2];
-  vec4 t2 = v[o + 1] + v[o + 3], t3 = mul_i(v[o + 1] - v[o + 3]);
-  v[o] = t0 + t2; v[o + 2] = t0 - t2; v[o + 1] = t1 + t3; v[o + 3] = t1 - t3;
+void dft4(inout vec4 a0, inout vec4 a1, inout vec4 a2, inout vec4 a3) {
+  vec4 t0 = a0 + a2, t1 = a0 - a2, t2 = a1 + a3, t3 = mul_i(a1 - a3);
+  a0 = t0 + t2; a2 = t0 - t2; a1 = t1 + t3; a3 = t1 - t3;
 }
-void dft8() {
+void dft8(inout vec4 v[8]) {
   const float h = 0.70710678118654752;
-  // even: v0 v2 v4 v6, odd: v1 v3 v5 v7 (inverse: W8 = e^{+i pi/4})
-  vec4 e0 = v[0] + v[4], e1 = v[0] - v[4], e2 = v[2] + v[6], e3 = mul_i(v[2] - v[6]);
-  vec4 E0 = e0 + e2, E2 = e0 - e2, E1 = e1 + e3, E3 = e1 - e3;
-  vec4 o0 = v[1] + v[5], o1 = v[1] - v[5], o2 = v[3] + v[7], o3 = mul_i(v[3] - v[7]);
-  vec4 O0 = o0 + o2, O2 = o0 - o2, O1 = o1 + o3, O3 = o1 - o3;
-  O1 = cmul(O1, vec2(h, h));
-  O2 = mul_i(O2);
-  O3 = cmul(O3, vec2(-h, h));
-  v[0] = E0 + O0; v[4] = E0 - O0;
-  v[1] = E1 + O1; v[5] = E1 - O1;
-  v[2] = E2 + O2; v[6] = E2 - O2;
-  v[3] = E3 + O3; v[7] = E3 - O3;
+  // inverse DFT-8 (W8 = e^{+i pi/4}) as two DFT-4 (even, odd) and one radix-2 layer
+  vec4 e0 = v[0], e1 = v[2], e2 = v[4], e3 = v[6];
+  vec4 o0 = v[1], o1 = v[3], o2 = v[5], o3 = v[7];
+  dft4(e0, e1, e2, e3);
+  dft4(o0, o1, o2, o3);
+  o1 = cmul(o1, vec2(h, h));
+  o2 = mul_i(o2);
+  o3 = cmul(o3, vec2(-h, h));
+  v[0] = e0 + o0; v[4] = e0 - o0;
+  v[1] = e1 + o1; v[5] = e1 - o1;
+  v[2] = e2 + o2; v[6] = e2 - o2;
+  v[3] = e3 + o3; v[7] = e3 - o3;
 }
 
 void main() {
@@ -66,34 +64,51 @@ void main() {
   const int line = int(gl_WorkGroupID.x);
   const int layer = int(gl_WorkGroupID.z);
   const vec4 cj = vec4(1.0, pc.conj, 1.0, pc.conj);
-  const uint stages = STAGES8 + (REM > 1 ? 1 : 0);
+  const bool has_rem = REM > 1;
+  vec4 v[8];
+  // Stockham stage of radix R with sub-length Ns: butterfly j reads elements
+  // j + r N/R, multiplies element r by tw[(j mod Ns) r N/(Ns R)], does a DFT-R
+  // and writes element r to (j - j mod Ns) R + j mod Ns + r Ns.
+  // Radix-8 stages: butterfly j = tid.
+  for (uint r = 0; r < 8; ++r) v[r] = imageLoad(src, FFT_COORD(int(tid + r * T))) * cj;
   uint Ns = 1;
-  for (uint s = 0; s < stages; ++s) {
-    const uint R = s < STAGES8 ? 8 : REM;
-    const uint B = 8 / R;  // butterflies per invocation
-    // Read: element j_b + r N/R = tid + (b + r B) T goes to v[b R + r].
-    for (uint b = 0; b < B; ++b)
-      for (uint r = 0; r < R; ++r) {
-        uint e = tid + (b + r * B) * T;
-        if (s == 0) v[b * R + r] = imageLoad(src, FFT_COORD(int(e))) * cj;
-        else v[b * R + r] = sdata[e];
-      }
-    if (s > 0 && s + 1 < stages) barrier();  // all reads done before this stage overwrites sdata
-    for (uint b = 0; b < B; ++b) {
-      uint j = tid + b * T;
-      uint k = j & (Ns - 1);
-      uint step = k * (N / (Ns * R));
-      for (uint r = 1; r < R; ++r) v[b * R + r] = cmul(v[b * R + r], tw[step * r]);
-      if (R == 8) dft8();
-      else if (R == 4) dft4(b * 4);
-      else dft2(b * 2);
-      uint d = (j - k) * R + k;
-      for (uint r = 0; r < R; ++r) {
-        if (s + 1 == stages) imageStore(dst, FFT_COORD(int(d + r * Ns)), v[b * R + r] * cj);
-        else sdata[d + r * Ns] = v[b * R + r];
-      }
+  for (uint s = 0; s < STAGES8; ++s) {
+    const bool last = !has_rem && s + 1 == STAGES8;
+    if (s > 0) {
+      for (uint r = 0; r < 8; ++r) v[r] = sdata[tid + r * T];
+      if (!last) barrier();  // everyone has read before sdata is overwritten
     }
-    if (s + 1 < stages) barrier();
-    Ns *= R;
+    const uint k = tid & (Ns - 1);
+    const uint step = k * (T / Ns);
+    for (uint r = 1; r < 8; ++r) v[r] = cmul(v[r], tw[step * r]);
+    dft8(v);
+    const uint d = (tid - k) * 8 + k;
+    if (last) {
+      for (uint r = 0; r < 8; ++r) imageStore(dst, FFT_COORD(int(d + r * Ns)), v[r] * cj);
+    } else {
+      for (uint r = 0; r < 8; ++r) sdata[d + r * Ns] = v[r];
+      barrier();
+    }
+    Ns *= 8;
+  }
+  // Last stage, radix REM (Ns = N / REM, so k = j, twiddle index j r, output j + r Ns):
+  // 8 / REM butterflies j = tid + b T reading elements tid + (b + r 8/REM) T.
+  if (REM == 4) {
+    for (uint q = 0; q < 8; ++q) v[q] = sdata[tid + q * T];  // v[b + 2 r] = element (b, r)
+    for (uint b = 0; b < 2; ++b) {
+      const uint j = tid + b * T;
+      for (uint r = 1; r < 4; ++r) v[b + 2 * r] = cmul(v[b + 2 * r], tw[j * r]);
+      dft4(v[b], v[b + 2], v[b + 4], v[b + 6]);
+      for (uint r = 0; r < 4; ++r) imageStore(dst, FFT_COORD(int(j + r * Ns)), v[b + 2 * r] * cj);
+    }
+  } else if (REM == 2) {
+    for (uint q = 0; q < 8; ++q) v[q] = sdata[tid + q * T];  // v[b + 4 r] = element (b, r)
+    for (uint b = 0; b < 4; ++b) {
+      const uint j = tid + b * T;
+      v[b + 4] = cmul(v[b + 4], tw[j]);
+      dft2(v[b], v[b + 4]);
+      imageStore(dst, FFT_COORD(int(j)), v[b] * cj);
+      imageStore(dst, FFT_COORD(int(j + Ns)), v[b + 4] * cj);
+    }
   }
 }
