@@ -15,7 +15,7 @@ namespace {
 
 using graph::Access;
 
-constexpr uint32_t kElemsPerInvocation = 8;  // radix-8 stages: n/8 invocations per line
+constexpr uint32_t kElemsPerInvocation = 16;  // radix-16 stages: n/16 invocations per line
 constexpr VkFormat kFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
 constexpr uint32_t kTmpPad = 4;  // texels (64 bytes) added to each row of the intermediate image
 
@@ -78,8 +78,8 @@ vk::Pipeline make_pipeline(const vk::Context& ctx, const std::string& name, std:
 
   uint32_t log2n = 0;
   while ((1u << log2n) < n) ++log2n;
-  // Specialisation: local size, N, radix-8 stage count, remainder radix, columns.
-  const std::array<uint32_t, 5> spec = {n / kElemsPerInvocation, n, log2n / 3, 1u << (log2n % 3),
+  // Specialisation: local size, N, radix-16 stage count, remainder radix, columns.
+  const std::array<uint32_t, 5> spec = {n / kElemsPerInvocation, n, log2n / 4, 1u << (log2n % 4),
                                         columns ? 1u : 0u};
   std::array<VkSpecializationMapEntry, 5> entries{};
   for (uint32_t i = 0; i < 5; ++i) entries[i] = {i, i * 4, 4};

@@ -15,10 +15,11 @@ OceanCombinePass::OceanCombinePass(const vk::Context& ctx)
       ctx_(ctx) {}
 
 SurfaceImages OceanCombinePass::add(graph::Graph& g, graph::ImageHandle fields, uint32_t n, double size_m,
-                                    glm::dvec2 centre) const {
+                                    glm::dvec2 centre, const std::string& suffix) const {
   graph::ImageDesc desc{VK_FORMAT_R32G32B32A32_SFLOAT, n, n};
-  SurfaceImages out{g.create_image("water_displacement", desc), g.create_image("water_normal", desc), size_m, centre};
-  auto pass = g.add_pass("ocean_combine", graph::QueueType::Compute);
+  SurfaceImages out{g.create_image("water_displacement" + suffix, desc), g.create_image("water_normal" + suffix, desc),
+                    size_m, centre};
+  auto pass = g.add_pass("ocean_combine" + suffix, graph::QueueType::Compute);
   pass.read(fields, Access::StorageImageReadCompute);
   out.displacement = pass.write(out.displacement, Access::StorageImageWriteCompute);
   out.normal = pass.write(out.normal, Access::StorageImageWriteCompute);

@@ -6,13 +6,16 @@
 #include "engine/vk/pipeline.hpp"
 #include "passes/water_waves_pass.hpp"
 
+#include <string>
+
 namespace snell::passes {
 
 class OceanCombinePass {
 public:
   explicit OceanCombinePass(const vk::Context& ctx);
   // size_m / centre are copied into the result (see SurfaceImages).
-  SurfaceImages add(graph::Graph& g, graph::ImageHandle fields, uint32_t n, double size_m, glm::dvec2 centre) const;
+  SurfaceImages add(graph::Graph& g, graph::ImageHandle fields, uint32_t n, double size_m, glm::dvec2 centre,
+                    const std::string& suffix = "") const;  // suffix names cascades
 
 private:
   vk::Pipeline pipeline_;

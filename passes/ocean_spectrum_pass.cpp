@@ -22,9 +22,9 @@ OceanSpectrumPass::OceanSpectrumPass(const vk::Context& ctx)
       ctx_(ctx) {}
 
 graph::ImageHandle OceanSpectrumPass::add(graph::Graph& g, graph::ImageHandle h0, graph::BufferHandle phases,
-                                          uint32_t n, float choppiness) const {
-  auto out = g.create_image("ocean_spectrum", graph::ImageDesc{VK_FORMAT_R32G32B32A32_SFLOAT, n, n, 2});
-  auto pass = g.add_pass("ocean_spectrum", graph::QueueType::Compute);
+                                          uint32_t n, float choppiness, const std::string& suffix) const {
+  auto out = g.create_image("ocean_spectrum" + suffix, graph::ImageDesc{VK_FORMAT_R32G32B32A32_SFLOAT, n, n, 2});
+  auto pass = g.add_pass("ocean_spectrum" + suffix, graph::QueueType::Compute);
   pass.read(h0, Access::StorageImageReadCompute);
   pass.read(phases, Access::StorageBufferReadCompute);
   out = pass.write(out, Access::StorageImageWriteCompute);

@@ -7,13 +7,15 @@
 #include "engine/graph/graph.hpp"
 #include "engine/vk/pipeline.hpp"
 
+#include <string>
+
 namespace snell::passes {
 
 class OceanSpectrumPass {
 public:
   explicit OceanSpectrumPass(const vk::Context& ctx);
   graph::ImageHandle add(graph::Graph& g, graph::ImageHandle h0, graph::BufferHandle phases, uint32_t n,
-                         float choppiness) const;
+                         float choppiness, const std::string& suffix = "") const;  // suffix names cascades
 
 private:
   vk::Pipeline pipeline_;

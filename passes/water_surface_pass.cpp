@@ -2,7 +2,10 @@
 #include "passes/background_pass.hpp"
 #include "passes/render_targets.hpp"
 
+#include <algorithm>
 #include <cstdint>
+#include "engine/core/error.hpp"
+#include "shaders/shared/frame.h"
 #include "shaders/water_surface.frag.spv.h"
 #include "shaders/water_surface.vert.spv.h"
 
@@ -18,8 +21,8 @@ WaterSurfacePass::WaterSurfacePass(const vk::Context& ctx)
         const auto vf = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
         d.bindings = {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, vf},
                       {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
-                      {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_VERTEX_BIT},
-                      {3, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT}};
+                      {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_VERTEX_BIT, SNELL_MAX_CASCADES},
+                      {3, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT, SNELL_MAX_CASCADES}};
         d.color_formats = {BackgroundPass::kHdrFormat};
         d.depth_format = kDepthFormat;
         d.depth_test = true;
@@ -28,27 +31,37 @@ WaterSurfacePass::WaterSurfacePass(const vk::Context& ctx)
       }()),
       ctx_(ctx) {}
 
-graph::ImageHandle WaterSurfacePass::add(graph::Graph& g, const SceneInputs& in, const SurfaceImages& surface,
-                                         graph::ImageHandle hdr, glm::ivec2 grid) const {
+graph::ImageHandle WaterSurfacePass::add(graph::Graph& g, const SceneInputs& in,
+                                         const std::vector<SurfaceImages>& surfaces, graph::ImageHandle hdr,
+                                         glm::ivec2 grid) const {
+  if (surfaces.empty() || surfaces.size() > SNELL_MAX_CASCADES)
+    fail(ErrorKind::Internal, "water_surface: {} surface cascades (1..{} supported)", surfaces.size(),
+         SNELL_MAX_CASCADES);
   auto depth = g.create_image("scene_depth", {kDepthFormat, in.width, in.height});
   auto pass = g.add_pass("water_surface", graph::QueueType::Graphics);
   pass.read(in.uniforms, Access::UniformBufferRead);
   pass.read(in.environment, Access::SampledFragment);
-  pass.read(surface.displacement, Access::SampledVertex);
-  pass.read(surface.normal, Access::SampledFragment);
+  for (const auto& s : surfaces) {
+    pass.read(s.displacement, Access::SampledVertex);
+    pass.read(s.normal, Access::SampledFragment);
+  }
   hdr = pass.write(hdr, Access::ColorAttachmentReadWrite);
   depth = pass.write(depth, Access::DepthStencilWrite);
   const uint32_t vertices = uint32_t(grid.x - 1) * uint32_t(grid.y - 1) * 6;
-  pass.execute([this, in, surface, hdr, depth, vertices](const graph::PassResources& r, VkCommandBuffer cmd) {
+  pass.execute([this, in, surfaces, hdr, depth, vertices](const graph::PassResources& r, VkCommandBuffer cmd) {
     begin_rendering(cmd, in.width, in.height, {r.view(hdr), VK_ATTACHMENT_LOAD_OP_LOAD, {}},
                     {r.view(depth), VK_ATTACHMENT_LOAD_OP_CLEAR, 0.0f});
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.pipeline);
-    vk::PushDescriptors()
-        .uniform_buffer(0, r.buffer(in.uniforms))
-        .sampled(1, r.view(in.environment), in.linear_clamp)
-        .sampled(2, r.view(surface.displacement), in.linear_clamp)
-        .sampled(3, r.view(surface.normal), in.linear_clamp)
-        .push(ctx_, cmd, pipeline_);
+    vk::PushDescriptors d;
+    d.uniform_buffer(0, r.buffer(in.uniforms)).sampled(1, r.view(in.environment), in.linear_clamp);
+    // Unused array elements repeat the last cascade; the shader reads only frame.water.y of them.
+    for (uint32_t i = 0; i < SNELL_MAX_CASCADES; ++i) {
+      const auto& s = surfaces[std::min<size_t>(i, surfaces.size() - 1)];
+      const VkSampler sampler = s.tiles ? in.linear_repeat : in.linear_clamp;
+      d.sampled(2, r.view(s.displacement), sampler, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, i);
+      d.sampled(3, r.view(s.normal), sampler, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, i);
+    }
+    d.push(ctx_, cmd, pipeline_);
     vkCmdDraw(cmd, vertices, 1, 0, 0);
     vkCmdEndRendering(cmd);
   });

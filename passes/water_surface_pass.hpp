@@ -8,14 +8,15 @@
 #include "passes/water_waves_pass.hpp"
 
 #include <glm/vec2.hpp>
+#include <vector>
 
 namespace snell::passes {
 
 class WaterSurfacePass {
 public:
   explicit WaterSurfacePass(const vk::Context& ctx);
-  // Returns the new version of hdr.
-  graph::ImageHandle add(graph::Graph& g, const SceneInputs& in, const SurfaceImages& surface,
+  // Returns the new version of hdr. `surfaces`: 1..SNELL_MAX_CASCADES cascades, summed.
+  graph::ImageHandle add(graph::Graph& g, const SceneInputs& in, const std::vector<SurfaceImages>& surfaces,
                          graph::ImageHandle hdr, glm::ivec2 grid_vertices) const;
 
   static constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;

@@ -14,6 +14,7 @@ struct SurfaceImages {
   graph::ImageHandle normal;
   double size_m = 0;       // side of the square the images cover
   glm::dvec2 centre{0};    // world (x, z) of the image centre
+  bool tiles = false;      // repeats with period size_m (FFT patch); else fades out at its edge
 };
 
 class WaterWavesPass {

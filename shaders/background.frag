@@ -13,7 +13,7 @@ layout(location = 0) out vec4 radiance;
 void main() {
   vec4 far_p = frame.inv_view_proj * vec4(uv * 2.0 - 1.0, 0.0, 1.0);   // reversed-Z: far plane at 0
   vec3 dir = normalize(far_p.xyz / far_p.w - frame.camera_pos.xyz);
-  if (frame.camera_pos.y < frame.water.x && frame.surface.y > 0.5) {
+  if (frame.camera_pos.y < frame.water.x && frame.water.z > 0.5) {
     radiance = vec4(frame.water_color.rgb, 1.0);  // under water: the water body (until volumetric scattering)
     return;
   }

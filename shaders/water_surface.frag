@@ -8,7 +8,8 @@
 #include "common.glsl"
 layout(std140, binding = 0) uniform Frame { FrameUniforms frame; };
 layout(binding = 1) uniform samplerCube env_cube;
-layout(binding = 3) uniform sampler2D normal_tex;
+layout(binding = 3) uniform sampler2D normal_tex[SNELL_MAX_CASCADES];
+#define SNELL_SURFACE_NORMALS
 #include "environment.glsl"
 #include "water_surface.glsl"
 
@@ -17,7 +18,7 @@ layout(location = 1) in vec2 base_xz;
 layout(location = 0) out vec4 radiance;
 
 void main() {
-  vec3 n = normalize(mix(vec3(0.0, 1.0, 0.0), texture(normal_tex, surface_uv(base_xz)).xyz, surface_weight(base_xz)));
+  vec3 n = surface_normal(base_xz);
   vec3 v = normalize(frame.camera_pos.xyz - world_pos);
   vec3 refr = frame.water_color.rgb;
   const float shininess = 1200.0;

@@ -4,12 +4,48 @@
 #ifndef SNELL_WATER_SURFACE_GLSL
 #define SNELL_WATER_SURFACE_GLSL
 
-vec2 surface_uv(vec2 p) { return (p - frame.water.zw) / frame.water.y + 0.5; }
+// Needs `frame` and the sampler arrays displacement_tex / normal_tex declared
+// by the including shader (define SNELL_SURFACE_NORMALS to use normals).
 
-float surface_weight(vec2 p) {
-  if (frame.surface.x > 0.5) return 1.0;
-  vec2 d = abs(p - frame.water.zw) / (0.5 * frame.water.y);
+vec2 cascade_uv(int i, vec2 p) { return (p - frame.cascades[i].yz) / frame.cascades[i].x + 0.5; }
+
+float cascade_weight(int i, vec2 p) {
+  if (frame.cascades[i].w > 0.5) return 1.0;
+  vec2 d = abs(p - frame.cascades[i].yz) / (0.5 * frame.cascades[i].x);
   return 1.0 - smoothstep(0.7, 1.0, max(d.x, d.y));
 }
+
+// The loops are unrolled by hand with constant indices: lavapipe's LLVM 15
+// (Mesa 22.3) crashes compiling a sampler-array loop indexed by its counter.
+#ifdef SNELL_SURFACE_DISPLACEMENT
+vec3 cascade_displacement(int i, sampler2D tex, vec2 p) {
+  return textureLod(tex, cascade_uv(i, p), 0.0).xyz * cascade_weight(i, p);
+}
+// Sum of the cascades' displacements (dx, h, dz) at base position p.
+vec3 surface_displacement(vec2 p) {
+  int count = int(frame.water.y);
+  vec3 d = cascade_displacement(0, displacement_tex[0], p);
+  if (count > 1) d += cascade_displacement(1, displacement_tex[1], p);
+  if (count > 2) d += cascade_displacement(2, displacement_tex[2], p);
+  if (count > 3) d += cascade_displacement(3, displacement_tex[3], p);
+  return d;
+}
+#endif
+
+#ifdef SNELL_SURFACE_NORMALS
+// Slope (n.xz / n.y) of one cascade; the cascades' slopes add.
+vec2 cascade_slope(int i, sampler2D tex, vec2 p) {
+  vec3 n = texture(tex, cascade_uv(i, p)).xyz;
+  return n.xz / max(n.y, 1e-3) * cascade_weight(i, p);
+}
+vec3 surface_normal(vec2 p) {
+  int count = int(frame.water.y);
+  vec2 s = cascade_slope(0, normal_tex[0], p);
+  if (count > 1) s += cascade_slope(1, normal_tex[1], p);
+  if (count > 2) s += cascade_slope(2, normal_tex[2], p);
+  if (count > 3) s += cascade_slope(3, normal_tex[3], p);
+  return normalize(vec3(s.x, 1.0, s.y));
+}
+#endif
 
 #endif

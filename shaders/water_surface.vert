@@ -4,7 +4,8 @@
 #extension GL_GOOGLE_include_directive : require
 #include "shared/frame.h"
 layout(std140, binding = 0) uniform Frame { FrameUniforms frame; };
-layout(binding = 2) uniform sampler2D displacement_tex;
+layout(binding = 2) uniform sampler2D displacement_tex[SNELL_MAX_CASCADES];
+#define SNELL_SURFACE_DISPLACEMENT
 #include "water_surface.glsl"
 
 layout(location = 0) out vec3 world_pos;
@@ -20,7 +21,6 @@ void main() {
   bool clamped;
   vec3 p = projected_grid_point(frame.grid, uv, clamped) + frame.grid.origin.xyz;
   base_xz = p.xz;
-  vec3 disp = textureLod(displacement_tex, surface_uv(p.xz), 0.0).xyz * surface_weight(p.xz);
-  world_pos = p + disp;
+  world_pos = p + surface_displacement(p.xz);
   gl_Position = frame.view_proj * vec4(world_pos, 1.0);
 }

@@ -22,13 +22,15 @@ gpu::FrameUniforms make_frame_uniforms(const scene::Scene& s, const FrameLayout&
   u.sun_color = glm::vec4(glm::vec3(sun), float(std::cos(kSunAngularRadius)));
   u.env = glm::vec4(float(env.intensity), 0.0f, float(sky ? SNELL_ENV_SKY : SNELL_ENV_EXR), 0.0f);
 
-  u.water = glm::vec4(float(s.water.height_m), float(l.surface_size_m), float(l.surface_centre.x),
-                      float(l.surface_centre.y));
+  u.water = glm::vec4(float(s.water.height_m), float(l.cascades.size()), l.has_water ? 1.0f : 0.0f, 0.0f);
+  for (size_t i = 0; i < l.cascades.size() && i < SNELL_MAX_CASCADES; ++i) {
+    const auto& c = l.cascades[i];
+    u.cascades[i] = glm::vec4(float(c.size_m), float(c.centre.x), float(c.centre.y), c.tiles ? 1.0f : 0.0f);
+  }
   // Light scattered up out of the water body: a deep-ocean albedo (blue-green)
   // times the mean sky radiance. Stands in for the refraction target.
   const glm::dvec3 albedo(0.004, 0.016, 0.024);
   u.water_color = glm::vec4(glm::vec3(albedo * l.env_mean * env.intensity), 0.02f);  // F0 of water (n = 1.333)
-  u.surface = glm::vec4(l.surface_tiles ? 1.0f : 0.0f, l.has_water ? 1.0f : 0.0f, 0.0f, 0.0f);
   u.grid = l.grid;
   u.viewport = glm::vec4(float(l.width), float(l.height), 1.0f / float(l.width), 1.0f / float(l.height));
   return u;

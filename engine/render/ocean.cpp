@@ -80,14 +80,12 @@ double ocean_loop_period(const water::OceanParams& p) {
 
 Ocean::Ocean(const vk::Context& ctx, Executor& executor, const scene::Water& water, const std::string& origin)
     : ctx_(ctx), origin_(origin), params_(checked(ocean_params(water), origin)) {
-  if (water.cascades > 1)
-    warnings_.push_back(fmt::format("{}: water.cascades = {}: the FFT ocean renders 1 cascade (patch {} m) for now",
-                                    origin, water.cascades, water.patch_m));
   build(executor);
 }
 
-Ocean::Ocean(const vk::Context& ctx, Executor& executor, const water::OceanParams& p, const std::string& origin)
-    : ctx_(ctx), origin_(origin), params_(checked(p, origin)) {
+Ocean::Ocean(const vk::Context& ctx, Executor& executor, const water::OceanParams& p, const std::string& origin,
+             const OceanBand& band)
+    : ctx_(ctx), origin_(origin), band_(band), params_(checked(p, origin)) {
   build(executor);
 }
 
@@ -104,6 +102,11 @@ void Ocean::build(Executor& executor) {
   const int n = grid.n;
   const double omega0 = water::kTwoPi / params_.loop_period_s;
   const double dk = water::kTwoPi / params_.patch_m;
+  for (int iz = 0; iz < n; ++iz)  // keep only this cascade's band
+    for (int ix = 0; ix < n; ++ix) {
+      const double k = dk * std::hypot(double(water::wave_index(ix, n)), double(water::wave_index(iz, n)));
+      if (k < band_.k_min || k >= band_.k_max) grid.h0[size_t(iz) * n + ix] = 0.0;
+    }
   reference_ = water::to_double(water::to_float(grid));
   index_.assign(grid.omega.size(), 0);
   max_index_ = 0;
@@ -161,13 +164,16 @@ passes::SurfaceImages Ocean::add(graph::Graph& g, double t) const {
     cs[2 * m + 1] = float(std::sin(phi));
   }
   const auto& s = h0_.spec();
-  h0_h_ = g.import_image("ocean_h0", graph::ImageDesc{s.format, s.width, s.height, s.layers}, kStorageRead,
+  const std::string& sfx = band_.suffix;
+  h0_h_ = g.import_image("ocean_h0" + sfx, graph::ImageDesc{s.format, s.width, s.height, s.layers}, kStorageRead,
                          kStorageRead, false);
-  phases_h_ = g.import_buffer("ocean_phases", {table.size()}, kHostWritten, {}, false);
-  auto spectrum = spectrum_pass_->add(g, h0_h_, phases_h_, n_, float(params_.choppiness));
-  auto fields = fft_->add(g, spectrum, 2, true, "ocean_fft");
+  phases_h_ = g.import_buffer("ocean_phases" + sfx, {table.size()}, kHostWritten, {}, false);
+  auto spectrum = spectrum_pass_->add(g, h0_h_, phases_h_, n_, float(params_.choppiness), sfx);
+  auto fields = fft_->add(g, spectrum, 2, true, "ocean_fft" + sfx);
   const double half_texel = params_.patch_m / (2.0 * n_);
-  return combine_pass_->add(g, fields, n_, params_.patch_m, glm::dvec2(-half_texel, -half_texel));
+  auto surface = combine_pass_->add(g, fields, n_, params_.patch_m, glm::dvec2(-half_texel, -half_texel), sfx);
+  surface.tiles = true;
+  return surface;
 }
 
 void Ocean::bind(Executor& executor) const {

@@ -29,6 +29,7 @@
 
 #include <array>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -50,6 +51,15 @@ water::OceanParams ocean_params(const scene::Water& w);
 // quantisation shifts its frequency by < 1.6 %), at most 1e4 s.
 double ocean_loop_period(const water::OceanParams& p);
 
+// One cascade of a multi-cascade ocean: the wavenumber band [k_min, k_max)
+// (rad/m) this patch carries (h0 is zero outside it, so cascades do not count
+// energy twice) and the suffix that names its passes and images.
+struct OceanBand {
+  double k_min = 0;
+  double k_max = std::numeric_limits<double>::infinity();
+  std::string suffix;
+};
+
 class Ocean {
 public:
   // origin names the scene in error messages. Throws snell::Error (BadInput)
@@ -57,7 +67,8 @@ public:
   // exceeds the device's limits.
   Ocean(const vk::Context& ctx, Executor& executor, const scene::Water& water, const std::string& origin);
   // Directly from OceanParams (tests); p.loop_period_s <= 0 picks ocean_loop_period(p).
-  Ocean(const vk::Context& ctx, Executor& executor, const water::OceanParams& p, const std::string& origin);
+  Ocean(const vk::Context& ctx, Executor& executor, const water::OceanParams& p, const std::string& origin,
+        const OceanBand& band = {});
   ~Ocean();
   Ocean(const Ocean&) = delete;
   Ocean& operator=(const Ocean&) = delete;
@@ -82,6 +93,7 @@ private:
 
   const vk::Context& ctx_;
   std::string origin_;
+  OceanBand band_;
   water::OceanParams params_;
   uint32_t n_ = 0;
   water::OceanSpectrumGridD reference_;

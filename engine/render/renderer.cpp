@@ -3,6 +3,7 @@
 #include "engine/image/exr_read.hpp"
 #include "engine/render/env_cube.hpp"
 #include "engine/render/frame_uniforms.hpp"
+#include "engine/render/ocean_cascades.hpp"
 #include "engine/render/upload.hpp"
 #include "passes/background_pass.hpp"
 #include "passes/capture_pass.hpp"
@@ -53,13 +54,6 @@ double snap(double v, double step) { return std::floor(v / step) * step; }
 Renderer::Renderer(const vk::Context& ctx, const scene::Scene& scene, VkFormat display_format)
     : ctx_(ctx), scene_(scene), width_(uint32_t(scene.render.width)), height_(uint32_t(scene.render.height)),
       executor_(ctx) {
-  if (scene_.water.enabled && scene_.water.model == scene::Water::Model::Fft)
-    fail(ErrorKind::Unsupported, "{}: water.model 'fft' is not available in this build yet; use 'sines' or 'gerstner'",
-         scene_.source.string());
-  if (scene_.water.waves.size() > SNELL_MAX_WAVES)
-    bad_input("{}: water.waves has {} entries; at most {} are supported", scene_.source.string(),
-              scene_.water.waves.size(), SNELL_MAX_WAVES);
-
   linear_clamp_ = vk::make_sampler(ctx, "linear clamp", VK_FILTER_LINEAR, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE);
   linear_repeat_ = vk::make_sampler(ctx, "linear repeat", VK_FILTER_LINEAR, VK_SAMPLER_ADDRESS_MODE_REPEAT);
   upload_environment();
@@ -70,29 +64,53 @@ Renderer::Renderer(const vk::Context& ctx, const scene::Scene& scene, VkFormat d
                          vk::MemoryUse::Readback, "capture_readback");
   background_pass_ = std::make_unique<passes::BackgroundPass>(ctx);
   tonemap_pass_ = std::make_unique<passes::TonemapPass>(ctx, display_format);
-  if (scene_.water.enabled) {
-    waves_ = vk::Buffer(ctx, sizeof(gpu::WaveSet), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, vk::MemoryUse::Upload, "waves");
-    waves_pass_ = std::make_unique<passes::WaterWavesPass>(ctx);
-    surface_pass_ = std::make_unique<passes::WaterSurfacePass>(ctx);
-    if (scene_.water.model == scene::Water::Model::Gerstner) {
-      auto lim = water::limit_steepness(scene_waves(scene_.water));
-      if (!lim.warning.empty()) warnings_.push_back(lim.warning);
-    }
-    // Displacement bounds of the wave set, for the projected grid's range.
-    double amp = 0, horizontal = 0;
-    auto bounded = scene_waves(scene_.water);
-    if (scene_.water.model == scene::Water::Model::Gerstner) bounded = water::limit_steepness(bounded).waves;
-    for (auto& w : bounded) {
-      amp += std::abs(w.amplitude_m);
-      if (scene_.water.model == scene::Water::Model::Gerstner) horizontal += std::abs(w.steepness * w.amplitude_m);
-    }
-    volume_ = {scene_.water.height_m, amp, amp, horizontal};
-    double lambda_min = 1e9;
-    for (auto& w : scene_.water.waves) lambda_min = std::min(lambda_min, w.wavelength_m);
-    if (scene_.water.waves.empty()) lambda_min = 1.0;
-    // At least 4 texels per shortest wavelength, at most 2 km across.
-    surface_size_m_ = std::clamp(kSurfaceResolution * lambda_min / 4.0, 16.0, 2000.0);
+  if (!scene_.water.enabled) return;
+  surface_pass_ = std::make_unique<passes::WaterSurfacePass>(ctx);
+  if (scene_.water.model == scene::Water::Model::Fft) setup_ocean();
+  else setup_waves();
+}
+
+void Renderer::setup_waves() {
+  if (scene_.water.waves.size() > SNELL_MAX_WAVES)
+    bad_input("{}: water.waves has {} entries; at most {} are supported", scene_.source.string(),
+              scene_.water.waves.size(), SNELL_MAX_WAVES);
+  waves_ = vk::Buffer(ctx_, sizeof(gpu::WaveSet), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, vk::MemoryUse::Upload, "waves");
+  waves_pass_ = std::make_unique<passes::WaterWavesPass>(ctx_);
+  const bool gerstner = scene_.water.model == scene::Water::Model::Gerstner;
+  auto waves = scene_waves(scene_.water);
+  if (gerstner) {
+    auto lim = water::limit_steepness(waves);
+    if (!lim.warning.empty()) warnings_.push_back(lim.warning);
+    waves = lim.waves;
   }
+  // Displacement bounds of the wave set, for the projected grid's range.
+  double amp = 0, horizontal = 0;
+  for (auto& w : waves) {
+    amp += std::abs(w.amplitude_m);
+    if (gerstner) horizontal += std::abs(w.steepness * w.amplitude_m);
+  }
+  volume_ = {scene_.water.height_m, amp, amp, horizontal};
+  double lambda_min = 1e9;
+  for (auto& w : scene_.water.waves) lambda_min = std::min(lambda_min, w.wavelength_m);
+  if (scene_.water.waves.empty()) lambda_min = 1.0;
+  // At least 4 texels per shortest wavelength, at most 2 km across.
+  surface_size_m_ = std::clamp(kSurfaceResolution * lambda_min / 4.0, 16.0, 2000.0);
+}
+
+void Renderer::setup_ocean() {
+  const std::string origin = scene_.source.string();
+  // The first Ocean validates the scene's water fields and names them in errors.
+  auto base = ocean_params(scene_.water);
+  double variance = 0;
+  for (const auto& c : plan_cascades(base, scene_.water.cascades)) {
+    oceans_.push_back(std::make_unique<Ocean>(ctx_, executor_, c.params, origin, c.band));
+    for (const auto& h : oceans_.back()->reference_grid().h0) variance += 2.0 * std::norm(h);
+  }
+  // Bounds for the projected grid: 4.5 standard deviations of the summed
+  // height (a Gaussian field over ~1e5 samples stays inside), times the
+  // choppiness horizontally.
+  const double bound = 4.5 * std::sqrt(variance);
+  volume_ = {scene_.water.height_m, bound, bound, bound * std::abs(scene_.water.choppiness)};
 }
 
 Renderer::~Renderer() = default;
@@ -133,6 +151,7 @@ FrameGraph Renderer::build_frame(double t, bool capture, const std::optional<Dis
   FrameGraph f;
   auto& g = f.graph;
   grid_visible_ = false;
+  water_drawn_ = false;
   grid_on_screen_ = 0;
   waves_h_ = {};
   readback_h_ = {};
@@ -151,18 +170,23 @@ FrameGraph Renderer::build_frame(double t, bool capture, const std::optional<Dis
     const auto grid = water::build_projected_grid(cam.view_proj, cam.position, volume_);
     layout.grid = water::to_gpu(grid, volume_, cam.position, kGridVertices);
     grid_visible_ = grid.visible;
+    water_drawn_ = grid.visible;
     grid_on_screen_ = grid.visible ? water::on_screen_fraction(grid, cam.view_proj, volume_.height_m, 64) : 0.0;
     // Nothing is declared when the frustum misses the water volume.
     if (grid.visible) {
-      const glm::dvec2 cam_xz(scene_.camera.position.x, scene_.camera.position.z);
-      const double texel = surface_size_m_ / kSurfaceResolution;
-      surface_centre_ = {snap(cam_xz.x, texel), snap(cam_xz.y, texel)};
-      layout.surface_size_m = surface_size_m_;
-      layout.surface_centre = surface_centre_;
-      update_waves(t);
-      waves_h_ = g.import_buffer("waves", {sizeof(gpu::WaveSet)}, kHostWritten, {}, false);
-      auto surface = waves_pass_->add(g, waves_h_, kSurfaceResolution, surface_size_m_, surface_centre_);
-      hdr = surface_pass_->add(g, in, surface, hdr, kGridVertices);
+      std::vector<passes::SurfaceImages> surfaces;
+      if (!oceans_.empty()) {
+        for (const auto& o : oceans_) surfaces.push_back(o->add(g, t));
+      } else {
+        const glm::dvec2 cam_xz(scene_.camera.position.x, scene_.camera.position.z);
+        const double texel = surface_size_m_ / kSurfaceResolution;
+        const glm::dvec2 centre{snap(cam_xz.x, texel), snap(cam_xz.y, texel)};
+        update_waves(t);
+        waves_h_ = g.import_buffer("waves", {sizeof(gpu::WaveSet)}, kHostWritten, {}, false);
+        surfaces.push_back(waves_pass_->add(g, waves_h_, kSurfaceResolution, surface_size_m_, centre));
+      }
+      for (const auto& s : surfaces) layout.cascades.push_back({s.size_m, s.centre, s.tiles});
+      hdr = surface_pass_->add(g, in, surfaces, hdr, kGridVertices);
     }
   }
   auto uniforms = make_frame_uniforms(scene_, layout);
@@ -189,6 +213,8 @@ void Renderer::record(FrameGraph& f, VkCommandBuffer cmd) {
   executor_.bind_image(env_h_, environment_.get(), environment_.spec());
   executor_.bind_buffer(uniforms_h_, uniforms_.get());
   if (waves_h_.valid()) executor_.bind_buffer(waves_h_, waves_.get());
+  if (water_drawn_)
+    for (const auto& o : oceans_) o->bind(executor_);
   if (readback_h_.valid()) executor_.bind_buffer(readback_h_, readback_.get());
   if (display_) executor_.bind_image(display_h_, display_->image, display_->spec);
   executor_.record(f.graph, f.compiled, cmd);

@@ -5,6 +5,7 @@
 // scene without water declares no water passes.
 #include "engine/image/float_image.hpp"
 #include "engine/render/executor.hpp"
+#include "engine/render/ocean.hpp"
 #include "engine/scene/scene.hpp"
 #include "engine/vk/pipeline.hpp"
 #include "water/projected_grid.hpp"
@@ -68,6 +69,8 @@ public:
 
 private:
   void upload_environment();
+  void setup_waves();   // sines / Gerstner
+  void setup_ocean();   // FFT cascades
   void update_waves(double t);
 
   const vk::Context& ctx_;
@@ -79,6 +82,7 @@ private:
   glm::dvec3 env_mean_{0};
   vk::Buffer uniforms_, waves_, readback_;
   std::unique_ptr<passes::WaterWavesPass> waves_pass_;
+  std::vector<std::unique_ptr<Ocean>> oceans_;  // FFT: one per cascade
   std::unique_ptr<passes::BackgroundPass> background_pass_;
   std::unique_ptr<passes::WaterSurfacePass> surface_pass_;
   std::unique_ptr<passes::TonemapPass> tonemap_pass_;
@@ -90,8 +94,8 @@ private:
   water::WaterVolume volume_{};
   double surface_size_m_ = 0;
   bool grid_visible_ = false;
+  bool water_drawn_ = false;
   double grid_on_screen_ = 0;
-  glm::dvec2 surface_centre_{0};
 };
 
 } // namespace snell::render

@@ -17,7 +17,7 @@ UniqueShaderModule make_module(const Context& ctx, std::span<const uint32_t> spi
 void make_layout(const Context& ctx, const std::string& name, const std::vector<Binding>& bindings,
                  uint32_t push_bytes, VkShaderStageFlags push_stages, Pipeline& p) {
   std::vector<VkDescriptorSetLayoutBinding> b;
-  for (auto& x : bindings) b.push_back({x.binding, x.type, 1, x.stages, nullptr});
+  for (auto& x : bindings) b.push_back({x.binding, x.type, x.count, x.stages, nullptr});
   VkDescriptorSetLayoutCreateInfo dci{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
   dci.flags = VK_DESCRIPTOR_SET_LAYOUT_CREATE_PUSH_DESCRIPTOR_BIT_KHR;
   dci.bindingCount = uint32_t(b.size());
@@ -134,8 +134,8 @@ Pipeline make_graphics_pipeline(const Context& ctx, const std::string& name, con
 }
 
 PushDescriptors& PushDescriptors::sampled(uint32_t binding, VkImageView view, VkSampler sampler,
-                                          VkImageLayout layout) {
-  entries_.push_back({binding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, images_.size()});
+                                          VkImageLayout layout, uint32_t element) {
+  entries_.push_back({binding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, images_.size(), element});
   images_.push_back({sampler, view, layout});
   return *this;
 }
@@ -160,6 +160,7 @@ void PushDescriptors::push(const Context& ctx, VkCommandBuffer cmd, const Pipeli
   for (auto& e : entries_) {
     VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
     w.dstBinding = e.binding;
+    w.dstArrayElement = e.element;
     w.descriptorCount = 1;
     w.descriptorType = e.type;
     if (e.type == VK_DESCRIPTOR_TYPE_STORAGE_BUFFER || e.type == VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER)

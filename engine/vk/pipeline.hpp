@@ -12,6 +12,7 @@ struct Binding {
   uint32_t binding;
   VkDescriptorType type;
   VkShaderStageFlags stages;
+  uint32_t count = 1;  // array size
 };
 
 struct Pipeline {
@@ -49,7 +50,7 @@ Pipeline make_graphics_pipeline(const Context& ctx, const std::string& name, con
 class PushDescriptors {
 public:
   PushDescriptors& sampled(uint32_t binding, VkImageView view, VkSampler sampler,
-                           VkImageLayout layout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+                           VkImageLayout layout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, uint32_t element = 0);
   PushDescriptors& storage_image(uint32_t binding, VkImageView view);
   PushDescriptors& storage_buffer(uint32_t binding, VkBuffer buffer, VkDeviceSize size = VK_WHOLE_SIZE);
   PushDescriptors& uniform_buffer(uint32_t binding, VkBuffer buffer, VkDeviceSize size = VK_WHOLE_SIZE);
@@ -58,7 +59,7 @@ public:
 private:
   std::vector<VkDescriptorImageInfo> images_;
   std::vector<VkDescriptorBufferInfo> buffers_;
-  struct Entry { uint32_t binding; VkDescriptorType type; size_t index; };
+  struct Entry { uint32_t binding; VkDescriptorType type; size_t index; uint32_t element = 0; };
   std::vector<Entry> entries_;
 };
 

@@ -2,17 +2,17 @@
 // image2DArray). One workgroup transforms one line (a row, or a column when
 // COLUMNS) of N texels of one layer; each texel holds two complex numbers
 // (r,g) and (b,a), transformed together. Stockham autosort, all log2(N) stages
-// in shared memory: radix-8 stages, then one radix-2/4 stage for the remainder.
-// Each of the N/8 invocations owns 8 elements per stage.
+// in shared memory: radix-16 stages, then one radix-2/4/8 stage for the
+// remainder. Each of the N/16 invocations owns 16 elements per stage.
 // Only the inverse (e^{+i...}) is implemented; the forward transform is
 // conj(inverse(conj(x))), applied on load/store (pc.conj = -1).
 // Twiddles: tw[m] = e^{+2 pi i m / N}, computed in double on the CPU.
 #extension GL_EXT_scalar_block_layout : require
 
-layout(local_size_x_id = 0) in;               // N / 8
+layout(local_size_x_id = 0) in;                // N / 16
 layout(constant_id = 1) const uint N = 64;
-layout(constant_id = 2) const uint STAGES8 = 2; // radix-8 stages
-layout(constant_id = 3) const uint REM = 1;     // last stage radix (1 = none, 2 or 4)
+layout(constant_id = 2) const uint STAGES16 = 1; // radix-16 stages
+layout(constant_id = 3) const uint REM = 4;      // last stage radix (1 = none, 2, 4 or 8)
 layout(constant_id = 4) const bool COLUMNS = false;
 
 #ifdef FFT_ARRAY
@@ -33,9 +33,10 @@ shared vec4 sdata[N];
 vec4 cmul(vec4 v, vec2 w) { return vec4(v.x * w.x - v.y * w.y, v.x * w.y + v.y * w.x, v.z * w.x - v.w * w.y, v.z * w.y + v.w * w.x); }
 vec4 mul_i(vec4 v) { return vec4(-v.y, v.x, -v.w, v.z); }
 
-const uint T = N / 8;
+const uint T = N / 16;
 
 // All indices into v[] are compile-time constants (no scratch memory on CPU drivers).
+// Inverse DFTs (W_R = e^{+2 pi i / R}), in place, natural output order.
 void dft2(inout vec4 a, inout vec4 b) {
   vec4 t = a; a = t + b; b = t - b;
 }
@@ -43,20 +44,50 @@ void dft4(inout vec4 a0, inout vec4 a1, inout vec4 a2, inout vec4 a3) {
   vec4 t0 = a0 + a2, t1 = a0 - a2, t2 = a1 + a3, t3 = mul_i(a1 - a3);
   a0 = t0 + t2; a2 = t0 - t2; a1 = t1 + t3; a3 = t1 - t3;
 }
-void dft8(inout vec4 v[8]) {
-  const float h = 0.70710678118654752;
-  // inverse DFT-8 (W8 = e^{+i pi/4}) as two DFT-4 (even, odd) and one radix-2 layer
-  vec4 e0 = v[0], e1 = v[2], e2 = v[4], e3 = v[6];
-  vec4 o0 = v[1], o1 = v[3], o2 = v[5], o3 = v[7];
-  dft4(e0, e1, e2, e3);
-  dft4(o0, o1, o2, o3);
-  o1 = cmul(o1, vec2(h, h));
-  o2 = mul_i(o2);
-  o3 = cmul(o3, vec2(-h, h));
-  v[0] = e0 + o0; v[4] = e0 - o0;
-  v[1] = e1 + o1; v[5] = e1 - o1;
-  v[2] = e2 + o2; v[6] = e2 - o2;
-  v[3] = e3 + o3; v[7] = e3 - o3;
+const float H = 0.70710678118654752;  // cos(pi/4)
+const float C1 = 0.92387953251128674; // cos(pi/8)
+const float S1 = 0.38268343236508977; // sin(pi/8)
+void dft8(inout vec4 a0, inout vec4 a1, inout vec4 a2, inout vec4 a3, inout vec4 a4, inout vec4 a5, inout vec4 a6,
+          inout vec4 a7) {
+  dft4(a0, a2, a4, a6);  // even
+  dft4(a1, a3, a5, a7);  // odd
+  a3 = cmul(a3, vec2(H, H));
+  a5 = mul_i(a5);
+  a7 = cmul(a7, vec2(-H, H));
+  const vec4 e0 = a0, e1 = a2, e2 = a4, e3 = a6, o0 = a1, o1 = a3, o2 = a5, o3 = a7;
+  a0 = e0 + o0; a4 = e0 - o0;
+  a1 = e1 + o1; a5 = e1 - o1;
+  a2 = e2 + o2; a6 = e2 - o2;
+  a3 = e3 + o3; a7 = e3 - o3;
+}
+// 4 x 4: n = 4 n1 + n2, k = k1 + 4 k2.
+void dft16(inout vec4 v[16]) {
+  for (uint n2 = 0; n2 < 4; ++n2) dft4(v[n2], v[n2 + 4], v[n2 + 8], v[n2 + 12]);  // -> v[n2 + 4 k1]
+  v[5] = cmul(v[5], vec2(C1, S1));   // W^1
+  v[6] = cmul(v[6], vec2(H, H));     // W^2
+  v[7] = cmul(v[7], vec2(S1, C1));   // W^3
+  v[9] = cmul(v[9], vec2(H, H));     // W^2
+  v[10] = mul_i(v[10]);              // W^4
+  v[11] = cmul(v[11], vec2(-H, H));  // W^6
+  v[13] = cmul(v[13], vec2(S1, C1)); // W^3
+  v[14] = cmul(v[14], vec2(-H, H));  // W^6
+  v[15] = cmul(v[15], vec2(-C1, -S1)); // W^9
+  for (uint k1 = 0; k1 < 4; ++k1) dft4(v[4 * k1], v[4 * k1 + 1], v[4 * k1 + 2], v[4 * k1 + 3]);  // X[k1 + 4 k2] in v[4 k1 + k2]
+  vec4 t[16] = v;
+  for (uint k = 0; k < 16; ++k) v[k] = t[4 * (k % 4) + k / 4];
+}
+
+// Twiddles w^r, r = 0..15, for w = tw[step]: four exact table entries, the rest
+// as products of at most three of them (error a few float ulp).
+void twiddle16(inout vec4 v[16], uint step) {
+  const vec2 w1 = tw[step], w2 = tw[2 * step], w4 = tw[4 * step], w8 = tw[8 * step];
+  const vec2 w3 = cmul(vec4(w1, 0, 0), w2).xy, w5 = cmul(vec4(w1, 0, 0), w4).xy, w6 = cmul(vec4(w2, 0, 0), w4).xy;
+  const vec2 w7 = cmul(vec4(w3, 0, 0), w4).xy;
+  v[1] = cmul(v[1], w1); v[2] = cmul(v[2], w2); v[3] = cmul(v[3], w3); v[4] = cmul(v[4], w4);
+  v[5] = cmul(v[5], w5); v[6] = cmul(v[6], w6); v[7] = cmul(v[7], w7); v[8] = cmul(v[8], w8);
+  v[9] = cmul(cmul(v[9], w1), w8); v[10] = cmul(cmul(v[10], w2), w8); v[11] = cmul(cmul(v[11], w3), w8);
+  v[12] = cmul(cmul(v[12], w4), w8); v[13] = cmul(cmul(v[13], w5), w8); v[14] = cmul(cmul(v[14], w6), w8);
+  v[15] = cmul(cmul(v[15], w7), w8);
 }
 
 void main() {
@@ -65,50 +96,48 @@ void main() {
   const int layer = int(gl_WorkGroupID.z);
   const vec4 cj = vec4(1.0, pc.conj, 1.0, pc.conj);
   const bool has_rem = REM > 1;
-  vec4 v[8];
+  vec4 v[16];
   // Stockham stage of radix R with sub-length Ns: butterfly j reads elements
   // j + r N/R, multiplies element r by tw[(j mod Ns) r N/(Ns R)], does a DFT-R
   // and writes element r to (j - j mod Ns) R + j mod Ns + r Ns.
-  // Radix-8 stages: butterfly j = tid.
-  for (uint r = 0; r < 8; ++r) v[r] = imageLoad(src, FFT_COORD(int(tid + r * T))) * cj;
+  // Radix-16 stages: butterfly j = tid.
+  for (uint r = 0; r < 16; ++r) v[r] = imageLoad(src, FFT_COORD(int(tid + r * T))) * cj;
   uint Ns = 1;
-  for (uint s = 0; s < STAGES8; ++s) {
-    const bool last = !has_rem && s + 1 == STAGES8;
+  for (uint s = 0; s < STAGES16; ++s) {
+    const bool last = !has_rem && s + 1 == STAGES16;
     if (s > 0) {
-      for (uint r = 0; r < 8; ++r) v[r] = sdata[tid + r * T];
+      for (uint r = 0; r < 16; ++r) v[r] = sdata[tid + r * T];
       if (!last) barrier();  // everyone has read before sdata is overwritten
     }
     const uint k = tid & (Ns - 1);
-    const uint step = k * (T / Ns);
-    for (uint r = 1; r < 8; ++r) v[r] = cmul(v[r], tw[step * r]);
-    dft8(v);
-    const uint d = (tid - k) * 8 + k;
+    if (s > 0) twiddle16(v, k * (T / Ns));  // k = 0 in the first stage
+    dft16(v);
+    const uint d = (tid - k) * 16 + k;
     if (last) {
-      for (uint r = 0; r < 8; ++r) imageStore(dst, FFT_COORD(int(d + r * Ns)), v[r] * cj);
+      for (uint r = 0; r < 16; ++r) imageStore(dst, FFT_COORD(int(d + r * Ns)), v[r] * cj);
     } else {
-      for (uint r = 0; r < 8; ++r) sdata[d + r * Ns] = v[r];
+      for (uint r = 0; r < 16; ++r) sdata[d + r * Ns] = v[r];
       barrier();
     }
-    Ns *= 8;
+    Ns *= 16;
   }
   // Last stage, radix REM (Ns = N / REM, so k = j, twiddle index j r, output j + r Ns):
-  // 8 / REM butterflies j = tid + b T reading elements tid + (b + r 8/REM) T.
-  if (REM == 4) {
-    for (uint q = 0; q < 8; ++q) v[q] = sdata[tid + q * T];  // v[b + 2 r] = element (b, r)
-    for (uint b = 0; b < 2; ++b) {
+  // B = 16 / REM butterflies j = tid + b T; element (b, r) = tid + (b + B r) T is v[b + B r].
+  if (has_rem) {
+    const uint B = 16 / REM;
+    for (uint q = 0; q < 16; ++q) v[q] = sdata[tid + q * T];
+    for (uint b = 0; b < B; ++b) {
       const uint j = tid + b * T;
-      for (uint r = 1; r < 4; ++r) v[b + 2 * r] = cmul(v[b + 2 * r], tw[j * r]);
-      dft4(v[b], v[b + 2], v[b + 4], v[b + 6]);
-      for (uint r = 0; r < 4; ++r) imageStore(dst, FFT_COORD(int(j + r * Ns)), v[b + 2 * r] * cj);
+      for (uint r = 1; r < REM; ++r) v[b + B * r] = cmul(v[b + B * r], tw[j * r]);
     }
-  } else if (REM == 2) {
-    for (uint q = 0; q < 8; ++q) v[q] = sdata[tid + q * T];  // v[b + 4 r] = element (b, r)
-    for (uint b = 0; b < 4; ++b) {
-      const uint j = tid + b * T;
-      v[b + 4] = cmul(v[b + 4], tw[j]);
-      dft2(v[b], v[b + 4]);
-      imageStore(dst, FFT_COORD(int(j)), v[b] * cj);
-      imageStore(dst, FFT_COORD(int(j + Ns)), v[b + 4] * cj);
+    if (REM == 8) {
+      for (uint b = 0; b < 2; ++b) dft8(v[b], v[b + 2], v[b + 4], v[b + 6], v[b + 8], v[b + 10], v[b + 12], v[b + 14]);
+    } else if (REM == 4) {
+      for (uint b = 0; b < 4; ++b) dft4(v[b], v[b + 4], v[b + 8], v[b + 12]);
+    } else {
+      for (uint b = 0; b < 8; ++b) dft2(v[b], v[b + 8]);
     }
+    for (uint b = 0; b < B; ++b)
+      for (uint r = 0; r < REM; ++r) imageStore(dst, FFT_COORD(int(tid + b * T + r * Ns)), v[b + B * r] * cj);
   }
 }

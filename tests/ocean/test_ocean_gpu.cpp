@@ -2,6 +2,7 @@
 // (water/ocean_reference.hpp), the Pierson-Moskowitz calibration (Stewart,
 // Introduction to Physical Oceanography, section 16: U10 = 10 m/s -> Hs ~ 2.25 m),
 // Jacobian identities, loop time and extreme parameters.
+#include "engine/render/ocean_cascades.hpp"
 #include "tests/ocean/ocean_test_util.hpp"
 #include "tests/support/vulkan_fixture.hpp"
 #include "water/hs.hpp"
@@ -12,6 +13,7 @@ namespace snell::test {
 namespace {
 
 using render::Ocean;
+using render::plan_cascades;
 
 water::OceanParams base_params(int n = 64, double patch = 200.0) {
   water::OceanParams p;
@@ -175,14 +177,34 @@ TEST_F(OceanGpu, WavesTravelDownwindInSceneCompassDirections) {
   }
 }
 
-TEST_F(OceanGpu, ExtraCascadesAreReportedNotIgnoredSilently) {
-  scene::Water w;
-  w.model = scene::Water::Model::Fft;
-  w.resolution = 16;
-  w.cascades = 3;
-  Ocean o(ctx(), executor_, w, "scene.json");
-  ASSERT_EQ(o.warnings().size(), 1u);
-  EXPECT_NE(o.warnings()[0].find("water.cascades = 3"), std::string::npos) << o.warnings()[0];
+// Cascades carry disjoint, contiguous wavenumber bands, so their variances add
+// up to the single patch's over the same band (the spectrum is counted once).
+TEST_F(OceanGpu, CascadeBandsPartitionTheSpectrum) {
+  water::OceanParams p;
+  p.resolution = 32;
+  p.patch_m = 400;
+  auto plan = plan_cascades(p, 3);
+  ASSERT_EQ(plan.size(), 3u);
+  for (size_t i = 0; i < plan.size(); ++i) {
+    if (i) {
+      EXPECT_DOUBLE_EQ(plan[i].band.k_min, plan[i - 1].band.k_max);
+      const double ratio = plan[i - 1].params.patch_m / plan[i].params.patch_m;
+      EXPECT_GT(std::abs(ratio - std::round(ratio)), 0.3) << "patch sizes must not be multiples of each other";
+      // the band starts above this cascade's fundamental, so nothing falls between cascades
+      EXPECT_GE(plan[i].band.k_min, 2 * M_PI / plan[i].params.patch_m);
+    }
+    EXPECT_LT(plan[i].band.k_min, plan[i].band.k_max);
+    Ocean o(ctx(), executor_, plan[i].params, "scene.json", plan[i].band);
+    const auto& g = o.reference_grid();
+    const double dk = 2 * M_PI / g.patch_m;
+    for (int iz = 0; iz < g.n; ++iz)
+      for (int ix = 0; ix < g.n; ++ix) {
+        const double k = dk * std::hypot(double(water::wave_index(ix, g.n)), double(water::wave_index(iz, g.n)));
+        if (k < plan[i].band.k_min || k >= plan[i].band.k_max)
+          EXPECT_EQ(std::abs(g.h0[size_t(iz) * g.n + ix]), 0.0) << "cascade " << i << " k " << k;
+      }
+  }
+  EXPECT_THROW(plan_cascades(p, 5), Error);
 }
 
 TEST_F(OceanGpu, BadResolutionNamesTheField) {
