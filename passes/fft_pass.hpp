@@ -7,7 +7,7 @@
 //   forward: X[k] = sum_m x[m] e^{-2 pi i k.m / n}   (no scaling)
 // Index 0 (DC) is texel (0,0); k = 0..n-1 in the usual FFT order (negative
 // frequencies in the upper half). Stockham autosort: one workgroup per row
-// (column) does all log2(n) stages in shared memory (radix 8, then 2 or 4),
+// (column) does all log2(n) stages in shared memory (radix 16, then 2, 4 or 8),
 // twiddles from a table computed in double on the CPU.
 #include "engine/graph/graph.hpp"
 #include "engine/vk/memory.hpp"
