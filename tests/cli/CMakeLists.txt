@@ -21,6 +21,17 @@ snell_cli_test(scene_fields_help 0 "usage" ${SNELL_BIN} scene-fields --help)
 snell_cli_test(scene_fields 0 "camera.fov_y_deg" ${SNELL_BIN} scene-fields)
 snell_cli_test(devices 0 "\\[0\\]" ${SNELL_BIN} devices)
 
+snell_cli_test(water_help 0 "--out" ${SNELL_BIN} water --help)
+snell_cli_test(water_fft 0 "" ${SNELL_BIN} water ${CMAKE_SOURCE_DIR}/scenes/fft-ocean.json --time 2.5 --out ${TMP}/water.exr
+               --set water.resolution=64 --validate)
+snell_cli_test(water_bad_resolution 2 "water.resolution.*100" ${SNELL_BIN} water ${CMAKE_SOURCE_DIR}/scenes/fft-ocean.json
+               --out ${TMP}/w2.exr --set water.resolution=100)
+snell_cli_test(water_negative_wind 2 "water.wind_speed" ${SNELL_BIN} water ${CMAKE_SOURCE_DIR}/scenes/fft-ocean.json
+               --out ${TMP}/w3.exr --set water.wind_speed=-3)
+add_test(NAME cli.water_sidecar COMMAND python3 -c
+  "import json; d=json.load(open('${TMP}/water.json')); assert d['resolution'] == 64 and d['patch_m'] == 256, d; assert all(k in d for k in ('hs_full_spectrum_m', 'hs_band_m', 'hs_measured_m', 'water')), sorted(d); assert 0.5 < d['hs_measured_m'] / d['hs_band_m'] < 1.5, d; print('sidecar ok', d['hs_band_m'], d['hs_measured_m'])")
+set_tests_properties(cli.water_sidecar PROPERTIES DEPENDS cli.water_fft LABELS cli)
+
 # bad input: exit 2, message naming file / field / value
 snell_cli_test(missing_scene 2 "no-such-scene.json" ${SNELL_BIN} render ${TMP}/no-such-scene.json --out ${TMP}/o)
 snell_cli_test(invalid_json 2 "broken.json:3:" ${SNELL_BIN} render ${TMP}/broken.json --out ${TMP}/o)

@@ -94,6 +94,26 @@ TEST_F(RendererTest, GerstnerModelRenders) {
   EXPECT_GT(s.stddev, 0.01);
 }
 
+TEST_F(RendererTest, FftOceanRendersWithItsPasses) {
+  render::Renderer r(ctx(), default_scene(96, 54, {"water.model=fft", "water.resolution=64"}));
+  auto cap = r.capture(3.0);
+  auto s = rgb_stats(cap.radiance);
+  EXPECT_TRUE(s.finite);
+  EXPECT_GT(s.stddev, 0.01);
+  EXPECT_EQ(names(cap.passes), (std::vector<std::string>{"background", "ocean_spectrum", "ocean_fft_rows",
+                                                         "ocean_fft_cols", "ocean_combine", "water_surface",
+                                                         "capture"}));
+}
+
+TEST_F(RendererTest, FftCascadesEachGetTheirPasses) {
+  render::Renderer r(ctx(), default_scene(64, 32, {"water.model=fft", "water.resolution=32", "water.cascades=3"}));
+  auto cap = r.capture(1e7);
+  EXPECT_TRUE(rgb_stats(cap.radiance).finite);
+  auto scheduled = names(cap.passes);
+  for (auto c : {"_c0", "_c1", "_c2"})
+    EXPECT_NE(std::find(scheduled.begin(), scheduled.end(), std::string("ocean_combine") + c), scheduled.end()) << c;
+}
+
 TEST_F(RendererTest, CameraUnderWaterAndStraightDownStayFinite) {
   for (auto cam : {std::vector<std::string>{"camera.position=[0,-1,0]", "camera.target=[0,0,10]"},
                    std::vector<std::string>{"camera.position=[0,0,0]", "camera.target=[0,0,10]"},
