@@ -1,1 +1,16 @@
-# bench/
+# bench/: snell-bench-fft, our 2D FFT (passes/fft_pass) vs VkFFT on the same device.
+# VkFFT (Debian libvkfft-dev, header-only) is used here only, never in the engine or tests.
+find_package(glslang CONFIG QUIET)
+find_path(VKFFT_INCLUDE_DIR vkFFT.h)
+add_executable(snell-bench-fft fft_bench_main.cpp submit_timer.cpp snell_fft_bench.cpp vkfft_bench.cpp)
+target_link_libraries(snell-bench-fft PRIVATE snell_passes snell_render snell_scene nlohmann_json::nlohmann_json)
+if(glslang_FOUND AND VKFFT_INCLUDE_DIR)
+  target_include_directories(snell-bench-fft SYSTEM PRIVATE ${VKFFT_INCLUDE_DIR})
+  target_compile_definitions(snell-bench-fft PRIVATE SNELL_HAVE_VKFFT=1)
+  target_link_libraries(snell-bench-fft PRIVATE glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits
+                        Vulkan::Vulkan)
+  # vkFFT.h is a 33k-line header with many unused variables/parameters.
+  set_source_files_properties(vkfft_bench.cpp PROPERTIES COMPILE_OPTIONS "-w")
+else()
+  message(STATUS "snell-bench-fft: VkFFT or glslang not found, VkFFT column will be null")
+endif()
