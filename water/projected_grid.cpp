@@ -154,6 +154,17 @@ ProjectedGrid build_projected_grid(const glm::dmat4& camera_view_proj, const glm
   if (glm::length(heading) < 1e-6) heading = glm::dvec3(0, 0, -1);
   heading = glm::normalize(heading);
 
+  // Set the projector back along its heading until no footprint point sits
+  // close beside it: a point at lateral offset l and depth d lands at projector
+  // x = l / d, and one such point (typically the +-D expansion of the nearest
+  // water, beside the camera) would otherwise stretch the range over the whole
+  // grid and leave few vertices on screen.
+  const glm::dvec3 side = glm::normalize(glm::cross(heading, kUp));
+  double setback = 0;
+  for (const auto& q : pts)
+    setback = std::max(setback, std::abs(glm::dot(q - P, side)) / kMaxLateralSlope - glm::dot(q - P, heading));
+  P -= heading * setback;
+
   const double beta_min = kMinProjectorDepressionDeg * kPi / 180.0;
   double beta = std::clamp(-std::asin(std::clamp(fwd.y, -1.0, 1.0)), beta_min, kPi / 2);
   // Every footprint point at depth >= kFrontMargin * Hp: depth(beta) = d cos(beta) + Hp sin(beta)
@@ -198,6 +209,7 @@ ProjectedGrid build_projected_grid(const glm::dmat4& camera_view_proj, const glm
   g.range = range;
   g.projector_pos = P;
   g.projector_depression_deg = beta * 180.0 / kPi;
+  g.projector_setback_m = setback;
   g.ndc_range = {xmin, ymin, xmax, ymax};
   // Depth along the ray is n + t * n (near -> far is one unit of t); go 2x past the farthest point.
   g.max_ray_t = std::max(1.0, 2.0 * wmax / n);

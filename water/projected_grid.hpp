@@ -40,6 +40,7 @@ inline constexpr double kMinProjectorDepressionDeg = 2.0;  // projector looks at
 inline constexpr double kProjectorClearance_m = 0.01;      // projector height above h + up: this ...
 inline constexpr double kProjectorClearanceRel = 0.01;     // ... plus this fraction of (up + down)
 inline constexpr double kFrontMargin = 0.05;               // footprint depth >= this * projector height above h
+inline constexpr double kMaxLateralSlope = 2.0;            // projector set back until |lateral| / depth <= this for the footprint
 
 struct WaterVolume {
   double height_m = 0;      // base plane y = h (m)
@@ -57,6 +58,7 @@ struct ProjectedGrid {
   glm::dmat4 range{1.0};                // M_range
   glm::dvec3 projector_pos{0.0};
   double projector_depression_deg = 0;  // angle of the projector's axis below the horizon
+  double projector_setback_m = 0;       // how far the projector sits behind the camera (horizontally)
   glm::dvec4 ndc_range{0.0};            // xmin, ymin, xmax, ymax of the footprint in projector NDC
   double max_ray_t = 1;                 // ray parameter (units of near->far segment) beyond the farthest footprint point
   int footprint_points = 0;             // points that defined the range (after the +-D expansion)

@@ -37,22 +37,23 @@ const WaterVolume kRaised{12.5, 0.5, 0.5, 0.3};     // base plane not at y = 0
 //  not checked (-1) where the camera is inside or close to the displacement
 //  volume (water line, 1 mm, rough/extreme bounds at 2 m): the grid must reach
 //  water only crests make visible, and the base plane is seen edge-on or not at
-//  all, so few base-plane vertices are on screen by construction. Coverage is
-//  checked in every case.
+//  all, so few base-plane vertices are on screen by construction; the
+//  projector's setback (kMaxLateralSlope) keeps 7-20% there instead of <1%.
+//  Coverage is checked in every case.
 const Case kCases[] = {
     {"horizon_2m", {0, 2, 0}, 0, 0, 60, kCalm, true, 0.5},
-    {"horizon_2m_rough", {0, 2, 0}, 0, 0, 60, kRough, true, -1},
+    {"horizon_2m_rough", {0, 2, 0}, 0, 0, 60, kRough, true, 0.12},
     {"horizon_infinite_far", {3, 2, -7}, 0, 30, 60, kCalm, true, 0.5, 0.1, 0.0, true},
     {"slightly_down", {0, 2, 0}, -10, 45, 60, kCalm, true, 0.5},
     {"down_45", {5, 20, 5}, -45, 200, 70, kRough, true, 0.5},
     {"straight_down", {0, 10, 0}, -90, 0, 60, kCalm, true, 0.5},
-    {"straight_down_low_rough", {0, 3, 0}, -90, 30, 60, kRough, true, -1},
+    {"straight_down_low_rough", {0, 3, 0}, -90, 30, 60, kRough, true, 0.2},
     {"straight_up_narrow", {0, 2, 0}, 90, 0, 60, kCalm, false, -1},
     {"up_30_narrow", {0, 2, 0}, 30, 0, 40, kCalm, false, -1},
     {"up_50_wide_sees_water", {0, 2, 0}, 50, 0, 120, kCalm, true, 0.5},
     {"straight_up_inside_volume", {0, 0.1, 0}, 90, 0, 60, kCalm, true, -1},
-    {"water_line_horizon", {0, 0, 0}, 0, 0, 60, kCalm, true, -1},
-    {"water_line_down", {0, 0, 0}, -30, 10, 60, kCalm, true, -1},
+    {"water_line_horizon", {0, 0, 0}, 0, 0, 60, kCalm, true, 0.1},
+    {"water_line_down", {0, 0, 0}, -30, 10, 60, kCalm, true, 0.15},
     {"water_line_up", {0, 0, 0}, 30, 10, 60, kCalm, true, -1},
     {"under_horizon", {0, -2, 0}, 0, 0, 60, kCalm, true, 0.5},
     {"under_looking_up", {0, -3, 0}, 60, 120, 60, kCalm, true, 0.5},
@@ -60,9 +61,9 @@ const Case kCases[] = {
     {"under_looking_down", {0, -3, 0}, -60, 0, 60, kCalm, false, -1},
     {"height_10km_horizon", {100, 10000, 50}, 0, 0, 60, kRough, true, 0.8, 1.0, 200000.0},
     {"height_10km_down", {100, 10000, 50}, -60, 0, 60, kRough, true, 0.8, 1.0, 200000.0},
-    {"height_1mm_horizon", {0, 0.001, 0}, 0, 0, 60, kCalm, true, -1, 0.001, 5000.0},
+    {"height_1mm_horizon", {0, 0.001, 0}, 0, 0, 60, kCalm, true, 0.07, 0.001, 5000.0},
     {"height_1mm_flat", {0, 0.001, 0}, -5, 0, 60, WaterVolume{0, 0, 0, 0}, true, 0.5, 0.0005, 5000.0},
-    {"extreme_bounds_low", {0, 2, 0}, -10, 0, 60, kExtreme, true, -1},
+    {"extreme_bounds_low", {0, 2, 0}, -10, 0, 60, kExtreme, true, 0.08},
     {"extreme_bounds_high", {0, 500, 0}, -30, 0, 60, kExtreme, true, 0.5, 1.0, 50000.0},
     {"raised_plane_horizon", {0, 20, 0}, -2, 300, 75, kRaised, true, 0.5},
     {"raised_plane_low", {0, 14, 0}, -2, 300, 75, kRaised, true, -1},
