@@ -50,6 +50,12 @@ snell_cli_test(unknown_flag 2 "--bogus" ${SNELL_BIN} render ${SCENE} --out ${TMP
 snell_cli_test(missing_out 2 "--out" ${SNELL_BIN} render ${SCENE})
 snell_cli_test(unknown_command 2 "unknown command" ${SNELL_BIN} rendr)
 
+# The default scene switches water models through --set (validated).
+foreach(model sines gerstner fft)
+  snell_cli_test(default_${model} 0 "frame" ${SNELL_BIN} render ${SCENE} --out ${TMP}/m_${model} --size 64x36
+                 --set water.model=${model} --validate)
+endforeach()
+
 # Gerstner steepness above the no-loop limit renders, with a warning naming the sum.
 snell_cli_test(gerstner_steepness_warning 0 "warning: .*steepness" ${SNELL_BIN} render ${SCENE} --out ${TMP}/g --size 32x16
                --set water.model=gerstner --set water.waves.5.amplitude_m=0.3 --set water.waves.5.steepness=1)
