@@ -98,9 +98,11 @@ TEST_F(FftLayers, EveryFieldOfEveryLayerIsTransformed) {
   }
 }
 
-// Smallest and largest-but-one sizes the API accepts, and a non-default radix remainder.
-TEST_F(FftLayers, SmallSizes) {
-  for (uint32_t n : {16u, 32u}) {
+// The other sizes the API accepts (16: one radix-16 stage; 32: one radix-32
+// stage; 2048: 16 x 16 x 8, 32 KiB of shared memory) where the device allows.
+TEST_F(FftLayers, OtherSizes) {
+  for (uint32_t n : {16u, 32u, 2048u}) {
+    if (n * 16 > ctx().properties().limits.maxComputeSharedMemorySize) continue;
     passes::FftPass fft(ctx(), n);
     auto texels = random_texels(n, 1, 7 + n);
     auto out = run_fft(ctx(), fft, texels, 1, {true});
