@@ -1,6 +1,7 @@
 // snell render SCENE.json --out DIR [...]: headless frame capture.
 #include "apps/snell/commands.hpp"
 #include "engine/core/error.hpp"
+#include "engine/image/atomic_write.hpp"
 #include "engine/image/exr_write.hpp"
 #include "engine/image/png_write.hpp"
 #include "engine/image/tonemap.hpp"
@@ -10,7 +11,6 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <map>
 
 namespace snell::app {
@@ -21,17 +21,6 @@ double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   size_t n = v.size();
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
-void write_text(const std::filesystem::path& file, const std::string& text) {
-  auto tmp = file;
-  tmp += ".tmp";
-  {
-    std::ofstream o(tmp, std::ios::binary);
-    o << text;
-    if (!o) bad_input("cannot write {}", file.string());
-  }
-  std::filesystem::rename(tmp, file);
 }
 
 std::string queue_name(graph::QueueType q) { return graph::to_string(q); }
@@ -61,20 +50,8 @@ int render_command(int argc, const char* const* argv) {
     overrides.push_back(fmt::format("render.width={}", s.width));
     overrides.push_back(fmt::format("render.height={}", s.height));
   }
-  int frames = 1;
-  if (auto f = args.value("frames")) {
-    try { size_t used; frames = std::stoi(*f, &used); if (used != f->size()) throw 1; } catch (...) {
-      bad_input("--frames: '{}' is not an integer", *f);
-    }
-    if (frames < 1 || frames > 100000) bad_input("--frames: {} is out of range 1..100000", frames);
-  }
-  double t0 = 0;
-  if (auto t = args.value("time")) {
-    try { size_t used; t0 = std::stod(*t, &used); if (used != t->size()) throw 1; } catch (...) {
-      bad_input("--time: '{}' is not a number", *t);
-    }
-    if (!std::isfinite(t0) || t0 < 0) bad_input("--time: {} must be finite and >= 0", *t);
-  }
+  const int frames = args.value("frames") ? cli::parse_int(*args.value("frames"), "--frames", 1, 100000) : 1;
+  const double t0 = args.value("time") ? cli::parse_double(*args.value("time"), "--time", 0.0, 1e12) : 0.0;
 
   auto scene = scene::load_scene(*scene_path, overrides);
   vk::ContextOptions opts;
@@ -114,10 +91,10 @@ int render_command(int argc, const char* const* argv) {
   pj["culled"] = last.culled;
   if (scene.water.enabled)
     pj["water_grid"] = {{"visible", last.grid_visible}, {"on_screen_fraction", last.grid_on_screen}};
-  write_text(out_dir / "passes.json", pj.dump(2) + "\n");
+  image::write_text_atomically(out_dir / "passes.json", pj.dump(2) + "\n");
   if (args.has("dump-graph")) {
-    write_text(out_dir / "graph.dot", last.dot);
-    write_text(out_dir / "graph.json", last.graph_json.dump(2) + "\n");
+    image::write_text_atomically(out_dir / "graph.dot", last.dot);
+    image::write_text_atomically(out_dir / "graph.json", last.graph_json.dump(2) + "\n");
   }
   fmt::print("{}: {} frame(s) {}x{} on {} -> {} (median frame {:.2f} ms; culled: {})\n", scene_path->c_str(), frames,
              scene.render.width, scene.render.height, ctx.device_name(), out_dir.string(), median(frame_ms),

@@ -5,6 +5,7 @@
 // gerstner go through the water_waves pass over the same patch.
 #include "apps/snell/commands.hpp"
 #include "engine/core/error.hpp"
+#include "engine/image/atomic_write.hpp"
 #include "engine/image/exr_write.hpp"
 #include "engine/render/ocean.hpp"
 #include "engine/scene/cli_args.hpp"
@@ -17,30 +18,9 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 
 namespace snell::app {
 namespace {
-
-double parse_time(const std::string& s) {
-  double t = 0;
-  try { size_t used; t = std::stod(s, &used); if (used != s.size()) throw 1; } catch (...) {
-    bad_input("--time: '{}' is not a number", s);
-  }
-  if (!std::isfinite(t) || t < 0) bad_input("--time: {} must be finite and >= 0", s);
-  return t;
-}
-
-void write_text(const std::filesystem::path& file, const std::string& text) {
-  auto tmp = file;
-  tmp += ".tmp";
-  {
-    std::ofstream o(tmp, std::ios::binary);
-    o << text;
-    if (!o) bad_input("cannot write {}", file.string());
-  }
-  std::filesystem::rename(tmp, file);
-}
 
 // Sines / Gerstner: the water_waves pass over water.patch_m at water.resolution,
 // centred on (0, 0). Returns the surface and the theoretical Hs = 4 sqrt(sum a^2 / 2).
@@ -101,7 +81,7 @@ int water_command(int argc, const char* const* argv) {
   if (!args.value("out")) bad_input("snell water: --out FILE.exr is required (see --help)");
   const std::filesystem::path out = *args.value("out");
   if (out.extension() != ".exr") bad_input("--out: '{}' must end in .exr", out.string());
-  const double t = args.value("time") ? parse_time(*args.value("time")) : 0.0;
+  const double t = args.value("time") ? cli::parse_double(*args.value("time"), "--time", 0.0, 1e12) : 0.0;
 
   auto scene = scene::load_scene(*scene_path, args.all("set"));
   if (!scene.water.enabled) bad_input("{}: water.enabled is false: nothing to simulate", scene_path->c_str());
@@ -159,7 +139,7 @@ int water_command(int argc, const char* const* argv) {
   j["min_jacobian"] = jmin;
   auto sidecar = out;
   sidecar.replace_extension(".json");
-  write_text(sidecar, j.dump(2) + "\n");
+  image::write_text_atomically(sidecar, j.dump(2) + "\n");
   fmt::print("{}: {} {}x{} patch {} m at t = {} s on {} -> {} (Hs measured {:.3f} m, theory {:.3f} m)\n",
              scene_path->c_str(), scene::to_string(scene.water.model), n, n, surface.patch_m, t, ctx.device_name(),
              out.string(), measured_hs, fft ? j["hs_band_m"].get<double>() : j["hs_waves_m"].get<double>());

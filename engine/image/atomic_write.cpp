@@ -2,6 +2,7 @@
 
 #include "engine/core/error.hpp"
 
+#include <fstream>
 #include <system_error>
 
 namespace snell::image {
@@ -29,6 +30,19 @@ void write_atomically(const fs::path& file, const std::function<void(const fs::p
     fs::remove(tmp, ec2);
     bad_input("cannot write '{}': renaming '{}' into place failed: {}", file.string(), tmp.string(), ec.message());
   }
+}
+
+} // namespace snell::image
+
+namespace snell::image {
+
+void write_text_atomically(const std::filesystem::path& file, const std::string& text) {
+  write_atomically(file, [&](const std::filesystem::path& tmp) {
+    std::ofstream o(tmp, std::ios::binary);
+    o << text;
+    o.close();
+    if (!o) bad_input("cannot write '{}'", tmp.string());
+  });
 }
 
 } // namespace snell::image

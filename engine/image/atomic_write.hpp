@@ -4,6 +4,7 @@
 // leaves a half-written file or clobbers an existing one.
 #include <filesystem>
 #include <functional>
+#include <string>
 
 namespace snell::image {
 
@@ -12,5 +13,8 @@ namespace snell::image {
 // (BadInput, naming the file) is thrown; `file` is left untouched.
 void write_atomically(const std::filesystem::path& file,
                       const std::function<void(const std::filesystem::path& tmp)>& write);
+
+// Text (JSON sidecars, DOT dumps) through write_atomically.
+void write_text_atomically(const std::filesystem::path& file, const std::string& text);
 
 } // namespace snell::image

@@ -1,6 +1,7 @@
 #include "engine/render/ocean.hpp"
 
 #include "engine/core/error.hpp"
+#include "engine/render/external_states.hpp"
 #include "engine/render/upload.hpp"
 #include "passes/capture_pass.hpp"
 #include "passes/fft_pass.hpp"
@@ -17,12 +18,8 @@
 namespace snell::render {
 namespace {
 
-using graph::ExternalState;
 
-const ExternalState kStorageRead{VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT,
-                                 VK_IMAGE_LAYOUT_GENERAL};
-const ExternalState kHostWritten{VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_WRITE_BIT, VK_IMAGE_LAYOUT_UNDEFINED};
-const ExternalState kHostRead{VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT, VK_IMAGE_LAYOUT_UNDEFINED};
+
 
 constexpr double kMinLoop = 200.0, kMaxLoop = 1e4, kQuantaPerFundamental = 64.0;
 
@@ -137,7 +134,7 @@ void Ocean::build(Executor& executor) {
   vk::ImageSpec spec{VK_FORMAT_R32G32B32A32_SFLOAT, n_, n_, 2, 1, VK_SAMPLE_COUNT_1_BIT, false,
                      VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT};
   h0_ = vk::Image(ctx_, spec, "ocean_h0");
-  upload_image(ctx_, executor, h0_, texels.data(), texels.size() * sizeof(float), kStorageRead);
+  upload_image(ctx_, executor, h0_, texels.data(), texels.size() * sizeof(float), kStorageReadInCompute);
 
   const VkDeviceSize table = VkDeviceSize(max_index_ + 1) * 2 * sizeof(float);
   if (table > limits.maxStorageBufferRange)
@@ -165,8 +162,8 @@ passes::SurfaceImages Ocean::add(graph::Graph& g, double t) const {
   }
   const auto& s = h0_.spec();
   const std::string& sfx = band_.suffix;
-  h0_h_ = g.import_image("ocean_h0" + sfx, graph::ImageDesc{s.format, s.width, s.height, s.layers}, kStorageRead,
-                         kStorageRead, false);
+  h0_h_ = g.import_image("ocean_h0" + sfx, graph::ImageDesc{s.format, s.width, s.height, s.layers}, kStorageReadInCompute,
+                         kStorageReadInCompute, false);
   phases_h_ = g.import_buffer("ocean_phases" + sfx, {table.size()}, kHostWritten, {}, false);
   auto spectrum = spectrum_pass_->add(g, h0_h_, phases_h_, n_, float(params_.choppiness), sfx);
   auto fields = fft_->add(g, spectrum, 2, true, "ocean_fft" + sfx);

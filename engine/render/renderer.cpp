@@ -2,6 +2,7 @@
 #include "engine/core/error.hpp"
 #include "engine/image/exr_read.hpp"
 #include "engine/render/env_cube.hpp"
+#include "engine/render/external_states.hpp"
 #include "engine/render/frame_uniforms.hpp"
 #include "engine/render/ocean_cascades.hpp"
 #include "engine/render/upload.hpp"
@@ -24,16 +25,12 @@
 namespace snell::render {
 namespace {
 
-using graph::ExternalState;
 
 constexpr uint32_t kSurfaceResolution = 512;  // sines / Gerstner surface images
 const glm::ivec2 kGridVertices{256, 320};  // projected grid: across, into the distance
 constexpr uint32_t kSkyCubeSize = 128;
 
-const ExternalState kSampledInFragment{VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT,
-                                       VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-const ExternalState kHostWritten{VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_WRITE_BIT, VK_IMAGE_LAYOUT_UNDEFINED};
-const ExternalState kHostRead{VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT, VK_IMAGE_LAYOUT_UNDEFINED};
+
 
 // The scene's waves as the CPU reference model sees them. Scene directions
 // are compass-style (0 = +Z, 90 = +X); water::make_wave measures from +X.
@@ -77,15 +74,15 @@ void Renderer::setup_waves() {
   waves_ = vk::Buffer(ctx_, sizeof(gpu::WaveSet), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, vk::MemoryUse::Upload, "waves");
   waves_pass_ = std::make_unique<passes::WaterWavesPass>(ctx_);
   const bool gerstner = scene_.water.model == scene::Water::Model::Gerstner;
-  auto waves = scene_waves(scene_.water);
+  waves_cpu_ = scene_waves(scene_.water);
   if (gerstner) {
-    auto lim = water::limit_steepness(waves);
+    auto lim = water::limit_steepness(waves_cpu_);
     if (!lim.warning.empty()) warnings_.push_back(lim.warning);
-    waves = lim.waves;
+    waves_cpu_ = lim.waves;
   }
   // Displacement bounds of the wave set, for the projected grid's range.
   double amp = 0, horizontal = 0;
-  for (auto& w : waves) {
+  for (auto& w : waves_cpu_) {
     amp += std::abs(w.amplitude_m);
     if (gerstner) horizontal += std::abs(w.steepness * w.amplitude_m);
   }
@@ -134,9 +131,8 @@ void Renderer::upload_environment() {
 
 void Renderer::update_waves(double t) {
   gpu::WaveSet set{};
-  auto waves = scene_waves(scene_.water);
+  const auto& waves = waves_cpu_;
   const bool gerstner = scene_.water.model == scene::Water::Model::Gerstner;
-  if (gerstner) waves = water::limit_steepness(std::move(waves)).waves;
   set.count = glm::ivec4(int(waves.size()), gerstner ? 1 : 0, 0, 0);
   for (size_t i = 0; i < waves.size(); ++i) {
     const auto& w = waves[i];

@@ -9,6 +9,7 @@
 #include "engine/scene/scene.hpp"
 #include "engine/vk/pipeline.hpp"
 #include "water/projected_grid.hpp"
+#include "water/sines.hpp"
 
 #include <glm/vec2.hpp>
 #include <memory>
@@ -81,6 +82,7 @@ private:
   vk::Image environment_;
   glm::dvec3 env_mean_{0};
   vk::Buffer uniforms_, waves_, readback_;
+  std::vector<water::WaveComponent> waves_cpu_;  // sines / Gerstner, steepness-limited, per scene
   std::unique_ptr<passes::WaterWavesPass> waves_pass_;
   std::vector<std::unique_ptr<Ocean>> oceans_;  // FFT: one per cascade
   std::unique_ptr<passes::BackgroundPass> background_pass_;

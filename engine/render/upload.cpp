@@ -1,4 +1,5 @@
 #include "engine/render/upload.hpp"
+#include "engine/render/external_states.hpp"
 
 #include <cstring>
 
@@ -12,9 +13,7 @@ void upload_image(const vk::Context& ctx, Executor& executor, const vk::Image& i
   graph::Graph g;
   auto img = g.import_image("upload_target", {s.format, s.width, s.height, s.layers, s.mips, s.samples, s.cube}, {},
                             final_state, true);
-  auto buf = g.import_buffer("upload_staging", {bytes},
-                             {VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_WRITE_BIT, VK_IMAGE_LAYOUT_UNDEFINED}, {},
-                             false);
+  auto buf = g.import_buffer("upload_staging", {bytes}, kHostWritten, {}, false);
   auto pass = g.add_pass("upload", graph::QueueType::Transfer);
   pass.read(buf, graph::Access::TransferSrc);
   img = pass.write(img, graph::Access::TransferDst, {0, 1, 0, graph::kAll});

@@ -1,6 +1,7 @@
 #include "engine/scene/cli_args.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <charconv>
 #include <cstdio>
 #include <cstdlib>
@@ -163,6 +164,24 @@ Size parse_size(std::string_view text, std::string_view flag, int max_side) {
     return v;
   };
   return {side(text.substr(0, x)), side(text.substr(x + 1))};
+}
+
+int parse_int(std::string_view text, std::string_view flag, int min, int max) {
+  int v = 0;
+  auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (ec != std::errc() || end != text.data() + text.size() || text.empty())
+    bad_input("{}: '{}' is not an integer", flag, text);
+  if (v < min || v > max) bad_input("{}: {} is out of range {}..{}", flag, v, min, max);
+  return v;
+}
+
+double parse_double(std::string_view text, std::string_view flag, double min, double max) {
+  double v = 0;
+  auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (ec != std::errc() || end != text.data() + text.size() || text.empty())
+    bad_input("{}: '{}' is not a number", flag, text);
+  if (!std::isfinite(v) || v < min || v > max) bad_input("{}: {} is out of range {}..{}", flag, text, min, max);
+  return v;
 }
 
 } // namespace snell::cli

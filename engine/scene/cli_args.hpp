@@ -71,4 +71,8 @@ struct Size {
 // "1280x720" (also 'X'); each side 1..max_side. flag names the option in messages.
 Size parse_size(std::string_view text, std::string_view flag = "--size", int max_side = 16384);
 
+// A whole-string integer / finite number in [min, max]; errors name the flag and the text.
+int parse_int(std::string_view text, std::string_view flag, int min, int max);
+double parse_double(std::string_view text, std::string_view flag, double min, double max);
+
 } // namespace snell::cli
