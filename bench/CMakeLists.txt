@@ -14,3 +14,8 @@ if(glslang_FOUND AND VKFFT_INCLUDE_DIR)
 else()
   message(STATUS "snell-bench-fft: VkFFT or glslang not found, VkFFT column will be null")
 endif()
+
+# snell-bench-ocean: per-stage GPU ms of the FFT ocean (spectrum, FFT rows/cols, combine) per N.
+add_executable(snell-bench-ocean ocean_stages_bench.cpp)
+target_link_libraries(snell-bench-ocean PRIVATE snell_render snell_scene nlohmann_json::nlohmann_json)
+set_target_properties(snell-bench-fft snell-bench-ocean PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

@@ -1,0 +1,119 @@
+// snell-bench-ocean: per-stage GPU time of the FFT ocean (ocean_spectrum,
+// ocean_fft_rows, ocean_fft_cols, ocean_combine) for N = 128 .. 1024, with the
+// wall-clock of the whole submission beside it. Medians over --runs frames.
+#include "engine/core/error.hpp"
+#include "engine/render/executor.hpp"
+#include "engine/render/ocean.hpp"
+#include "engine/scene/cli_args.hpp"
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <map>
+#include <sstream>
+
+namespace {
+
+using namespace snell;
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+}
+
+const char* kStages[] = {"ocean_spectrum", "ocean_fft_rows", "ocean_fft_cols", "ocean_combine"};
+
+nlohmann::json bench_size(const vk::Context& ctx, uint32_t n, int warmup, int runs) {
+  water::OceanParams p;
+  p.resolution = int(n);
+  p.patch_m = 256;
+  render::Executor executor(ctx);
+  render::Ocean ocean(ctx, executor, p, "snell-bench-ocean");
+  std::map<std::string, std::vector<double>> gpu;
+  std::vector<double> wall, total;
+  for (int i = 0; i < warmup + runs; ++i) {
+    graph::Graph g;
+    auto surface = ocean.add(g, 0.5 * i);
+    // A sink that keeps the chain alive without adding work (what water_surface reads).
+    auto sink = g.add_pass("sink", graph::QueueType::Compute);
+    sink.read(surface.displacement, graph::Access::SampledCompute);
+    sink.read(surface.normal, graph::Access::SampledCompute);
+    sink.side_effect();
+    auto compiled = g.compile();
+    ocean.bind(executor);
+    auto t0 = std::chrono::steady_clock::now();
+    ctx.submit_and_wait([&](VkCommandBuffer cmd) { executor.record(g, compiled, cmd); });
+    auto t1 = std::chrono::steady_clock::now();
+    if (i < warmup) continue;
+    wall.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+    double sum = 0;
+    for (auto& t : executor.timings()) {
+      gpu[t.name].push_back(t.gpu_ms);
+      sum += t.gpu_ms;
+    }
+    total.push_back(sum);
+  }
+  nlohmann::json row{{"n", n}, {"wall_ms", median(wall)}, {"gpu_total_ms", median(total)}};
+  for (auto s : kStages) row[std::string(s) + "_ms"] = median(gpu[s]);
+  return row;
+}
+
+int run(int argc, char** argv) {
+  cli::Parser parser("snell-bench-ocean",
+                     "Per-stage GPU time (timestamp queries) of the FFT ocean at each N, and the wall-clock from "
+                     "submit to fence of the whole frame's ocean work; medians over --runs frames after --warmup. "
+                     "On lavapipe the timestamps are CPU clock reads at queue flush: for sub-millisecond stages the "
+                     "wall-clock is the honest figure.");
+  parser.flag("sizes", "LIST", "comma-separated powers of two (default 128,256,512,1024)")
+      .flag("runs", "N", "measured frames per size (default 15)")
+      .flag("warmup", "N", "unmeasured frames first (default 3)")
+      .flag("json", "FILE", "also write the rows as JSON to FILE")
+      .flag("device", "NAME|INDEX", "Vulkan device (default: best)");
+  auto args = parser.parse_or_exit(argc, argv);
+  std::vector<uint32_t> sizes;
+  std::stringstream ss(args.get("sizes", "128,256,512,1024"));
+  for (std::string item; std::getline(ss, item, ',');) sizes.push_back(uint32_t(cli::parse_int(item, "--sizes", 16, 4096)));
+  const int runs = args.value("runs") ? cli::parse_int(*args.value("runs"), "--runs", 1, 100000) : 15;
+  const int warmup = args.value("warmup") ? cli::parse_int(*args.value("warmup"), "--warmup", 0, 100000) : 3;
+  vk::ContextOptions co;
+  co.device = args.get("device");
+  vk::Context ctx(co);
+  fmt::print("device: {}   median of {} frames after {} warm-up\n", ctx.device_name(), runs, warmup);
+  fmt::print("{:>5} {:>12} {:>12} {:>12} {:>12} {:>12} {:>10}\n", "n", "spectrum_ms", "fft_rows_ms", "fft_cols_ms",
+             "combine_ms", "gpu_total_ms", "wall_ms");
+  nlohmann::json rows = nlohmann::json::array();
+  for (uint32_t n : sizes) {
+    auto r = bench_size(ctx, n, warmup, runs);
+    fmt::print("{:>5} {:>12.3f} {:>12.3f} {:>12.3f} {:>12.3f} {:>12.3f} {:>10.3f}\n", n,
+               r["ocean_spectrum_ms"].get<double>(), r["ocean_fft_rows_ms"].get<double>(),
+               r["ocean_fft_cols_ms"].get<double>(), r["ocean_combine_ms"].get<double>(),
+               r["gpu_total_ms"].get<double>(), r["wall_ms"].get<double>());
+    std::fflush(stdout);
+    rows.push_back(r);
+  }
+  if (auto f = args.value("json")) {
+    FILE* out = std::fopen(f->c_str(), "w");
+    if (!out) bad_input("--json: cannot write '{}'", *f);
+    fmt::print(out, "{}\n", rows.dump(2));
+    std::fclose(out);
+  }
+  return 0;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const snell::Error& e) {
+    fmt::print(stderr, "snell-bench-ocean: error: {}\n", e.what());
+    return e.exit_code();
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "snell-bench-ocean: internal error: {}\n", e.what());
+    return 1;
+  }
+}
