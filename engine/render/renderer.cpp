@@ -1,6 +1,7 @@
 #include "engine/render/renderer.hpp"
 #include "engine/core/error.hpp"
 #include "engine/image/exr_read.hpp"
+#include "engine/render/camera.hpp"
 #include "engine/render/env_cube.hpp"
 #include "engine/render/external_states.hpp"
 #include "engine/render/frame_uniforms.hpp"
@@ -15,7 +16,6 @@
 #include "water/gerstner.hpp"
 #include "water/phase.hpp"
 #include "water/projected_grid.hpp"
-#include "engine/render/camera.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -25,12 +25,9 @@
 namespace snell::render {
 namespace {
 
-
 constexpr uint32_t kSurfaceResolution = 512;  // sines / Gerstner surface images
-const glm::ivec2 kGridVertices{256, 320};  // projected grid: across, into the distance
+const glm::ivec2 kGridVertices{256, 320};     // projected grid: across, into the distance
 constexpr uint32_t kSkyCubeSize = 128;
-
-
 
 // The scene's waves as the CPU reference model sees them. Scene directions
 // are compass-style (0 = +Z, 90 = +X); water::make_wave measures from +X.
@@ -146,17 +143,13 @@ FrameGraph Renderer::build_frame(double t, bool capture, const std::optional<Dis
   using graph::ImageDesc;
   FrameGraph f;
   auto& g = f.graph;
-  grid_visible_ = false;
-  water_drawn_ = false;
-  grid_on_screen_ = 0;
-  waves_h_ = {};
-  readback_h_ = {};
-  display_h_ = {};
+  auto& b = f.bindings;
   const auto& es = environment_.spec();
-  env_h_ = g.import_image("environment", ImageDesc{es.format, es.width, es.height, 6, 1, VK_SAMPLE_COUNT_1_BIT, true},
-                          kSampledInFragment, kSampledInFragment, false);
-  uniforms_h_ = g.import_buffer("frame_uniforms", {sizeof(gpu::FrameUniforms)}, kHostWritten, {}, false);
-  passes::SceneInputs in{uniforms_h_, env_h_, linear_clamp_, linear_repeat_, width_, height_};
+  b.environment = g.import_image("environment",
+                                 ImageDesc{es.format, es.width, es.height, 6, 1, VK_SAMPLE_COUNT_1_BIT, true},
+                                 kSampledInFragment, kSampledInFragment, false);
+  b.uniforms = g.import_buffer("frame_uniforms", {sizeof(gpu::FrameUniforms)}, kHostWritten, {}, false);
+  passes::SceneInputs in{b.uniforms, b.environment, linear_clamp_, linear_repeat_, width_, height_};
 
   FrameLayout layout{width_, height_, env_mean_};
   layout.has_water = scene_.water.enabled;
@@ -165,9 +158,8 @@ FrameGraph Renderer::build_frame(double t, bool capture, const std::optional<Dis
     const auto cam = camera_matrices(scene_.camera, double(width_) / double(height_));
     const auto grid = water::build_projected_grid(cam.view_proj, cam.position, volume_);
     layout.grid = water::to_gpu(grid, volume_, cam.position, kGridVertices);
-    grid_visible_ = grid.visible;
-    water_drawn_ = grid.visible;
-    grid_on_screen_ = grid.visible ? water::on_screen_fraction(grid, cam.view_proj, volume_.height_m, 64) : 0.0;
+    b.water_drawn = grid.visible;
+    b.grid_on_screen = grid.visible ? water::on_screen_fraction(grid, cam.view_proj, volume_.height_m, 64) : 0.0;
     // Nothing is declared when the frustum misses the water volume.
     if (grid.visible) {
       std::vector<passes::SurfaceImages> surfaces;
@@ -178,8 +170,8 @@ FrameGraph Renderer::build_frame(double t, bool capture, const std::optional<Dis
         const double texel = surface_size_m_ / kSurfaceResolution;
         const glm::dvec2 centre{snap(cam_xz.x, texel), snap(cam_xz.y, texel)};
         update_waves(t);
-        waves_h_ = g.import_buffer("waves", {sizeof(gpu::WaveSet)}, kHostWritten, {}, false);
-        surfaces.push_back(waves_pass_->add(g, waves_h_, kSurfaceResolution, surface_size_m_, centre));
+        b.waves = g.import_buffer("waves", {sizeof(gpu::WaveSet)}, kHostWritten, {}, false);
+        surfaces.push_back(waves_pass_->add(g, b.waves, kSurfaceResolution, surface_size_m_, centre));
       }
       for (const auto& s : surfaces) layout.cascades.push_back({s.size_m, s.centre, s.tiles});
       hdr = surface_pass_->add(g, in, surfaces, hdr, kGridVertices);
@@ -189,30 +181,31 @@ FrameGraph Renderer::build_frame(double t, bool capture, const std::optional<Dis
   std::memcpy(uniforms_.mapped(), &uniforms, sizeof(uniforms));
 
   if (capture) {
-    readback_h_ = g.import_buffer("capture_readback", {readback_.size()}, {}, kHostRead, true);
-    passes::add_capture_pass(g, hdr, readback_h_, width_, height_);
+    b.readback = g.import_buffer("capture_readback", {readback_.size()}, {}, kHostRead, true);
+    passes::add_capture_pass(g, hdr, b.readback, width_, height_);
   }
-  display_ = display;
+  b.display_target = display;
   if (display) {
     const auto& s = display->spec;
-    display_h_ = g.import_image("display", ImageDesc{s.format, s.width, s.height}, display->initial,
-                                display->final_state, true);
+    b.display = g.import_image("display", ImageDesc{s.format, s.width, s.height}, display->initial,
+                               display->final_state, true);
   } else {
-    display_h_ = g.create_image("display", ImageDesc{VK_FORMAT_R8G8B8A8_UNORM, width_, height_});
+    b.display = g.create_image("display", ImageDesc{VK_FORMAT_R8G8B8A8_UNORM, width_, height_});
   }
-  tonemap_pass_->add(g, in, hdr, display_h_, float(scene_.render.exposure));
+  tonemap_pass_->add(g, in, hdr, b.display, float(scene_.render.exposure));
   f.compiled = g.compile();
   return f;
 }
 
 void Renderer::record(FrameGraph& f, VkCommandBuffer cmd) {
-  executor_.bind_image(env_h_, environment_.get(), environment_.spec());
-  executor_.bind_buffer(uniforms_h_, uniforms_.get());
-  if (waves_h_.valid()) executor_.bind_buffer(waves_h_, waves_.get());
-  if (water_drawn_)
+  const auto& b = f.bindings;
+  executor_.bind_image(b.environment, environment_.get(), environment_.spec());
+  executor_.bind_buffer(b.uniforms, uniforms_.get());
+  if (b.waves.valid()) executor_.bind_buffer(b.waves, waves_.get());
+  if (b.water_drawn)
     for (const auto& o : oceans_) o->bind(executor_);
-  if (readback_h_.valid()) executor_.bind_buffer(readback_h_, readback_.get());
-  if (display_) executor_.bind_image(display_h_, display_->image, display_->spec);
+  if (b.readback.valid()) executor_.bind_buffer(b.readback, readback_.get());
+  if (b.display_target) executor_.bind_image(b.display, b.display_target->image, b.display_target->spec);
   executor_.record(f.graph, f.compiled, cmd);
 }
 
@@ -227,8 +220,8 @@ FrameCapture Renderer::capture(double t) {
   out.culled = frame.compiled.culled;
   out.dot = graph::to_dot(frame.compiled);
   out.graph_json = graph::to_json(frame.compiled);
-  out.grid_visible = grid_visible_;
-  out.grid_on_screen = grid_on_screen_;
+  out.grid_visible = frame.bindings.water_drawn;
+  out.grid_on_screen = frame.bindings.grid_on_screen;
   readback_.invalidate();
   out.radiance = image::FloatImage(width_, height_, 4);
   std::memcpy(out.radiance.data.data(), readback_.mapped(), out.radiance.data.size() * sizeof(float));

@@ -33,9 +33,19 @@ struct DisplayTarget {
   graph::ExternalState initial, final_state;
 };
 
+// This frame's imported resources, bound to their Vulkan objects at record().
+struct FrameBindings {
+  graph::ImageHandle environment, display;
+  graph::BufferHandle uniforms, waves, readback;
+  std::optional<DisplayTarget> display_target;
+  bool water_drawn = false;     // the projected grid met the water volume
+  double grid_on_screen = 0;    // fraction of its vertices that land on screen (64x64 sample)
+};
+
 struct FrameGraph {
   graph::Graph graph;
   graph::CompiledGraph compiled;
+  FrameBindings bindings;
 };
 
 struct FrameCapture {
@@ -89,15 +99,8 @@ private:
   std::unique_ptr<passes::WaterSurfacePass> surface_pass_;
   std::unique_ptr<passes::TonemapPass> tonemap_pass_;
   std::vector<std::string> warnings_;
-  // bindings of this frame's imported resources
-  graph::ImageHandle env_h_, display_h_;
-  graph::BufferHandle uniforms_h_, waves_h_, readback_h_;
-  std::optional<DisplayTarget> display_;
   water::WaterVolume volume_{};
   double surface_size_m_ = 0;
-  bool grid_visible_ = false;
-  bool water_drawn_ = false;
-  double grid_on_screen_ = 0;
 };
 
 } // namespace snell::render
