@@ -184,7 +184,7 @@ std::vector<Field<Scene>> build_scene_fields() {
           "fft: wind speed U10 at 10 m (m/s)"),
       row("water.wind_direction_deg", &S::water, &W::wind_direction_deg, closed(-360, 360),
           "fft: wind direction (deg, 0 = +Z, 90 = +X)"),
-      row("water.fetch_km", &S::water, &W::fetch_km, left_open(0, 100000),
+      row("water.fetch_km", &S::water, &W::fetch_km, left_open(0, 1e6),
           "fft: fetch for JONSWAP/TMA (km)"),
       row("water.depth_m", &S::water, &W::depth_m, gt(0), "fft: water depth for TMA / dispersion (m)"),
       enum_row("water.spreading", &S::water, &W::spreading, kSpreadings,
