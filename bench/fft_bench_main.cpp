@@ -1,4 +1,5 @@
-// snell-bench-fft: forward 2D C2C FFT, snell's FftPass vs VkFFT, same device, same run.
+// snell-bench-fft: 2D C2C FFTs, snell's FftPass vs VkFFT, same device, same run; the
+// headline is the ocean's per-cascade frame transform (inverse, 4 complex fields).
 #include "bench/fft_benches.hpp"
 #include "engine/core/error.hpp"
 #include "engine/scene/cli_args.hpp"
@@ -26,17 +27,30 @@ int to_int(const std::string& flag, const std::string& s, int lo, int hi) {
   return v;
 }
 
+// Median wall-clock (or GPU) ms of a result, or JSON null / "null".
+std::string cell(const std::optional<snell::bench::RunTime>& t, bool gpu) {
+  return t ? fmt::format("{:.3f}", gpu ? t->gpu_ms : t->wall_ms) : std::string("null");
+}
+nlohmann::json num(const std::optional<snell::bench::RunTime>& t, bool gpu) {
+  if (!t) return nullptr;
+  return gpu ? t->gpu_ms : t->wall_ms;
+}
+
 int run(int argc, char** argv) {
-  snell::cli::Parser parser("snell-bench-fft",
-                            "Forward 2D complex-to-complex FFT of one n x n complex field: snell's FftPass (compute "
-                            "shaders in the render graph) vs VkFFT on the same device. Reports the median over --runs "
-                            "submissions after --warmup: wall-clock from vkQueueSubmit2 to the fence, and the GPU "
-                            "timestamp interval. snell's FftPass transforms the two complex fields of an RGBA32F texel "
-                            "together; the time for one field is the same.");
+  snell::cli::Parser parser(
+      "snell-bench-fft",
+      "2D complex-to-complex FFTs, snell's FftPass (compute shaders in the render graph) vs VkFFT on the same device. "
+      "Headline (snell_ms, vkfft_ms, ratio): the transform one frame of the FFT ocean needs per cascade, an INVERSE "
+      "transform of one 2-layer RGBA32F image = 4 separate n x n single-precision complex fields; VkFFT does the same "
+      "4 fields in one buffer (numberBatches = 4 and coordinateFeatures = 4 are both timed, the faster counts). Extra "
+      "columns: snell on 1 layer (2 fields) and VkFFT on 1 and 2 fields (numberBatches). Times are the median over "
+      "--runs submissions after --warmup: wall-clock from vkQueueSubmit2 to the fence, and the GPU timestamp interval.");
   parser.flag("sizes", "LIST", "comma-separated powers of two (default 128,256,512,1024)")
       .flag("runs", "N", "measured submissions per size and library (default 20)")
       .flag("warmup", "N", "unmeasured submissions first (default 3)")
-      .flag("json", "FILE", "also write [{n, snell_ms, vkfft_ms, ratio, snell_gpu_ms, vkfft_gpu_ms, vkfft_2fields_ms}] to FILE")
+      .flag("json", "FILE",
+            "also write [{n, snell_ms, vkfft_ms, ratio, snell_gpu_ms, vkfft_gpu_ms, vkfft_mode, snell_2f_ms, "
+            "vkfft_1f_ms, vkfft_2f_ms}] to FILE (headline = 4-field frame transform)")
       .flag("device", "NAME", "device index or name substring (default: best)")
       .flag("validate", "", "enable the validation layers (slow; for debugging)")
       .flag("per-pass", "", "print the GPU time of each snell graph pass (last run) to stderr");
@@ -55,42 +69,51 @@ int run(int argc, char** argv) {
   co.validate = args.has("validate");
   co.device = args.get("device");
   snell::vk::Context ctx(co);
+  using snell::bench::VkfftFields;
   fmt::print("device: {}   VkFFT {}   median of {} runs after {} warm-up\n", ctx.device_name(),
              snell::bench::vkfft_version(), o.runs, o.warmup);
-  fmt::print("{:>5} {:>10} {:>10} {:>8} {:>13} {:>13} {:>14}\n", "n", "snell_ms", "vkfft_ms", "ratio", "snell_gpu_ms",
-             "vkfft_gpu_ms", "vkfft_2f_ms");
+  fmt::print("frame transform: inverse, 4 complex fields (snell: 1 image x 2 layers; VkFFT: 4 fields)\n");
+  fmt::print("{:>5} {:>9} {:>9} {:>6} {:>9} {:>9} {:>6} | {:>9} {:>9} {:>9} {:>9}\n", "n", "snell_ms", "vkfft_ms",
+             "ratio", "snell_gpu", "vkfft_gpu", "vkmode", "snell_2f", "vkfft_1f", "vkfft_2f", "vk4f_alt");
   nlohmann::json out = nlohmann::json::array();
   std::vector<std::string> notes;
-  auto cell = [](const std::optional<snell::bench::RunTime>& t, bool gpu) {
-    return t ? fmt::format("{:.3f}", gpu ? t->gpu_ms : t->wall_ms) : std::string("null");
-  };
-  auto num = [](const std::optional<snell::bench::RunTime>& t, bool gpu) -> nlohmann::json {
-    if (!t) return nullptr;
-    return gpu ? t->gpu_ms : t->wall_ms;
-  };
   for (uint32_t n : sizes) {
-    auto s = snell::bench::bench_snell_fft(ctx, n, o);
-    auto v = snell::bench::bench_vkfft(ctx, n, 1, o);
-    auto v2 = snell::bench::bench_vkfft(ctx, n, 2, o);
+    auto s4 = snell::bench::bench_snell_fft(ctx, n, 2, true, o);
+    auto vb = snell::bench::bench_vkfft(ctx, n, 4, true, VkfftFields::Batches, o);
+    auto vc = snell::bench::bench_vkfft(ctx, n, 4, true, VkfftFields::CoordinateFeatures, o);
+    auto s2 = snell::bench::bench_snell_fft(ctx, n, 1, true, o);
+    auto v1 = snell::bench::bench_vkfft(ctx, n, 1, true, VkfftFields::Batches, o);
+    auto v2 = snell::bench::bench_vkfft(ctx, n, 2, true, VkfftFields::Batches, o);
+    // The faster of VkFFT's two ways of doing 4 fields is the one we compare with.
+    const bool use_c = vc.time && (!vb.time || vc.time->wall_ms < vb.time->wall_ms);
+    const auto& v = use_c ? vc : vb;
+    const auto& alt = use_c ? vb : vc;
+    const std::string mode = use_c ? "coordinateFeatures" : "numberBatches";
     nlohmann::json row = {{"n", n},
-                          {"snell_ms", s.wall_ms},
+                          {"snell_ms", s4.wall_ms},
                           {"vkfft_ms", num(v.time, false)},
-                          {"ratio", v.time ? nlohmann::json(s.wall_ms / v.time->wall_ms) : nlohmann::json(nullptr)},
-                          {"snell_gpu_ms", s.gpu_ms},
+                          {"ratio", v.time ? nlohmann::json(s4.wall_ms / v.time->wall_ms) : nlohmann::json(nullptr)},
+                          {"snell_gpu_ms", s4.gpu_ms},
                           {"vkfft_gpu_ms", num(v.time, true)},
-                          {"vkfft_2fields_ms", num(v2.time, false)}};
+                          {"vkfft_mode", v.time ? nlohmann::json(mode) : nlohmann::json(nullptr)},
+                          {"vkfft_4f_other_mode_ms", num(alt.time, false)},
+                          {"snell_2f_ms", s2.wall_ms},
+                          {"vkfft_1f_ms", num(v1.time, false)},
+                          {"vkfft_2f_ms", num(v2.time, false)}};
     if (!v.time) {
       row["vkfft_error"] = v.error;
       notes.push_back(fmt::format("n={}: VkFFT: {}", n, v.error));
     }
-    fmt::print("{:>5} {:>10.3f} {:>10} {:>8} {:>13.3f} {:>13} {:>14}\n", n, s.wall_ms, cell(v.time, false),
-               v.time ? fmt::format("{:.3f}", s.wall_ms / v.time->wall_ms) : std::string("null"), s.gpu_ms,
-               cell(v.time, true), cell(v2.time, false));
+    fmt::print("{:>5} {:>9.3f} {:>9} {:>6} {:>9.3f} {:>9} {:>6} | {:>9.3f} {:>9} {:>9} {:>9}\n", n, s4.wall_ms,
+               cell(v.time, false), v.time ? fmt::format("{:.3f}", s4.wall_ms / v.time->wall_ms) : std::string("null"),
+               s4.gpu_ms, cell(v.time, true), v.time ? (use_c ? "coord" : "batch") : "-", s2.wall_ms,
+               cell(v1.time, false), cell(v2.time, false), cell(alt.time, false));
     std::fflush(stdout);
     out.push_back(row);
   }
-  fmt::print("snell transforms both complex fields of an RGBA32F texel in one go; vkfft_2f_ms is VkFFT on two\n"
-             "fields (numberBatches = 2), the same work.\n");
+  fmt::print("ratio = snell_ms / vkfft_ms (< 1: snell faster). vkmode: VkFFT's faster 4-field layout (batch =\n"
+             "numberBatches, coord = coordinateFeatures; vk4f_alt is the other). snell_2f: snell on 1 layer (2 fields);\n"
+             "vkfft_1f / vkfft_2f: VkFFT on 1 / 2 fields. All inverse, wall-clock medians in ms.\n");
   for (auto& note : notes) fmt::print("{}\n", note);
   if (auto file = args.value("json")) {
     std::ofstream f(*file);

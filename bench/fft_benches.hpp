@@ -1,6 +1,6 @@
 #pragma once
-// The two contenders of snell-bench-fft: a forward 2D C2C FFT of n x n,
-// timed with SubmitTimer (median of `runs` after `warmup`).
+// The two contenders of snell-bench-fft: 2D C2C FFTs of n x n single-precision
+// complex fields, timed with SubmitTimer (median of `runs` after `warmup`).
 #include "bench/submit_timer.hpp"
 
 #include <optional>
@@ -14,16 +14,21 @@ struct BenchOptions {
   bool per_pass = false;  // print each graph pass's GPU time (snell) to stderr
 };
 
-// snell's FftPass on an RGBA32F image (the pass always transforms the two complex
-// fields a texel holds; one complex field costs the same).
-RunTime bench_snell_fft(const vk::Context& ctx, uint32_t n, const BenchOptions& o);
+// snell's FftPass on an RGBA32F image with `layers` layers (2 x layers complex
+// fields: a texel holds two), one fft.add() of all layers.
+RunTime bench_snell_fft(const vk::Context& ctx, uint32_t n, uint32_t layers, bool inverse, const BenchOptions& o);
 
 struct VkfftResult {
   std::optional<RunTime> time;  // empty: VkFFT unavailable or failed
   std::string error;            // why, when empty
 };
-// VkFFT in place on a buffer of `fields` x n*n complex floats (numberBatches = fields).
-VkfftResult bench_vkfft(const vk::Context& ctx, uint32_t n, uint32_t fields, const BenchOptions& o);
+// How VkFFT is told there are several fields: numberBatches = fields, or
+// coordinateFeatures = fields. Either way the buffer holds `fields` separate
+// n x n complex fields one after the other (the same layout).
+enum class VkfftFields { Batches, CoordinateFeatures };
+// VkFFT in place on a buffer of `fields` x n*n complex floats.
+VkfftResult bench_vkfft(const vk::Context& ctx, uint32_t n, uint32_t fields, bool inverse, VkfftFields how,
+                        const BenchOptions& o);
 std::string vkfft_version();
 
 } // namespace snell::bench

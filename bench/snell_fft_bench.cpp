@@ -9,21 +9,21 @@
 
 namespace snell::bench {
 
-RunTime bench_snell_fft(const vk::Context& ctx, uint32_t n, const BenchOptions& o) {
+RunTime bench_snell_fft(const vk::Context& ctx, uint32_t n, uint32_t layers, bool inverse, const BenchOptions& o) {
   passes::FftPass fft(ctx, n);
-  const vk::ImageSpec spec{VK_FORMAT_R32G32B32A32_SFLOAT, n, n, 1, 1, VK_SAMPLE_COUNT_1_BIT, false,
+  const vk::ImageSpec spec{VK_FORMAT_R32G32B32A32_SFLOAT, n, n, layers, 1, VK_SAMPLE_COUNT_1_BIT, false,
                            VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT};
   vk::Image image(ctx, spec, "bench fft data");
   render::Executor exec(ctx);
-  // Zeros: repeated unscaled forward transforms of real data would overflow to inf.
+  // Zeros: repeated unscaled transforms of real data would overflow to inf.
   const graph::ExternalState state{VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
                                    VK_IMAGE_LAYOUT_GENERAL};
-  std::vector<float> zeros(size_t(n) * n * 4, 0.0f);
+  std::vector<float> zeros(size_t(layers) * n * n * 4, 0.0f);
   render::upload_image(ctx, exec, image, zeros.data(), zeros.size() * sizeof(float), state);
 
   graph::Graph g;
-  auto in = g.import_image("bench_fft_data", {spec.format, n, n, 1}, state, state, true);
-  fft.add(g, in, 1, /*inverse=*/false, "fft");
+  auto in = g.import_image("bench_fft_data", {spec.format, n, n, layers}, state, state, true);
+  fft.add(g, in, layers, inverse, "fft");
   auto compiled = g.compile();
   SubmitTimer timer(ctx);
   timer.record([&](VkCommandBuffer cmd) {
@@ -32,7 +32,7 @@ RunTime bench_snell_fft(const vk::Context& ctx, uint32_t n, const BenchOptions& 
   });
   auto t = median_time(timer, o.warmup, o.runs);
   if (o.per_pass)
-    for (auto& p : exec.timings()) std::fprintf(stderr, "  n=%u %s %.3f ms (last run)\n", n, p.name.c_str(), p.gpu_ms);
+    for (auto& p : exec.timings()) std::fprintf(stderr, "  n=%u layers=%u %s %.3f ms (last run)\n", n, layers, p.name.c_str(), p.gpu_ms);
   return t;
 }
 

@@ -16,7 +16,8 @@ std::string vkfft_version() {
   return fmt::format("{}.{}.{}", v / 10000, (v / 100) % 100, v % 100);
 }
 
-VkfftResult bench_vkfft(const vk::Context& ctx, uint32_t n, uint32_t fields, const BenchOptions& o) {
+VkfftResult bench_vkfft(const vk::Context& ctx, uint32_t n, uint32_t fields, bool inverse, VkfftFields how,
+                        const BenchOptions& o) {
   SubmitTimer timer(ctx);
   uint64_t bytes = uint64_t(fields) * n * n * 2 * sizeof(float);
   vk::Buffer buffer(ctx, bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT |
@@ -36,7 +37,10 @@ VkfftResult bench_vkfft(const vk::Context& ctx, uint32_t n, uint32_t fields, con
   cfg.FFTdim = 2;
   cfg.size[0] = n;
   cfg.size[1] = n;
-  cfg.numberBatches = fields;
+  if (how == VkfftFields::Batches)
+    cfg.numberBatches = fields;
+  else
+    cfg.coordinateFeatures = fields;
   cfg.physicalDevice = &physical;
   cfg.device = &device;
   cfg.queue = &queue;
@@ -59,7 +63,7 @@ VkfftResult bench_vkfft(const vk::Context& ctx, uint32_t n, uint32_t fields, con
     VkFFTLaunchParams lp{};
     lp.commandBuffer = &cmd;
     lp.buffer = &buf;
-    append = VkFFTAppend(&app, -1, &lp);  // -1: forward
+    append = VkFFTAppend(&app, inverse ? 1 : -1, &lp);  // -1: forward, 1: inverse (unnormalised)
   });
   if (append != VKFFT_SUCCESS) return {std::nullopt, fmt::format("VkFFTAppend failed: VkFFTResult {}", int(append))};
   return {median_time(timer, o.warmup, o.runs), {}};
@@ -68,7 +72,7 @@ VkfftResult bench_vkfft(const vk::Context& ctx, uint32_t n, uint32_t fields, con
 #else
 
 std::string vkfft_version() { return "unavailable"; }
-VkfftResult bench_vkfft(const vk::Context&, uint32_t, uint32_t, const BenchOptions&) {
+VkfftResult bench_vkfft(const vk::Context&, uint32_t, uint32_t, bool, VkfftFields, const BenchOptions&) {
   return {std::nullopt, "built without VkFFT (vkFFT.h or glslang not found at configure time)"};
 }
 
