@@ -2,6 +2,7 @@
 #include "engine/core/error.hpp"
 #include "engine/vk/check.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstring>
@@ -9,6 +10,8 @@
 #include <vector>
 #include "shaders/fft_lines.comp.spv.h"
 #include "shaders/fft_lines_array.comp.spv.h"
+#include "shaders/fft_cols.comp.spv.h"
+#include "shaders/fft_cols_array.comp.spv.h"
 
 namespace snell::passes {
 namespace {
@@ -17,7 +20,7 @@ using graph::Access;
 
 constexpr uint32_t kElemsPerInvocation = 16;  // radix-16 stages: n/16 invocations per line
 constexpr VkFormat kFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
-constexpr uint32_t kTmpPad = 4;  // texels (64 bytes) added to each row of the intermediate image
+constexpr uint32_t kTmpPad = 4;  // elements (64 bytes) added to each row of the intermediate (= PITCH - N in shared/fft.h)
 
 uint32_t checked_n(const vk::Context& ctx, uint32_t n) {
   if (n < 16 || n > 4096 || (n & (n - 1)) != 0)
@@ -41,13 +44,13 @@ uint32_t checked_n(const vk::Context& ctx, uint32_t n) {
 }
 
 vk::Pipeline make_pipeline(const vk::Context& ctx, const std::string& name, std::span<const uint32_t> spirv,
-                           uint32_t n, bool columns) {
+                           uint32_t n) {
   vk::Pipeline p;
   p.bind_point = VK_PIPELINE_BIND_POINT_COMPUTE;
   p.push_stages = VK_SHADER_STAGE_COMPUTE_BIT;
   const VkDescriptorSetLayoutBinding b[3] = {
       {0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr},
-      {1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr},
+      {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr},
       {2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr}};
   VkDescriptorSetLayoutCreateInfo dci{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
   dci.flags = VK_DESCRIPTOR_SET_LAYOUT_CREATE_PUSH_DESCRIPTOR_BIT_KHR;
@@ -58,7 +61,7 @@ vk::Pipeline make_pipeline(const vk::Context& ctx, const std::string& name, std:
   p.set_layout = vk::UniqueDescriptorSetLayout(ctx.device(), dsl);
   ctx.name(dsl, VK_OBJECT_TYPE_DESCRIPTOR_SET_LAYOUT, name + " set layout");
 
-  VkPushConstantRange range{VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(float)};
+  VkPushConstantRange range{VK_SHADER_STAGE_COMPUTE_BIT, 0, 2 * sizeof(uint32_t)};
   VkPipelineLayoutCreateInfo lci{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
   lci.setLayoutCount = 1;
   lci.pSetLayouts = &dsl;
@@ -78,12 +81,11 @@ vk::Pipeline make_pipeline(const vk::Context& ctx, const std::string& name, std:
 
   uint32_t log2n = 0;
   while ((1u << log2n) < n) ++log2n;
-  // Specialisation: local size, N, radix-16 stage count, remainder radix, columns.
-  const std::array<uint32_t, 5> spec = {n / kElemsPerInvocation, n, log2n / 4, 1u << (log2n % 4),
-                                        columns ? 1u : 0u};
-  std::array<VkSpecializationMapEntry, 5> entries{};
-  for (uint32_t i = 0; i < 5; ++i) entries[i] = {i, i * 4, 4};
-  VkSpecializationInfo si{5, entries.data(), sizeof(spec), spec.data()};
+  // Specialisation: local size, N, radix-16 stage count, remainder radix.
+  const std::array<uint32_t, 4> spec = {n / kElemsPerInvocation, n, log2n / 4, 1u << (log2n % 4)};
+  std::array<VkSpecializationMapEntry, 4> entries{};
+  for (uint32_t i = 0; i < 4; ++i) entries[i] = {i, i * 4, 4};
+  VkSpecializationInfo si{4, entries.data(), sizeof(spec), spec.data()};
   VkComputePipelineCreateInfo ci{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
   ci.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_COMPUTE_BIT, module,
               "main", &si};
@@ -112,10 +114,12 @@ FftPass::FftPass(const vk::Context& ctx, uint32_t n)
   std::memcpy(twiddles_.mapped(), tw.data(), tw.size() * sizeof(float));
   for (int arr = 0; arr < 2; ++arr)
     for (int col = 0; col < 2; ++col) {
-      auto spirv = arr ? std::span<const uint32_t>(snell_spv_fft_lines_array_comp)
-                       : std::span<const uint32_t>(snell_spv_fft_lines_comp);
+      auto spirv = col ? (arr ? std::span<const uint32_t>(snell_spv_fft_cols_array_comp)
+                              : std::span<const uint32_t>(snell_spv_fft_cols_comp))
+                       : (arr ? std::span<const uint32_t>(snell_spv_fft_lines_array_comp)
+                              : std::span<const uint32_t>(snell_spv_fft_lines_comp));
       pipe_[arr][col] = make_pipeline(ctx, fmt::format("fft{}_{}{}", n, col ? "cols" : "rows", arr ? "_array" : ""),
-                                      spirv, n, col != 0);
+                                      spirv, n);
     }
 }
 
@@ -134,37 +138,58 @@ graph::ImageHandle FftPass::add(graph::Graph& g, graph::ImageHandle in, uint32_t
     fail(ErrorKind::Unsupported, "FftPass '{}': layers = {} > maxComputeWorkGroupCount[2] = {}", name, layers,
          ctx_.properties().limits.maxComputeWorkGroupCount[2]);
 
+  // The intermediate is a storage buffer (see shared/fft.h), one per group of
+  // layers that fits maxStorageBufferRange; each group is one dispatch.
+  const VkDeviceSize layer_bytes = VkDeviceSize(n_) * (n_ + kTmpPad) * 4 * sizeof(float);
+  const VkDeviceSize max_range = ctx_.properties().limits.maxStorageBufferRange;
+  if (layer_bytes > max_range)
+    fail(ErrorKind::Unsupported, "FftPass '{}': n = {} needs a {}-byte intermediate per layer > maxStorageBufferRange = {}",
+         name, n_, layer_bytes, max_range);
+  const uint32_t per_group = uint32_t(std::min<VkDeviceSize>(layers, max_range / layer_bytes));
+  struct Group {
+    uint32_t layer0, count;
+    graph::BufferHandle tmp;
+  };
+  std::vector<Group> groups;
+  for (uint32_t l = 0; l < layers; l += per_group) {
+    const uint32_t c = std::min(per_group, layers - l);
+    groups.push_back({l, c, g.create_buffer(fmt::format("{}_tmp{}", name, groups.size()), {layer_bytes * c})});
+  }
+
   const graph::Subresource sub{0, 1, 0, layers};
-  // The intermediate rows are padded by one 64-byte cache line: the column pass
-  // walks it with a row pitch that is not a power of two, so on CPU devices
-  // (lavapipe) a column does not map onto a handful of cache sets.
-  auto tmp = g.create_image(name + "_tmp", {kFormat, n_ + kTmpPad, n_, layers});
+  struct Push {
+    float conj;
+    uint32_t layer0;
+  };
   const float conj = inverse ? 1.0f : -1.0f;
   const vk::Pipeline* rows = &pipe_[layers > 1][0];
   const vk::Pipeline* cols = &pipe_[layers > 1][1];
   VkBuffer tw = twiddles_.get();
   const uint32_t n = n_;
   const vk::Context* ctx = &ctx_;
-  auto record = [ctx, tw, n, layers, conj](const vk::Pipeline* p, VkImageView src, VkImageView dst,
-                                           VkCommandBuffer cmd) {
+  auto record = [ctx, tw, n, conj](const vk::Pipeline* p, VkImageView view, const std::vector<Group>& gs,
+                                   const graph::PassResources& res, VkCommandBuffer cmd) {
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, p->pipeline);
-    vk::PushDescriptors().storage_image(0, src).storage_image(1, dst).storage_buffer(2, tw).push(*ctx, cmd, *p);
-    vk::push_constants(cmd, *p, conj);
-    vkCmdDispatch(cmd, n, 1, layers);
+    for (const Group& gr : gs) {
+      vk::PushDescriptors().storage_image(0, view).storage_buffer(1, res.buffer(gr.tmp)).storage_buffer(2, tw).push(
+          *ctx, cmd, *p);
+      vk::push_constants(cmd, *p, Push{conj, gr.layer0});
+      vkCmdDispatch(cmd, n, 1, gr.count);
+    }
   };
 
   auto r = g.add_pass(name + "_rows", graph::QueueType::Compute);
   r.read(in, Access::StorageImageReadCompute, sub);
-  tmp = r.write(tmp, Access::StorageImageWriteCompute);
-  r.execute([record, rows, in, tmp, sub](const graph::PassResources& res, VkCommandBuffer cmd) {
-    record(rows, res.view(in, sub), res.view(tmp), cmd);
+  for (Group& gr : groups) gr.tmp = r.write(gr.tmp, Access::StorageBufferWriteCompute);
+  r.execute([record, rows, in, sub, groups](const graph::PassResources& res, VkCommandBuffer cmd) {
+    record(rows, res.view(in, sub), groups, res, cmd);
   });
 
   auto c = g.add_pass(name + "_cols", graph::QueueType::Compute);
-  c.read(tmp, Access::StorageImageReadCompute);
+  for (const Group& gr : groups) c.read(gr.tmp, Access::StorageBufferReadCompute);
   auto out = c.write(in, Access::StorageImageWriteCompute, sub);
-  c.execute([record, cols, out, tmp, sub](const graph::PassResources& res, VkCommandBuffer cmd) {
-    record(cols, res.view(tmp), res.view(out, sub), cmd);
+  c.execute([record, cols, out, sub, groups](const graph::PassResources& res, VkCommandBuffer cmd) {
+    record(cols, res.view(out, sub), groups, res, cmd);
   });
   return out;
 }

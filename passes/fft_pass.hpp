@@ -8,7 +8,10 @@
 // Index 0 (DC) is texel (0,0); k = 0..n-1 in the usual FFT order (negative
 // frequencies in the upper half). Stockham autosort: one workgroup per row
 // (column) does all log2(n) stages in shared memory (radix 16, then 2, 4 or 8),
-// twiddles from a table computed in double on the CPU.
+// twiddles from a table computed in double on the CPU. The intermediate between
+// the two passes is a transient storage buffer "<name>_tmp<i>" (one per group of
+// layers fitting maxStorageBufferRange): on CPU drivers (lavapipe) buffer stores
+// cost much less than image stores.
 #include "engine/graph/graph.hpp"
 #include "engine/vk/memory.hpp"
 #include "engine/vk/pipeline.hpp"

@@ -8,6 +8,8 @@ snell_add_shaders(TARGET snell_shaders SOURCES
   water_surface.vert water_surface.frag
   tonemap.frag
   fft_lines.comp
-  fft_lines_array.comp)
+  fft_lines_array.comp
+  fft_cols.comp
+  fft_cols_array.comp)
 add_library(snell_shader_headers INTERFACE)
 target_include_directories(snell_shader_headers INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,4 +1,4 @@
 #version 460
-// Line FFT on image2D; see shared/fft.h.
+// Row FFT (image2D -> buffer); see shared/fft.h.
 #extension GL_GOOGLE_include_directive : require
 #include "shared/fft.h"

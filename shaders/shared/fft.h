@@ -1,5 +1,6 @@
-// Body of the FFT compute shaders (fft_lines.comp: image2D, fft_lines_array.comp:
-// image2DArray). One workgroup transforms one line (a row, or a column when
+// Body of the FFT compute shaders: rows fft_lines.comp (image2D) and
+// fft_lines_array.comp (image2DArray); columns (FFT_COLS) fft_cols.comp and
+// fft_cols_array.comp. One workgroup transforms one line (a row, or a column when
 // COLUMNS) of N texels of one layer; each texel holds two complex numbers
 // (r,g) and (b,a), transformed together. Stockham autosort, all log2(N) stages
 // in shared memory: radix-16 stages, then one radix-2/4/8 stage for the
@@ -13,19 +14,28 @@ layout(local_size_x_id = 0) in;                // N / 16
 layout(constant_id = 1) const uint N = 64;
 layout(constant_id = 2) const uint STAGES16 = 1; // radix-16 stages
 layout(constant_id = 3) const uint REM = 4;      // last stage radix (1 = none, 2, 4 or 8)
-layout(constant_id = 4) const bool COLUMNS = false;
-
-#ifdef FFT_ARRAY
-layout(set = 0, binding = 0, rgba32f) uniform readonly image2DArray src;
-layout(set = 0, binding = 1, rgba32f) uniform writeonly image2DArray dst;
-#define FFT_COORD(e) ivec3(COLUMNS ? ivec2(line, e) : ivec2(e, line), layer)
+#ifdef FFT_COLS
+#define FFT_IMG_ACCESS writeonly  // columns: buffer -> image
 #else
-layout(set = 0, binding = 0, rgba32f) uniform readonly image2D src;
-layout(set = 0, binding = 1, rgba32f) uniform writeonly image2D dst;
-#define FFT_COORD(e) (COLUMNS ? ivec2(line, e) : ivec2(e, line))
+#define FFT_IMG_ACCESS readonly   // rows: image -> buffer
 #endif
+
+// The intermediate (rows output, columns input) is a storage buffer, not an
+// image: on CPU drivers a buffer store/load costs a fraction of an image one.
+// Layout: element (x, y) of layer z at tmp[(z * N + y) * PITCH + x]; the row
+// pitch is padded so a column does not map onto a few cache sets.
+const uint PITCH = N + 4u;
+#ifdef FFT_ARRAY
+layout(set = 0, binding = 0, rgba32f) FFT_IMG_ACCESS uniform image2DArray img;
+#define FFT_IMG_COORD(x, y) ivec3(x, y, layer + int(pc.layer0))
+#else
+layout(set = 0, binding = 0, rgba32f) FFT_IMG_ACCESS uniform image2D img;
+#define FFT_IMG_COORD(x, y) ivec2(x, y)
+#endif
+layout(set = 0, binding = 1, std430) buffer Tmp { vec4 tmp[]; };
 layout(set = 0, binding = 2, std430) readonly buffer Twiddles { vec2 tw[]; };
-layout(push_constant) uniform Push { float conj; } pc;  // +1 inverse, -1 forward
+// conj: +1 inverse, -1 forward; layer0: image layer of dispatch z = 0.
+layout(push_constant) uniform Push { float conj; uint layer0; } pc;
 
 shared vec4 sdata[N];
 
@@ -90,10 +100,20 @@ void twiddle16(inout vec4 v[16], uint step) {
   v[15] = cmul(cmul(v[15], w7), w8);
 }
 
+int line, layer;
+// Element e of this workgroup's line: rows read the image, columns the buffer.
+#ifdef FFT_COLS
+vec4 load_elem(uint e) { return tmp[(uint(layer) * N + e) * PITCH + uint(line)]; }
+void store_elem(uint e, vec4 v) { imageStore(img, FFT_IMG_COORD(line, int(e)), v); }
+#else
+vec4 load_elem(uint e) { return imageLoad(img, FFT_IMG_COORD(int(e), line)); }
+void store_elem(uint e, vec4 v) { tmp[(uint(layer) * N + uint(line)) * PITCH + e] = v; }
+#endif
+
 void main() {
   const uint tid = gl_LocalInvocationID.x;
-  const int line = int(gl_WorkGroupID.x);
-  const int layer = int(gl_WorkGroupID.z);
+  line = int(gl_WorkGroupID.x);
+  layer = int(gl_WorkGroupID.z);
   const vec4 cj = vec4(1.0, pc.conj, 1.0, pc.conj);
   const bool has_rem = REM > 1;
   vec4 v[16];
@@ -101,7 +121,7 @@ void main() {
   // j + r N/R, multiplies element r by tw[(j mod Ns) r N/(Ns R)], does a DFT-R
   // and writes element r to (j - j mod Ns) R + j mod Ns + r Ns.
   // Radix-16 stages: butterfly j = tid.
-  for (uint r = 0; r < 16; ++r) v[r] = imageLoad(src, FFT_COORD(int(tid + r * T))) * cj;
+  for (uint r = 0; r < 16; ++r) v[r] = load_elem(tid + r * T) * cj;
   uint Ns = 1;
   for (uint s = 0; s < STAGES16; ++s) {
     const bool last = !has_rem && s + 1 == STAGES16;
@@ -114,7 +134,7 @@ void main() {
     dft16(v);
     const uint d = (tid - k) * 16 + k;
     if (last) {
-      for (uint r = 0; r < 16; ++r) imageStore(dst, FFT_COORD(int(d + r * Ns)), v[r] * cj);
+      for (uint r = 0; r < 16; ++r) store_elem(d + r * Ns, v[r] * cj);
     } else {
       for (uint r = 0; r < 16; ++r) sdata[d + r * Ns] = v[r];
       barrier();
@@ -138,6 +158,6 @@ void main() {
       for (uint b = 0; b < 8; ++b) dft2(v[b], v[b + 8]);
     }
     for (uint b = 0; b < B; ++b)
-      for (uint r = 0; r < REM; ++r) imageStore(dst, FFT_COORD(int(tid + b * T + r * Ns)), v[b + B * r] * cj);
+      for (uint r = 0; r < REM; ++r) store_elem(tid + b * T + r * Ns, v[b + B * r] * cj);
   }
 }
