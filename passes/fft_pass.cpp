@@ -22,6 +22,10 @@ constexpr uint32_t kElemsPerInvocation = 16;  // radix-16 stages: n/16 invocatio
 constexpr VkFormat kFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
 constexpr uint32_t kTmpPad = 4;  // elements (64 bytes) added to each row of the intermediate (= PITCH - N in shared/fft.h)
 
+// 512 = 32 x 16 and 1024 = 32 x 32: two stages, one shared-memory exchange
+// (radix 16 would need three stages, two exchanges).
+bool uses_two_stages32(uint32_t n) { return n == 512 || n == 1024; }
+
 uint32_t checked_n(const vk::Context& ctx, uint32_t n) {
   if (n < 16 || n > 4096 || (n & (n - 1)) != 0)
     bad_input("FftPass: n = {} is not supported (n must be a power of two in 16..4096)", n);
@@ -81,11 +85,13 @@ vk::Pipeline make_pipeline(const vk::Context& ctx, const std::string& name, std:
 
   uint32_t log2n = 0;
   while ((1u << log2n) < n) ++log2n;
-  // Specialisation: local size, N, radix-16 stage count, remainder radix.
-  const std::array<uint32_t, 4> spec = {n / kElemsPerInvocation, n, log2n / 4, 1u << (log2n % 4)};
-  std::array<VkSpecializationMapEntry, 4> entries{};
-  for (uint32_t i = 0; i < 4; ++i) entries[i] = {i, i * 4, 4};
-  VkSpecializationInfo si{4, entries.data(), sizeof(spec), spec.data()};
+  // Specialisation: local size, N, radix-16 stage count, remainder radix, radix 32 x N/32.
+  const bool two32 = uses_two_stages32(n);
+  const std::array<uint32_t, 5> spec = {n / (two32 ? 32u : kElemsPerInvocation), n, log2n / 4, 1u << (log2n % 4),
+                                        two32 ? 1u : 0u};
+  std::array<VkSpecializationMapEntry, 5> entries{};
+  for (uint32_t i = 0; i < 5; ++i) entries[i] = {i, i * 4, 4};
+  VkSpecializationInfo si{5, entries.data(), sizeof(spec), spec.data()};
   VkComputePipelineCreateInfo ci{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
   ci.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_COMPUTE_BIT, module,
               "main", &si};

@@ -14,6 +14,10 @@ layout(local_size_x_id = 0) in;                // N / 16
 layout(constant_id = 1) const uint N = 64;
 layout(constant_id = 2) const uint STAGES16 = 1; // radix-16 stages
 layout(constant_id = 3) const uint REM = 4;      // last stage radix (1 = none, 2, 4 or 8)
+// N = 512 or 1024 as two stages, radix 32 then N/32 (one shared-memory exchange
+// instead of two); 32 elements per invocation, N/32 invocations. STAGES16 and
+// REM are then unused.
+layout(constant_id = 4) const bool TWO_STAGES32 = false;
 #ifdef FFT_COLS
 #define FFT_IMG_ACCESS writeonly  // columns: buffer -> image
 #else
@@ -100,6 +104,30 @@ void twiddle16(inout vec4 v[16], uint step) {
   v[15] = cmul(cmul(v[15], w7), w8);
 }
 
+const vec2 W32[16] = vec2[16](  // e^{+2 pi i k/32}
+    vec2(1.0, 0.0), vec2(0.98078528040323043, 0.19509032201612825), vec2(0.92387953251128674, 0.38268343236508978),
+    vec2(0.83146961230254524, 0.55557023301960218), vec2(0.70710678118654757, 0.70710678118654746),
+    vec2(0.55557023301960229, 0.83146961230254524), vec2(0.38268343236508984, 0.92387953251128674),
+    vec2(0.19509032201612833, 0.98078528040323043), vec2(0.0, 1.0), vec2(-0.19509032201612819, 0.98078528040323043),
+    vec2(-0.38268343236508973, 0.92387953251128674), vec2(-0.55557023301960196, 0.83146961230254546),
+    vec2(-0.70710678118654746, 0.70710678118654757), vec2(-0.83146961230254535, 0.55557023301960218),
+    vec2(-0.92387953251128674, 0.38268343236508989), vec2(-0.98078528040323043, 0.19509032201612861));
+// Radix 2 x 16: X[k] = E[k] + W^k O[k], X[k + 16] = E[k] - W^k O[k].
+void dft32(inout vec4 v[32]) {
+  vec4 e[16], o[16];
+  for (uint i = 0; i < 16; ++i) {
+    e[i] = v[2 * i];
+    o[i] = v[2 * i + 1];
+  }
+  dft16(e);
+  dft16(o);
+  for (uint k = 0; k < 16; ++k) {
+    const vec4 t = cmul(o[k], W32[k]);
+    v[k] = e[k] + t;
+    v[k + 16] = e[k] - t;
+  }
+}
+
 int line, layer;
 // Element e of this workgroup's line: rows read the image, columns the buffer.
 #ifdef FFT_COLS
@@ -110,11 +138,54 @@ vec4 load_elem(uint e) { return imageLoad(img, FFT_IMG_COORD(int(e), line)); }
 void store_elem(uint e, vec4 v) { tmp[(uint(layer) * N + uint(line)) * PITCH + e] = v; }
 #endif
 
+// TWO_STAGES32: stage 1, radix 32 (Ns = 1): butterfly tid reads tid + r T32 and
+// writes 32 tid + r. Stage 2, radix M = N/32 (Ns = 32, the last): butterfly j
+// reads j + 32 r, twiddles by tw[j r], writes j + 32 r... in natural order
+// (N/M = 32 butterflies: j = tid for M = 32, j = tid + 16 b for M = 16).
+void main32(uint tid, vec4 cj) {
+  const uint T32 = N / 32, M = N / 32;
+  vec4 v[32];
+  for (uint r = 0; r < 32; ++r) v[r] = load_elem(tid + r * T32) * cj;
+  dft32(v);
+  for (uint r = 0; r < 32; ++r) sdata[32 * tid + r] = v[r];
+  barrier();
+  if (M == 32) {
+    for (uint r = 0; r < 32; ++r) v[r] = sdata[tid + 32 * r];
+    const vec2 w16 = tw[16 * tid];
+    vec4 a[16], b[16];
+    for (uint r = 0; r < 16; ++r) {
+      a[r] = v[r];
+      b[r] = cmul(v[r + 16], w16);
+    }
+    twiddle16(a, tid);  // a[r] * w^r, b[r] * w^(16 + r), w = tw[tid]
+    twiddle16(b, tid);
+    for (uint r = 0; r < 16; ++r) {
+      v[r] = a[r];
+      v[r + 16] = b[r];
+    }
+    dft32(v);
+    for (uint r = 0; r < 32; ++r) store_elem(tid + 32 * r, v[r] * cj);
+  } else {  // M == 16: two butterflies j = tid + 16 b; element (b, r) = tid + 16 (b + 2 r)
+    for (uint bb = 0; bb < 2; ++bb) {
+      const uint j = tid + 16 * bb;
+      vec4 a[16];
+      for (uint r = 0; r < 16; ++r) a[r] = sdata[j + 32 * r];
+      twiddle16(a, j);
+      dft16(a);
+      for (uint r = 0; r < 16; ++r) store_elem(j + 32 * r, a[r] * cj);
+    }
+  }
+}
+
 void main() {
   const uint tid = gl_LocalInvocationID.x;
   line = int(gl_WorkGroupID.x);
   layer = int(gl_WorkGroupID.z);
   const vec4 cj = vec4(1.0, pc.conj, 1.0, pc.conj);
+  if (TWO_STAGES32) {
+    main32(tid, cj);
+    return;
+  }
   const bool has_rem = REM > 1;
   vec4 v[16];
   // Stockham stage of radix R with sub-length Ns: butterfly j reads elements
