@@ -26,6 +26,25 @@ constexpr uint32_t kTmpPad = 4;  // elements (64 bytes) added to each row of the
 // (radix 16 would need three stages, two exchanges).
 bool uses_two_stages32(uint32_t n) { return n == 512 || n == 1024; }
 
+uint32_t threads_per_line(uint32_t n) { return n / (uses_two_stages32(n) ? 32u : kElemsPerInvocation); }
+
+// Lines per workgroup: enough for kMinInvocations invocations (lavapipe runs a
+// workgroup as SIMD-8 chunks; few, larger workgroups cost less per line), within
+// shared memory and workgroup-size limits. At most kMaxSharedBytes of shared
+// memory per workgroup: 32 KiB (n = 1024 with 2 lines) measured slower on
+// lavapipe than 16 KiB (1 line), it crowds the CPU's L1 cache.
+constexpr uint32_t kMinInvocations = 64;
+constexpr uint32_t kMaxSharedBytes = 16384;
+uint32_t lines_per_workgroup(const vk::Context& ctx, uint32_t n) {
+  const auto& lim = ctx.properties().limits;
+  const uint32_t t = threads_per_line(n);
+  uint32_t lines = 1;
+  while (t * lines * 2 <= kMinInvocations && lines * 2 <= n && n * 16 * lines * 2 <= std::min(kMaxSharedBytes, lim.maxComputeSharedMemorySize) &&
+         t * lines * 2 <= lim.maxComputeWorkGroupInvocations && lines * 2 <= lim.maxComputeWorkGroupSize[1])
+    lines *= 2;
+  return lines;
+}
+
 uint32_t checked_n(const vk::Context& ctx, uint32_t n) {
   if (n < 16 || n > 4096 || (n & (n - 1)) != 0)
     bad_input("FftPass: n = {} is not supported (n must be a power of two in 16..4096)", n);
@@ -34,7 +53,7 @@ uint32_t checked_n(const vk::Context& ctx, uint32_t n) {
   if (shared_bytes > lim.maxComputeSharedMemorySize)
     fail(ErrorKind::Unsupported, "FftPass: n = {} needs {} bytes of shared memory > maxComputeSharedMemorySize = {} on '{}'",
          n, shared_bytes, lim.maxComputeSharedMemorySize, ctx.device_name());
-  const uint32_t threads = n / kElemsPerInvocation;
+  const uint32_t threads = threads_per_line(n);
   if (threads > lim.maxComputeWorkGroupInvocations)
     fail(ErrorKind::Unsupported, "FftPass: n = {} needs {} invocations > maxComputeWorkGroupInvocations = {}", n,
          threads, lim.maxComputeWorkGroupInvocations);
@@ -48,7 +67,7 @@ uint32_t checked_n(const vk::Context& ctx, uint32_t n) {
 }
 
 vk::Pipeline make_pipeline(const vk::Context& ctx, const std::string& name, std::span<const uint32_t> spirv,
-                           uint32_t n) {
+                           uint32_t n, uint32_t lines) {
   vk::Pipeline p;
   p.bind_point = VK_PIPELINE_BIND_POINT_COMPUTE;
   p.push_stages = VK_SHADER_STAGE_COMPUTE_BIT;
@@ -85,13 +104,13 @@ vk::Pipeline make_pipeline(const vk::Context& ctx, const std::string& name, std:
 
   uint32_t log2n = 0;
   while ((1u << log2n) < n) ++log2n;
-  // Specialisation: local size, N, radix-16 stage count, remainder radix, radix 32 x N/32.
-  const bool two32 = uses_two_stages32(n);
-  const std::array<uint32_t, 5> spec = {n / (two32 ? 32u : kElemsPerInvocation), n, log2n / 4, 1u << (log2n % 4),
-                                        two32 ? 1u : 0u};
-  std::array<VkSpecializationMapEntry, 5> entries{};
-  for (uint32_t i = 0; i < 5; ++i) entries[i] = {i, i * 4, 4};
-  VkSpecializationInfo si{5, entries.data(), sizeof(spec), spec.data()};
+  // Specialisation: local size x, N, radix-16 stage count, remainder radix,
+  // radix 32 x N/32, lines per workgroup (local size y).
+  const std::array<uint32_t, 6> spec = {threads_per_line(n), n, log2n / 4, 1u << (log2n % 4),
+                                        uses_two_stages32(n) ? 1u : 0u, lines};
+  std::array<VkSpecializationMapEntry, 6> entries{};
+  for (uint32_t i = 0; i < 6; ++i) entries[i] = {i, i * 4, 4};
+  VkSpecializationInfo si{6, entries.data(), sizeof(spec), spec.data()};
   VkComputePipelineCreateInfo ci{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
   ci.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_COMPUTE_BIT, module,
               "main", &si};
@@ -108,6 +127,7 @@ vk::Pipeline make_pipeline(const vk::Context& ctx, const std::string& name, std:
 FftPass::FftPass(const vk::Context& ctx, uint32_t n)
     : ctx_(ctx),
       n_(checked_n(ctx, n)),
+      lines_(lines_per_workgroup(ctx, n)),
       twiddles_(ctx, VkDeviceSize(n) * 2 * sizeof(float), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, vk::MemoryUse::Upload,
                 fmt::format("fft{} twiddles", n)) {
   // e^{+2 pi i m/n} from the exact rational angle m/n, in double, rounded once.
@@ -125,7 +145,7 @@ FftPass::FftPass(const vk::Context& ctx, uint32_t n)
                        : (arr ? std::span<const uint32_t>(snell_spv_fft_lines_array_comp)
                               : std::span<const uint32_t>(snell_spv_fft_lines_comp));
       pipe_[arr][col] = make_pipeline(ctx, fmt::format("fft{}_{}{}", n, col ? "cols" : "rows", arr ? "_array" : ""),
-                                      spirv, n);
+                                      spirv, n, lines_);
     }
 }
 
@@ -171,16 +191,16 @@ graph::ImageHandle FftPass::add(graph::Graph& g, graph::ImageHandle in, uint32_t
   const vk::Pipeline* rows = &pipe_[layers > 1][0];
   const vk::Pipeline* cols = &pipe_[layers > 1][1];
   VkBuffer tw = twiddles_.get();
-  const uint32_t n = n_;
+  const uint32_t groups_x = n_ / lines_;
   const vk::Context* ctx = &ctx_;
-  auto record = [ctx, tw, n, conj](const vk::Pipeline* p, VkImageView view, const std::vector<Group>& gs,
+  auto record = [ctx, tw, groups_x, conj](const vk::Pipeline* p, VkImageView view, const std::vector<Group>& gs,
                                    const graph::PassResources& res, VkCommandBuffer cmd) {
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, p->pipeline);
     for (const Group& gr : gs) {
       vk::PushDescriptors().storage_image(0, view).storage_buffer(1, res.buffer(gr.tmp)).storage_buffer(2, tw).push(
           *ctx, cmd, *p);
       vk::push_constants(cmd, *p, Push{conj, gr.layer0});
-      vkCmdDispatch(cmd, n, 1, gr.count);
+      vkCmdDispatch(cmd, groups_x, 1, gr.count);
     }
   };
 

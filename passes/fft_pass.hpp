@@ -35,6 +35,7 @@ public:
 private:
   const vk::Context& ctx_;
   uint32_t n_;
+  uint32_t lines_;          // lines (rows or columns) per workgroup
   vk::Buffer twiddles_;     // n x vec2 e^{+2 pi i m/n}; host-written once, never written by the GPU
   vk::Pipeline pipe_[2][2]; // [array][columns]
 };

@@ -10,7 +10,9 @@
 // Twiddles: tw[m] = e^{+2 pi i m / N}, computed in double on the CPU.
 #extension GL_EXT_scalar_block_layout : require
 
-layout(local_size_x_id = 0) in;                // N / 16
+// x: N / 16 (N / 32) invocations per line; y: LINES lines per workgroup (so a
+// workgroup has >= 64 invocations at small N: fewer, larger workgroups).
+layout(local_size_x_id = 0, local_size_y_id = 5) in;
 layout(constant_id = 1) const uint N = 64;
 layout(constant_id = 2) const uint STAGES16 = 1; // radix-16 stages
 layout(constant_id = 3) const uint REM = 4;      // last stage radix (1 = none, 2, 4 or 8)
@@ -18,6 +20,7 @@ layout(constant_id = 3) const uint REM = 4;      // last stage radix (1 = none, 
 // instead of two); 32 elements per invocation, N/32 invocations. STAGES16 and
 // REM are then unused.
 layout(constant_id = 4) const bool TWO_STAGES32 = false;
+layout(constant_id = 5) const uint LINES = 1;
 #ifdef FFT_COLS
 #define FFT_IMG_ACCESS writeonly  // columns: buffer -> image
 #else
@@ -41,7 +44,9 @@ layout(set = 0, binding = 2, std430) readonly buffer Twiddles { vec2 tw[]; };
 // conj: +1 inverse, -1 forward; layer0: image layer of dispatch z = 0.
 layout(push_constant) uniform Push { float conj; uint layer0; } pc;
 
-shared vec4 sdata[N];
+shared vec4 sdata[N * LINES];
+uint sbase;  // this line's part of sdata
+#define SD(i) sdata[sbase + (i)]
 
 // v holds two complex numbers; w one.
 vec4 cmul(vec4 v, vec2 w) { return vec4(v.x * w.x - v.y * w.y, v.x * w.y + v.y * w.x, v.z * w.x - v.w * w.y, v.z * w.y + v.w * w.x); }
@@ -147,10 +152,10 @@ void main32(uint tid, vec4 cj) {
   vec4 v[32];
   for (uint r = 0; r < 32; ++r) v[r] = load_elem(tid + r * T32) * cj;
   dft32(v);
-  for (uint r = 0; r < 32; ++r) sdata[32 * tid + r] = v[r];
+  for (uint r = 0; r < 32; ++r) SD(32 * tid + r) = v[r];
   barrier();
   if (M == 32) {
-    for (uint r = 0; r < 32; ++r) v[r] = sdata[tid + 32 * r];
+    for (uint r = 0; r < 32; ++r) v[r] = SD(tid + 32 * r);
     const vec2 w16 = tw[16 * tid];
     vec4 a[16], b[16];
     for (uint r = 0; r < 16; ++r) {
@@ -169,7 +174,7 @@ void main32(uint tid, vec4 cj) {
     for (uint bb = 0; bb < 2; ++bb) {
       const uint j = tid + 16 * bb;
       vec4 a[16];
-      for (uint r = 0; r < 16; ++r) a[r] = sdata[j + 32 * r];
+      for (uint r = 0; r < 16; ++r) a[r] = SD(j + 32 * r);
       twiddle16(a, j);
       dft16(a);
       for (uint r = 0; r < 16; ++r) store_elem(j + 32 * r, a[r] * cj);
@@ -179,7 +184,8 @@ void main32(uint tid, vec4 cj) {
 
 void main() {
   const uint tid = gl_LocalInvocationID.x;
-  line = int(gl_WorkGroupID.x);
+  line = int(gl_WorkGroupID.x * LINES + gl_LocalInvocationID.y);
+  sbase = gl_LocalInvocationID.y * N;
   layer = int(gl_WorkGroupID.z);
   const vec4 cj = vec4(1.0, pc.conj, 1.0, pc.conj);
   if (TWO_STAGES32) {
@@ -197,7 +203,7 @@ void main() {
   for (uint s = 0; s < STAGES16; ++s) {
     const bool last = !has_rem && s + 1 == STAGES16;
     if (s > 0) {
-      for (uint r = 0; r < 16; ++r) v[r] = sdata[tid + r * T];
+      for (uint r = 0; r < 16; ++r) v[r] = SD(tid + r * T);
       if (!last) barrier();  // everyone has read before sdata is overwritten
     }
     const uint k = tid & (Ns - 1);
@@ -207,7 +213,7 @@ void main() {
     if (last) {
       for (uint r = 0; r < 16; ++r) store_elem(d + r * Ns, v[r] * cj);
     } else {
-      for (uint r = 0; r < 16; ++r) sdata[d + r * Ns] = v[r];
+      for (uint r = 0; r < 16; ++r) SD(d + r * Ns) = v[r];
       barrier();
     }
     Ns *= 16;
@@ -216,7 +222,7 @@ void main() {
   // B = 16 / REM butterflies j = tid + b T; element (b, r) = tid + (b + B r) T is v[b + B r].
   if (has_rem) {
     const uint B = 16 / REM;
-    for (uint q = 0; q < 16; ++q) v[q] = sdata[tid + q * T];
+    for (uint q = 0; q < 16; ++q) v[q] = SD(tid + q * T);
     for (uint b = 0; b < B; ++b) {
       const uint j = tid + b * T;
       for (uint r = 1; r < REM; ++r) v[b + B * r] = cmul(v[b + B * r], tw[j * r]);
