@@ -6,8 +6,9 @@
 //   inverse: x[m] = sum_k X[k] e^{+2 pi i k.m / n}   (no 1/n^2 scaling)
 //   forward: X[k] = sum_m x[m] e^{-2 pi i k.m / n}   (no scaling)
 // Index 0 (DC) is texel (0,0); k = 0..n-1 in the usual FFT order (negative
-// frequencies in the upper half). Stockham autosort: one workgroup per row
-// (column) does all log2(n) stages in shared memory (radix 16, then 2, 4 or 8),
+// frequencies in the upper half). Stockham autosort: each row (column) is done
+// by one workgroup in shared memory (radix 16 stages, then 2, 4 or 8; n = 512,
+// 1024 as radix 32 x 16 / 32 x 32), several lines per workgroup at small n,
 // twiddles from a table computed in double on the CPU. The intermediate between
 // the two passes is a transient storage buffer "<name>_tmp<i>" (one per group of
 // layers fitting maxStorageBufferRange): on CPU drivers (lavapipe) buffer stores
@@ -28,6 +29,7 @@ public:
   FftPass(const vk::Context& ctx, uint32_t n);
   // Declares the passes transforming layers [0, layers) of `in` (RGBA32F, n x n,
   // at least `layers` layers). Returns the new version of `in` holding the result.
+  // Throws Unsupported if one layer's intermediate exceeds maxStorageBufferRange.
   graph::ImageHandle add(graph::Graph& g, graph::ImageHandle in, uint32_t layers, bool inverse,
                          const std::string& name = "fft") const;
   uint32_t n() const { return n_; }
