@@ -5,12 +5,14 @@
 #include "engine/render/executor.hpp"
 #include "engine/render/ocean.hpp"
 #include "engine/scene/cli_args.hpp"
+#include "water/ocean_reference.hpp"
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <map>
 #include <sstream>
@@ -23,6 +25,19 @@ double median(std::vector<double> v) {
   if (v.empty()) return 0;
   std::sort(v.begin(), v.end());
   return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+}
+
+// Relative RMS of the GPU height against the double-precision CPU reference
+// (water/ocean_reference.hpp) for the same h0 and time: the error this speed buys.
+double height_error(const vk::Context& ctx, render::Executor& executor, const render::Ocean& ocean, double t) {
+  const auto gpu = render::read_ocean_surface(ctx, executor, ocean, t);
+  const auto ref = water::evaluate_ocean(ocean.reference_grid(), t, ocean.params().choppiness);
+  double num = 0, den = 0;
+  for (size_t i = 0; i < gpu.height.size(); ++i) {
+    num += (gpu.height[i] - ref.height[i]) * (gpu.height[i] - ref.height[i]);
+    den += ref.height[i] * ref.height[i];
+  }
+  return den > 0 ? std::sqrt(num / den) : 0.0;
 }
 
 const char* kStages[] = {"ocean_spectrum", "ocean_fft_rows", "ocean_fft_cols", "ocean_combine"};
@@ -57,7 +72,8 @@ nlohmann::json bench_size(const vk::Context& ctx, uint32_t n, int warmup, int ru
     }
     total.push_back(sum);
   }
-  nlohmann::json row{{"n", n}, {"wall_ms", median(wall)}, {"gpu_total_ms", median(total)}};
+  nlohmann::json row{{"n", n}, {"wall_ms", median(wall)}, {"gpu_total_ms", median(total)},
+                     {"height_rel_rms", height_error(ctx, executor, ocean, 123.25)}};
   for (auto s : kStages) row[std::string(s) + "_ms"] = median(gpu[s]);
   return row;
 }
@@ -65,7 +81,8 @@ nlohmann::json bench_size(const vk::Context& ctx, uint32_t n, int warmup, int ru
 int run(int argc, char** argv) {
   cli::Parser parser("snell-bench-ocean",
                      "Per-stage GPU time (timestamp queries) of the FFT ocean at each N, and the wall-clock from "
-                     "submit to fence of the whole frame's ocean work; medians over --runs frames after --warmup. "
+                     "submit to fence of the whole frame's ocean work; medians over --runs frames after --warmup; and the "
+                     "relative RMS error of the GPU height against the double-precision CPU reference. "
                      "On lavapipe the timestamps are CPU clock reads at queue flush: for sub-millisecond stages the "
                      "wall-clock is the honest figure.");
   parser.flag("sizes", "LIST", "comma-separated powers of two (default 128,256,512,1024)")
@@ -83,15 +100,15 @@ int run(int argc, char** argv) {
   co.device = args.get("device");
   vk::Context ctx(co);
   fmt::print("device: {}   median of {} frames after {} warm-up\n", ctx.device_name(), runs, warmup);
-  fmt::print("{:>5} {:>12} {:>12} {:>12} {:>12} {:>12} {:>10}\n", "n", "spectrum_ms", "fft_rows_ms", "fft_cols_ms",
-             "combine_ms", "gpu_total_ms", "wall_ms");
+  fmt::print("{:>5} {:>12} {:>12} {:>12} {:>12} {:>12} {:>10} {:>15}\n", "n", "spectrum_ms", "fft_rows_ms",
+             "fft_cols_ms", "combine_ms", "gpu_total_ms", "wall_ms", "height_rel_rms");
   nlohmann::json rows = nlohmann::json::array();
   for (uint32_t n : sizes) {
     auto r = bench_size(ctx, n, warmup, runs);
-    fmt::print("{:>5} {:>12.3f} {:>12.3f} {:>12.3f} {:>12.3f} {:>12.3f} {:>10.3f}\n", n,
+    fmt::print("{:>5} {:>12.3f} {:>12.3f} {:>12.3f} {:>12.3f} {:>12.3f} {:>10.3f} {:>15.2e}\n", n,
                r["ocean_spectrum_ms"].get<double>(), r["ocean_fft_rows_ms"].get<double>(),
                r["ocean_fft_cols_ms"].get<double>(), r["ocean_combine_ms"].get<double>(),
-               r["gpu_total_ms"].get<double>(), r["wall_ms"].get<double>());
+               r["gpu_total_ms"].get<double>(), r["wall_ms"].get<double>(), r["height_rel_rms"].get<double>());
     std::fflush(stdout);
     rows.push_back(r);
   }
