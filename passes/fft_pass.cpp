@@ -105,12 +105,12 @@ vk::Pipeline make_pipeline(const vk::Context& ctx, const std::string& name, std:
   uint32_t log2n = 0;
   while ((1u << log2n) < n) ++log2n;
   // Specialisation: local size x, N, radix-16 stage count, remainder radix,
-  // radix 32 x N/32, lines per workgroup (local size y).
-  const std::array<uint32_t, 6> spec = {threads_per_line(n), n, log2n / 4, 1u << (log2n % 4),
-                                        uses_two_stages32(n) ? 1u : 0u, lines};
-  std::array<VkSpecializationMapEntry, 6> entries{};
-  for (uint32_t i = 0; i < 6; ++i) entries[i] = {i, i * 4, 4};
-  VkSpecializationInfo si{6, entries.data(), sizeof(spec), spec.data()};
+  // radix 32 x N/32, lines per workgroup (local size y), 256 as straight-line 16 x 16.
+  const std::array<uint32_t, 7> spec = {threads_per_line(n), n, log2n / 4, 1u << (log2n % 4),
+                                        uses_two_stages32(n) ? 1u : 0u, lines, n == 256 ? 1u : 0u};
+  std::array<VkSpecializationMapEntry, 7> entries{};
+  for (uint32_t i = 0; i < 7; ++i) entries[i] = {i, i * 4, 4};
+  VkSpecializationInfo si{7, entries.data(), sizeof(spec), spec.data()};
   VkComputePipelineCreateInfo ci{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
   ci.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_COMPUTE_BIT, module,
               "main", &si};

@@ -21,6 +21,8 @@ layout(constant_id = 3) const uint REM = 4;      // last stage radix (1 = none, 
 // REM are then unused.
 layout(constant_id = 4) const bool TWO_STAGES32 = false;
 layout(constant_id = 5) const uint LINES = 1;
+// N = 256 as 16 x 16 with straight-line stages (main16x16).
+layout(constant_id = 6) const bool TWO_STAGES16 = false;
 #ifdef FFT_COLS
 #define FFT_IMG_ACCESS writeonly  // columns: buffer -> image
 #else
@@ -182,6 +184,21 @@ void main32(uint tid, vec4 cj) {
   }
 }
 
+// N = 256: stage 1 radix 16 (Ns = 1) reads tid + 16 r, writes 16 tid + r;
+// stage 2 radix 16 (Ns = 16, last) reads tid + 16 r, twiddles by tw[tid r],
+// writes tid + 16 r.
+void main16x16(uint tid, vec4 cj) {
+  vec4 v[16];
+  for (uint r = 0; r < 16; ++r) v[r] = load_elem(tid + 16 * r) * cj;
+  dft16(v);
+  for (uint r = 0; r < 16; ++r) SD(16 * tid + r) = v[r];
+  barrier();
+  for (uint r = 0; r < 16; ++r) v[r] = SD(tid + 16 * r);
+  twiddle16(v, tid);
+  dft16(v);
+  for (uint r = 0; r < 16; ++r) store_elem(tid + 16 * r, v[r] * cj);
+}
+
 void main() {
   const uint tid = gl_LocalInvocationID.x;
   line = int(gl_WorkGroupID.x * LINES + gl_LocalInvocationID.y);
@@ -190,6 +207,10 @@ void main() {
   const vec4 cj = vec4(1.0, pc.conj, 1.0, pc.conj);
   if (TWO_STAGES32) {
     main32(tid, cj);
+    return;
+  }
+  if (TWO_STAGES16) {
+    main16x16(tid, cj);
     return;
   }
   const bool has_rem = REM > 1;
