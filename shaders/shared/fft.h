@@ -221,7 +221,16 @@ void main() {
   // Radix-16 stages: butterfly j = tid.
   for (uint r = 0; r < 16; ++r) v[r] = load_elem(tid + r * T) * cj;
   uint Ns = 1;
-  for (uint s = 0; s < STAGES16; ++s) {
+  if (STAGES16 == 1) {  // n = 16..128: straight-line first stage (Ns = 1, k = 0, d = 16 tid)
+    dft16(v);
+    if (has_rem) {
+      for (uint r = 0; r < 16; ++r) SD(16 * tid + r) = v[r];
+      barrier();
+    } else {
+      for (uint r = 0; r < 16; ++r) store_elem(16 * tid + r, v[r] * cj);
+    }
+    Ns = 16;
+  } else for (uint s = 0; s < STAGES16; ++s) {
     const bool last = !has_rem && s + 1 == STAGES16;
     if (s > 0) {
       for (uint r = 0; r < 16; ++r) v[r] = SD(tid + r * T);
@@ -246,7 +255,14 @@ void main() {
     for (uint q = 0; q < 16; ++q) v[q] = SD(tid + q * T);
     for (uint b = 0; b < B; ++b) {
       const uint j = tid + b * T;
-      for (uint r = 1; r < REM; ++r) v[b + B * r] = cmul(v[b + B * r], tw[j * r]);
+      // w^r from exact tw[j], tw[2j], tw[4j] and products of at most two (REM = 8).
+      const vec2 w1 = tw[j];
+      const vec2 w2 = REM >= 4 ? tw[2 * j] : w1;
+      const vec2 w4 = REM == 8 ? tw[4 * j] : w1;
+      vec2 w[8];
+      w[1] = w1; w[2] = w2; w[3] = cmul(vec4(w1, 0, 0), w2).xy; w[4] = w4;
+      w[5] = cmul(vec4(w1, 0, 0), w4).xy; w[6] = cmul(vec4(w2, 0, 0), w4).xy; w[7] = cmul(vec4(w[3], 0, 0), w4).xy;
+      for (uint r = 1; r < REM; ++r) v[b + B * r] = cmul(v[b + B * r], w[r]);
     }
     if (REM == 8) {
       for (uint b = 0; b < 2; ++b) dft8(v[b], v[b + 2], v[b + 4], v[b + 6], v[b + 8], v[b + 10], v[b + 12], v[b + 14]);
