@@ -2,30 +2,18 @@
 // headline is the ocean's per-cascade frame transform (inverse, 4 complex fields).
 #include "bench/fft_benches.hpp"
 #include "engine/core/error.hpp"
+#include "engine/image/atomic_write.hpp"
 #include "engine/scene/cli_args.hpp"
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include <cstdio>
-#include <fstream>
 #include <optional>
 #include <sstream>
 #include <vector>
 
 namespace {
-
-int to_int(const std::string& flag, const std::string& s, int lo, int hi) {
-  size_t used = 0;
-  int v = 0;
-  try {
-    v = std::stoi(s, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != s.size() || v < lo || v > hi) snell::bad_input("--{}: '{}' is not an integer in {}..{}", flag, s, lo, hi);
-  return v;
-}
 
 // Median wall-clock (or GPU) ms of a result, or JSON null / "null".
 std::string cell(const std::optional<snell::bench::RunTime>& t, bool gpu) {
@@ -58,11 +46,12 @@ int run(int argc, char** argv) {
   std::vector<uint32_t> sizes;
   {
     std::stringstream ss(args.get("sizes", "128,256,512,1024"));
-    for (std::string item; std::getline(ss, item, ',');) sizes.push_back(uint32_t(to_int("sizes", item, 1, 1 << 20)));
+    for (std::string item; std::getline(ss, item, ',');)
+      sizes.push_back(uint32_t(snell::cli::parse_int(item, "--sizes", 1, 1 << 20)));
   }
   snell::bench::BenchOptions o;
-  o.runs = to_int("runs", args.get("runs", "20"), 1, 100000);
-  o.warmup = to_int("warmup", args.get("warmup", "3"), 0, 100000);
+  o.runs = snell::cli::parse_int(args.get("runs", "20"), "--runs", 1, 100000);
+  o.warmup = snell::cli::parse_int(args.get("warmup", "3"), "--warmup", 0, 100000);
   o.per_pass = args.has("per-pass");
 
   snell::vk::ContextOptions co;
@@ -115,12 +104,7 @@ int run(int argc, char** argv) {
              "numberBatches, coord = coordinateFeatures; vk4f_alt is the other). snell_2f: snell on 1 layer (2 fields);\n"
              "vkfft_1f / vkfft_2f: VkFFT on 1 / 2 fields. All inverse, wall-clock medians in ms.\n");
   for (auto& note : notes) fmt::print("{}\n", note);
-  if (auto file = args.value("json")) {
-    std::ofstream f(*file);
-    if (!f) snell::bad_input("--json: cannot write '{}'", *file);
-    f << out.dump(2) << "\n";
-    if (!f) snell::bad_input("--json: write to '{}' failed", *file);
-  }
+  if (auto file = args.value("json")) snell::image::write_text_atomically(*file, out.dump(2) + "\n");
   return 0;
 }
 

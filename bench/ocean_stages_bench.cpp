@@ -2,6 +2,7 @@
 // ocean_fft_rows, ocean_fft_cols, ocean_combine) for N = 128 .. 1024, with the
 // wall-clock of the whole submission beside it. Medians over --runs frames.
 #include "engine/core/error.hpp"
+#include "engine/image/atomic_write.hpp"
 #include "engine/render/executor.hpp"
 #include "engine/render/ocean.hpp"
 #include "engine/scene/cli_args.hpp"
@@ -112,12 +113,7 @@ int run(int argc, char** argv) {
     std::fflush(stdout);
     rows.push_back(r);
   }
-  if (auto f = args.value("json")) {
-    FILE* out = std::fopen(f->c_str(), "w");
-    if (!out) bad_input("--json: cannot write '{}'", *f);
-    fmt::print(out, "{}\n", rows.dump(2));
-    std::fclose(out);
-  }
+  if (auto f = args.value("json")) image::write_text_atomically(*f, rows.dump(2) + "\n");
   return 0;
 }
 
