@@ -2,6 +2,7 @@
 // headline is the ocean's per-cascade frame transform (inverse, 4 complex fields).
 #include "bench/fft_benches.hpp"
 #include "engine/core/error.hpp"
+#include "engine/core/guarded_main.hpp"
 #include "engine/image/atomic_write.hpp"
 #include "engine/scene/cli_args.hpp"
 
@@ -111,10 +112,5 @@ int run(int argc, char** argv) {
 } // namespace
 
 int main(int argc, char** argv) {
-  try {
-    return run(argc, argv);
-  } catch (const snell::Error& e) {
-    std::fprintf(stderr, "snell-bench-fft: %s\n", e.what());
-    return e.exit_code();
-  }
+  return snell::guarded_main("snell-bench-fft", [&] { return run(argc, argv); });
 }

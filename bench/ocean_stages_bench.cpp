@@ -2,6 +2,7 @@
 // ocean_fft_rows, ocean_fft_cols, ocean_combine) for N = 128 .. 1024, with the
 // wall-clock of the whole submission beside it. Medians over --runs frames.
 #include "engine/core/error.hpp"
+#include "engine/core/guarded_main.hpp"
 #include "engine/image/atomic_write.hpp"
 #include "engine/render/executor.hpp"
 #include "engine/render/ocean.hpp"
@@ -120,13 +121,5 @@ int run(int argc, char** argv) {
 } // namespace
 
 int main(int argc, char** argv) {
-  try {
-    return run(argc, argv);
-  } catch (const snell::Error& e) {
-    fmt::print(stderr, "snell-bench-ocean: error: {}\n", e.what());
-    return e.exit_code();
-  } catch (const std::exception& e) {
-    fmt::print(stderr, "snell-bench-ocean: internal error: {}\n", e.what());
-    return 1;
-  }
+  return snell::guarded_main("snell-bench-ocean", [&] { return run(argc, argv); });
 }

@@ -3,6 +3,7 @@
 // device/display, 3 validation messages under --validate.
 #include "apps/demo/demo_app.hpp"
 #include "engine/core/error.hpp"
+#include "engine/core/guarded_main.hpp"
 #include "engine/scene/cli_args.hpp"
 
 #include <exception>
@@ -68,13 +69,5 @@ int run(int argc, char** argv) {
 } // namespace
 
 int main(int argc, char** argv) {
-  try {
-    return run(argc, argv);
-  } catch (const snell::Error& e) {
-    fmt::print(stderr, "snell-demo: error: {}\n", e.what());
-    return e.exit_code();
-  } catch (const std::exception& e) {
-    fmt::print(stderr, "snell-demo: internal error: {}\n", e.what());
-    return 1;
-  }
+  return snell::guarded_main("snell-demo", [&] { return run(argc, argv); });
 }
