@@ -19,3 +19,9 @@ endif()
 add_executable(snell-bench-ocean ocean_stages_bench.cpp)
 target_link_libraries(snell-bench-ocean PRIVATE snell_render snell_scene nlohmann_json::nlohmann_json)
 set_target_properties(snell-bench-fft snell-bench-ocean PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+# snell-bench-frame: per-pass times of the scenes against a fill-rate floor pass, per size.
+add_executable(snell-bench-frame frame_bench_main.cpp frame_floor.cpp frame_compare.cpp)
+target_link_libraries(snell-bench-frame PRIVATE snell_render snell_scene nlohmann_json::nlohmann_json)
+target_compile_definitions(snell-bench-frame PRIVATE SNELL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+set_target_properties(snell-bench-frame PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

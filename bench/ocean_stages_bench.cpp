@@ -2,6 +2,7 @@
 // ocean_fft_rows, ocean_fft_cols, ocean_combine) for N = 128 .. 1024, with the
 // wall-clock of the whole submission beside it. Medians over --runs frames.
 #include "engine/core/error.hpp"
+#include "engine/core/median.hpp"
 #include "engine/core/guarded_main.hpp"
 #include "engine/image/atomic_write.hpp"
 #include "engine/render/executor.hpp"
@@ -22,12 +23,6 @@
 namespace {
 
 using namespace snell;
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
-}
 
 // Relative RMS of the GPU height against the double-precision CPU reference
 // (water/ocean_reference.hpp) for the same h0 and time: the error this speed buys.

@@ -7,5 +7,6 @@ add_library(snell_passes STATIC
   water_surface_pass.cpp
   capture_pass.cpp
   tonemap_pass.cpp
+  floor_pass.cpp
   fft_pass.cpp)
 target_link_libraries(snell_passes PUBLIC snell_graph snell_vk snell_shaders snell_shader_headers glm::glm)

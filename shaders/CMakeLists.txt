@@ -7,6 +7,7 @@ snell_add_shaders(TARGET snell_shaders SOURCES
   fullscreen.vert background.frag
   water_surface.vert water_surface.frag
   tonemap.frag
+  floor.frag
   fft_lines.comp
   fft_lines_array.comp
   fft_cols.comp

@@ -1,6 +1,7 @@
 // snell render SCENE.json --out DIR [...]: headless frame capture.
 #include "apps/snell/commands.hpp"
 #include "engine/core/error.hpp"
+#include "engine/core/median.hpp"
 #include "engine/image/atomic_write.hpp"
 #include "engine/image/exr_write.hpp"
 #include "engine/image/png_write.hpp"
@@ -16,13 +17,6 @@
 namespace snell::app {
 namespace {
 
-double median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
 std::string queue_name(graph::QueueType q) { return graph::to_string(q); }
 
 } // namespace
@@ -37,7 +31,9 @@ int render_command(int argc, const char* const* argv) {
       .flag("set", "key.path=value", "override a scene field (JSON value or bare string)", true)
       .flag("device", "NAME|INDEX", "Vulkan device to use (default: best GPU, else lavapipe)")
       .flag("validate", "", "enable the Khronos validation layer with synchronization validation; exit 3 on any message")
-      .flag("dump-graph", "", "also write graph.dot and graph.json (the compiled render graph)");
+      .flag("dump-graph", "", "also write graph.dot and graph.json (the compiled render graph)")
+      .flag("profile", "", "per-pass times that are true on this device: one submission per pass timed by the wall "
+                           "clock on CPU drivers (lavapipe), timestamps on GPUs; passes.json says which");
   auto args = p.parse_or_exit(argc, argv);
   auto scene_path = args.positional("scene");
   if (!scene_path) bad_input("snell render: missing SCENE.json (see --help)");
@@ -59,6 +55,7 @@ int render_command(int argc, const char* const* argv) {
   opts.device = args.get("device");
   vk::Context ctx(opts);
   render::Renderer renderer(ctx, scene);
+  const auto timing = args.has("profile") ? render::profiling_mode_for(ctx) : render::PassTimingMode::Timestamps;
   for (auto& w : renderer.warnings()) fmt::print(stderr, "warning: {}\n", w);
 
   std::filesystem::create_directories(out_dir);
@@ -67,7 +64,7 @@ int render_command(int argc, const char* const* argv) {
   std::vector<double> frame_ms;
   render::FrameCapture last;
   for (int i = 0; i < frames; ++i) {
-    last = renderer.capture(t0 + i / 60.0);
+    last = renderer.capture(t0 + i / 60.0, timing);
     const auto stem = out_dir / fmt::format("frame-{:04d}", i);
     image::write_exr_rgba(stem.string() + ".exr", last.radiance);
     image::write_png_srgb8(stem.string() + ".png", last.radiance.width, last.radiance.height,
@@ -84,6 +81,7 @@ int render_command(int argc, const char* const* argv) {
   pj["device"] = ctx.device_name();
   pj["frames"] = frames;
   pj["frame_ms"] = median(frame_ms);
+  pj["timing"] = render::to_string(timing);
   pj["passes"] = nlohmann::json::array();
   for (auto& pt : last.passes)
     pj["passes"].push_back({{"name", pt.name}, {"queue", queue_name(pt.queue)}, {"gpu_ms", median(gpu[pt.name])},

@@ -150,34 +150,55 @@ void record_barriers(VkCommandBuffer cmd, const std::vector<graph::ImageBarrier>
 
 } // namespace
 
-void Executor::record(const graph::Graph& g, const graph::CompiledGraph& c, VkCommandBuffer cmd) {
+void Executor::begin(const graph::Graph& g, const graph::CompiledGraph& c, VkCommandBuffer cmd, bool timestamps) {
   resolve(g, c);
-  std::vector<VkImage> imgs(images_.size());
-  std::vector<vk::ImageSpec> specs(images_.size());
-  for (size_t i = 0; i < images_.size(); ++i) { imgs[i] = images_[i].image; specs[i] = images_[i].spec; }
-
-  const uint32_t timed = uint32_t(std::min<size_t>(c.passes.size(), kMaxTimedPasses));
-  timer_.reset(cmd, timed);
-  last_.clear();
-  Resources res(*this);
-  for (uint32_t i = 0; i < c.passes.size(); ++i) {
-    const auto& p = c.passes[i];
-    auto t0 = std::chrono::steady_clock::now();
-    record_barriers(cmd, p.image_barriers, p.buffer_barriers, imgs, specs, buffers_);
-    if (i < timed) timer_.begin(cmd, i);
-    g.execute_pass(p.pass, res, cmd);
-    if (i < timed) timer_.end(cmd, i);
-    auto t1 = std::chrono::steady_clock::now();
-    last_.push_back({p.name, p.queue, 0.0, std::chrono::duration<double, std::milli>(t1 - t0).count()});
+  graph_ = &g;
+  compiled_ = &c;
+  frame_images_.assign(images_.size(), VK_NULL_HANDLE);
+  frame_specs_.assign(images_.size(), {});
+  for (size_t i = 0; i < images_.size(); ++i) {
+    frame_images_[i] = images_[i].image;
+    frame_specs_[i] = images_[i].spec;
   }
-  record_barriers(cmd, c.final_image_barriers, c.final_buffer_barriers, imgs, specs, buffers_);
+  timed_ = timestamps ? uint32_t(std::min<size_t>(c.passes.size(), kMaxTimedPasses)) : 0;
+  if (timed_) timer_.reset(cmd, timed_);
+  last_.clear();
+}
+
+void Executor::record_pass(uint32_t i, VkCommandBuffer cmd) {
+  if (!compiled_ || i >= compiled_->passes.size())
+    fail(ErrorKind::Internal, "executor: record_pass({}) outside begin()/finish() or past the {} scheduled passes", i,
+         compiled_ ? compiled_->passes.size() : 0);
+  const auto& p = compiled_->passes[i];
+  Resources res(*this);
+  auto t0 = std::chrono::steady_clock::now();
+  record_barriers(cmd, p.image_barriers, p.buffer_barriers, frame_images_, frame_specs_, buffers_);
+  if (i < timed_) timer_.begin(cmd, i);
+  graph_->execute_pass(p.pass, res, cmd);
+  if (i < timed_) timer_.end(cmd, i);
+  auto t1 = std::chrono::steady_clock::now();
+  last_.push_back({p.name, p.queue, 0.0, std::chrono::duration<double, std::milli>(t1 - t0).count()});
+}
+
+void Executor::finish(VkCommandBuffer cmd) {
+  if (!compiled_) fail(ErrorKind::Internal, "executor: finish() without begin()");
+  record_barriers(cmd, compiled_->final_image_barriers, compiled_->final_buffer_barriers, frame_images_,
+                  frame_specs_, buffers_);
   bound_images_.clear();
   bound_buffers_.clear();
+  graph_ = nullptr;
+  compiled_ = nullptr;
+}
+
+void Executor::record(const graph::Graph& g, const graph::CompiledGraph& c, VkCommandBuffer cmd) {
+  begin(g, c, cmd);
+  for (uint32_t i = 0; i < c.passes.size(); ++i) record_pass(i, cmd);
+  finish(cmd);
 }
 
 std::vector<PassTiming> Executor::timings() const {
   auto out = last_;
-  auto ms = timer_.read(uint32_t(std::min<size_t>(out.size(), kMaxTimedPasses)));
+  auto ms = timer_.read(std::min<uint32_t>(uint32_t(out.size()), timed_));
   for (size_t i = 0; i < ms.size(); ++i) out[i].gpu_ms = ms[i];
   return out;
 }

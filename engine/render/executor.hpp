@@ -31,9 +31,18 @@ public:
   void bind_image(graph::ImageHandle h, VkImage image, const vk::ImageSpec& spec);
   void bind_buffer(graph::BufferHandle h, VkBuffer buffer);
 
-  // Records barriers, timestamps and each scheduled pass, in compiled order.
+  // Records barriers, timestamps and each scheduled pass, in compiled order:
+  // begin(), record_pass(i) for every i, finish(). The three may go into
+  // different command buffers submitted in order to the one queue (the
+  // per-pass-submit profiling mode); the graph's barriers stay valid across
+  // submissions. timestamps = false records no queries (wall-clock timing).
+  void begin(const graph::Graph& g, const graph::CompiledGraph& c, VkCommandBuffer cmd, bool timestamps = true);
+  void record_pass(uint32_t i, VkCommandBuffer cmd);
+  void finish(VkCommandBuffer cmd);
+  // All of the above into one command buffer.
   void record(const graph::Graph& g, const graph::CompiledGraph& c, VkCommandBuffer cmd);
-  // Per-pass timings of the last record(); call after its submission completed.
+  // Per-pass timings of the last recorded frame; call after its submission
+  // completed. gpu_ms comes from the timestamps (0 if begin() had none).
   std::vector<PassTiming> timings() const;
 
   size_t pooled_image_count() const { return image_pool_.size(); }
@@ -63,6 +72,12 @@ private:
   mutable std::map<ViewKey, vk::UniqueImageView> views_;
   vk::GpuTimer timer_;
   std::vector<PassTiming> last_;
+  // The frame being recorded (begin() .. finish()).
+  const graph::Graph* graph_ = nullptr;
+  const graph::CompiledGraph* compiled_ = nullptr;
+  std::vector<VkImage> frame_images_;
+  std::vector<vk::ImageSpec> frame_specs_;
+  uint32_t timed_ = 0;
 };
 
 } // namespace snell::render

@@ -197,7 +197,7 @@ FrameGraph Renderer::build_frame(double t, bool capture, const std::optional<Dis
   return f;
 }
 
-void Renderer::record(FrameGraph& f, VkCommandBuffer cmd) {
+void Renderer::bind(const FrameGraph& f) {
   const auto& b = f.bindings;
   executor_.bind_image(b.environment, environment_.get(), environment_.spec());
   executor_.bind_buffer(b.uniforms, uniforms_.get());
@@ -206,17 +206,21 @@ void Renderer::record(FrameGraph& f, VkCommandBuffer cmd) {
     for (const auto& o : oceans_) o->bind(executor_);
   if (b.readback.valid()) executor_.bind_buffer(b.readback, readback_.get());
   if (b.display_target) executor_.bind_image(b.display, b.display_target->image, b.display_target->spec);
+}
+
+void Renderer::record(FrameGraph& f, VkCommandBuffer cmd) {
+  bind(f);
   executor_.record(f.graph, f.compiled, cmd);
 }
 
-FrameCapture Renderer::capture(double t) {
+FrameCapture Renderer::capture(double t, PassTimingMode timing) {
   auto frame = build_frame(t, true, std::nullopt);
-  auto t0 = std::chrono::steady_clock::now();
-  ctx_.submit_and_wait([&](VkCommandBuffer cmd) { record(frame, cmd); });
-  auto t1 = std::chrono::steady_clock::now();
+  bind(frame);
+  auto submitted = submit_frame(ctx_, executor_, frame.graph, frame.compiled, timing);
   FrameCapture out;
-  out.frame_ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
-  out.passes = executor_.timings();
+  out.timing = timing;
+  out.passes = std::move(submitted.passes);
+  out.frame_ms = submitted.frame_ms;
   out.culled = frame.compiled.culled;
   out.dot = graph::to_dot(frame.compiled);
   out.graph_json = graph::to_json(frame.compiled);

@@ -5,6 +5,7 @@
 // scene without water declares no water passes.
 #include "engine/image/float_image.hpp"
 #include "engine/render/executor.hpp"
+#include "engine/render/frame_submit.hpp"
 #include "engine/render/ocean.hpp"
 #include "engine/scene/scene.hpp"
 #include "engine/vk/pipeline.hpp"
@@ -52,7 +53,8 @@ struct FrameCapture {
   image::FloatImage radiance;  // linear, RGBA float, top row first
   std::vector<PassTiming> passes;
   std::vector<std::string> culled;
-  double frame_ms = 0;   // wall clock from submit to fence
+  PassTimingMode timing = PassTimingMode::Timestamps;
+  double frame_ms = 0;   // wall clock from the first submit to the last fence
   std::string dot;
   nlohmann::json graph_json;
   bool grid_visible = false;        // the projected grid met the water volume
@@ -69,8 +71,9 @@ public:
   FrameGraph build_frame(double t, bool capture, const std::optional<DisplayTarget>& display);
   // Writes per-frame constants and records the compiled frame into cmd.
   void record(FrameGraph& frame, VkCommandBuffer cmd);
-  // Headless: build, record, submit, wait, read back.
-  FrameCapture capture(double t);
+  // Headless: build, record, submit, wait, read back. With PerPassSubmit each
+  // pass is its own submission and its gpu_ms is that submission's wall clock.
+  FrameCapture capture(double t, PassTimingMode timing = PassTimingMode::Timestamps);
 
   // Moves the camera for the next build_frame (the demo's fly camera).
   void set_camera(const scene::Camera& camera) { scene_.camera = camera; }
@@ -83,6 +86,7 @@ private:
   void setup_waves();   // sines / Gerstner
   void setup_ocean();   // FFT cascades
   void update_waves(double t);
+  void bind(const FrameGraph& frame);  // the frame's imported resources -> executor
 
   const vk::Context& ctx_;
   scene::Scene scene_;

@@ -48,6 +48,11 @@ Parser& Parser::positional(std::string name, std::string help, bool required) {
   return *this;
 }
 
+Parser& Parser::repeated_positional(std::string name, std::string help) {
+  positionals_.push_back({std::move(name), std::move(help), false, true});
+  return *this;
+}
+
 Parser& Parser::epilog(std::string text) {
   epilog_ = std::move(text);
   return *this;
@@ -97,7 +102,8 @@ Args Parser::parse(const std::vector<std::string>& argv) const {
       continue;
     }
     size_t k = out.positionals_.size();
-    if (k >= positionals_.size())
+    if (k >= positionals_.size() && !positionals_.empty() && positionals_.back().repeats) k = positionals_.size() - 1;
+    else if (k >= positionals_.size())
       bad_input("{}: unexpected argument '{}' (see {} --help)", program_, a, program_);
     out.named_[positionals_[k].name] = a;
     out.positionals_.push_back(a);
@@ -125,7 +131,8 @@ Args Parser::parse_or_exit(int argc, const char* const* argv) const {
 
 std::string Parser::usage() const {
   std::string line = "usage: " + program_ + " [options]";
-  for (auto& p : positionals_) line += p.required ? " <" + p.name + ">" : " [" + p.name + "]";
+  for (auto& p : positionals_)
+    line += p.repeats ? " [" + p.name + " ...]" : p.required ? " <" + p.name + ">" : " [" + p.name + "]";
   std::string out = line + "\n";
   if (!description_.empty()) out += "\n" + description_ + "\n";
   std::vector<std::pair<std::string, std::string>> rows;

@@ -21,6 +21,7 @@ struct PositionalSpec {
   std::string name;  // shown as <name>
   std::string help;
   bool required = true;
+  bool repeats = false;  // the last positional only: takes every remaining argument
 };
 
 class Args {
@@ -46,6 +47,8 @@ public:
   Parser(std::string program, std::string description);
   Parser& flag(std::string name, std::string placeholder, std::string help, bool repeatable = false);
   Parser& positional(std::string name, std::string help, bool required = true);
+  // Any number (zero or more) of trailing positionals, after the single ones.
+  Parser& repeated_positional(std::string name, std::string help);
   // Text appended to usage(), e.g. "scene fields:\n" + scene::scene_fields_help().
   Parser& epilog(std::string text);
 

@@ -1,0 +1,30 @@
+#pragma once
+// Submitting a compiled frame and timing its passes honestly.
+//
+// Timestamps: one submission, vkCmdWriteTimestamp2 around each pass (true on
+// GPUs). PerPassSubmit: one submission per pass, each waited on and timed by
+// the wall clock: true on CPU drivers such as lavapipe, whose timestamps are
+// clock reads at queue flush and so land on the wrong pass. The graph's
+// barriers stay valid across submissions to the one queue.
+#include "engine/render/executor.hpp"
+
+#include <vector>
+
+namespace snell::render {
+
+enum class PassTimingMode { Timestamps, PerPassSubmit };
+const char* to_string(PassTimingMode m);  // "timestamps" | "per-pass-submit"
+// The profiling mode that is honest on this device.
+PassTimingMode profiling_mode_for(const vk::Context& ctx);
+
+struct SubmittedFrame {
+  std::vector<PassTiming> passes;  // gpu_ms per the mode
+  double frame_ms = 0;             // wall clock from the first submit to the last fence
+};
+
+// Records and submits the frame (its imported resources already bound to the
+// executor) and waits for it.
+SubmittedFrame submit_frame(const vk::Context& ctx, Executor& executor, const graph::Graph& g,
+                            const graph::CompiledGraph& c, PassTimingMode mode);
+
+} // namespace snell::render
