@@ -4,7 +4,7 @@ add_library(snell_passes STATIC
   water_waves_pass.cpp
   ocean_spectrum_pass.cpp ocean_combine_pass.cpp
   background_pass.cpp
-  water_surface_pass.cpp
+  water_surface_pass.cpp water_grid_pass.cpp
   capture_pass.cpp
   tonemap_pass.cpp
   floor_pass.cpp

@@ -13,7 +13,7 @@ namespace snell::passes {
 
 using graph::Access;
 
-WaterSurfacePass::WaterSurfacePass(const vk::Context& ctx)
+WaterSurfacePass::WaterSurfacePass(const vk::Context& ctx, uint32_t cascades, bool tiles)
     : pipeline_([&] {
         vk::GraphicsPipelineDesc d;
         d.vertex_spirv = snell_spv_water_surface_vert;
@@ -21,48 +21,48 @@ WaterSurfacePass::WaterSurfacePass(const vk::Context& ctx)
         const auto vf = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
         d.bindings = {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, vf},
                       {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
-                      {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_VERTEX_BIT, SNELL_MAX_CASCADES},
+                      {2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_VERTEX_BIT},
                       {3, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT, SNELL_MAX_CASCADES}};
         d.color_formats = {BackgroundPass::kHdrFormat};
         d.depth_format = kDepthFormat;
         d.depth_test = true;
         d.depth_write = true;
+        d.specialization = {cascades, tiles ? 1u : 0u};
         return vk::make_graphics_pipeline(ctx, "water_surface", d);
       }()),
-      ctx_(ctx) {}
+      ctx_(ctx), cascades_(cascades) {}
 
 graph::ImageHandle WaterSurfacePass::add(graph::Graph& g, const SceneInputs& in,
-                                         const std::vector<SurfaceImages>& surfaces, graph::ImageHandle hdr,
-                                         glm::ivec2 grid) const {
-  if (surfaces.empty() || surfaces.size() > SNELL_MAX_CASCADES)
-    fail(ErrorKind::Internal, "water_surface: {} surface cascades (1..{} supported)", surfaces.size(),
-         SNELL_MAX_CASCADES);
+                                         const std::vector<SurfaceImages>& surfaces, const Grid& grid,
+                                         graph::ImageHandle hdr) const {
+  if (surfaces.size() != cascades_)
+    fail(ErrorKind::Internal, "water_surface: built for {} cascades, given {}", cascades_, surfaces.size());
   auto depth = g.create_image("scene_depth", {kDepthFormat, in.width, in.height});
   auto pass = g.add_pass("water_surface", graph::QueueType::Graphics);
   pass.read(in.uniforms, Access::UniformBufferRead);
   pass.read(in.environment, Access::SampledFragment);
-  for (const auto& s : surfaces) {
-    pass.read(s.displacement, Access::SampledVertex);
-    pass.read(s.normal, Access::SampledFragment);
-  }
+  pass.read(grid.vertices, Access::StorageBufferReadVertex);
+  pass.read(grid.indices, Access::IndexBuffer);
+  for (const auto& s : surfaces) pass.read(s.normal, Access::SampledFragment);
   hdr = pass.write(hdr, Access::ColorAttachmentReadWrite);
   depth = pass.write(depth, Access::DepthStencilWrite);
-  const uint32_t vertices = uint32_t(grid.x - 1) * uint32_t(grid.y - 1) * 6;
-  pass.execute([this, in, surfaces, hdr, depth, vertices](const graph::PassResources& r, VkCommandBuffer cmd) {
+  pass.execute([this, in, surfaces, grid, hdr, depth](const graph::PassResources& r, VkCommandBuffer cmd) {
     begin_rendering(cmd, in.width, in.height, {r.view(hdr), VK_ATTACHMENT_LOAD_OP_LOAD, {}},
                     {r.view(depth), VK_ATTACHMENT_LOAD_OP_CLEAR, 0.0f});
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.pipeline);
     vk::PushDescriptors d;
-    d.uniform_buffer(0, r.buffer(in.uniforms)).sampled(1, r.view(in.environment), in.linear_clamp);
-    // Unused array elements repeat the last cascade; the shader reads only frame.water.y of them.
+    d.uniform_buffer(0, r.buffer(in.uniforms))
+        .sampled(1, r.view(in.environment), in.linear_clamp)
+        .storage_buffer(2, r.buffer(grid.vertices));
+    // Elements past the scene's cascades repeat the last; the shader reads only kCascades of them.
     for (uint32_t i = 0; i < SNELL_MAX_CASCADES; ++i) {
       const auto& s = surfaces[std::min<size_t>(i, surfaces.size() - 1)];
-      const VkSampler sampler = s.tiles ? in.linear_repeat : in.linear_clamp;
-      d.sampled(2, r.view(s.displacement), sampler, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, i);
-      d.sampled(3, r.view(s.normal), sampler, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, i);
+      d.sampled(3, r.view(s.normal), s.tiles ? in.linear_repeat : in.linear_clamp,
+                VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, i);
     }
     d.push(ctx_, cmd, pipeline_);
-    vkCmdDraw(cmd, vertices, 1, 0, 0);
+    vkCmdBindIndexBuffer(cmd, r.buffer(grid.indices), 0, VK_INDEX_TYPE_UINT32);
+    vkCmdDrawIndexed(cmd, grid.index_count, 1, 0, 0, 0);
     vkCmdEndRendering(cmd);
   });
   return hdr;

@@ -1,8 +1,10 @@
 #pragma once
-// water_surface (graphics): the projected water grid (grid_vertices.x * .y vertices), displaced by the surface images and
-// shaded with Fresnel reflection of the environment plus the sun. Reads the
-// frame constants, the environment and both surface images; loads and writes
-// the HDR radiance target; writes a transient depth buffer.
+// water_surface (graphics): the projected water grid, its displaced vertices
+// from the water_grid pass drawn through a triangle index buffer, shaded with
+// Fresnel reflection of the environment plus the sun. Reads the frame
+// constants, the environment, the grid vertices, the index buffer and the
+// normal images; loads and writes the HDR radiance target; writes a transient
+// depth buffer.
 #include "engine/vk/pipeline.hpp"
 #include "passes/scene_inputs.hpp"
 #include "passes/water_waves_pass.hpp"
@@ -14,16 +16,23 @@ namespace snell::passes {
 
 class WaterSurfacePass {
 public:
-  explicit WaterSurfacePass(const vk::Context& ctx);
-  // Returns the new version of hdr. `surfaces`: 1..SNELL_MAX_CASCADES cascades, summed.
+  // cascades: 1..SNELL_MAX_CASCADES; tiles: the images tile (FFT) rather than fade at their edge.
+  WaterSurfacePass(const vk::Context& ctx, uint32_t cascades, bool tiles);
+  struct Grid {
+    graph::BufferHandle vertices;  // gpu::GridVertex per grid vertex (water_grid)
+    graph::BufferHandle indices;   // uint32 triangle list (water::grid_triangle_indices)
+    uint32_t index_count = 0;
+  };
+  // Returns the new version of hdr. `surfaces`: the cascades whose normals are summed.
   graph::ImageHandle add(graph::Graph& g, const SceneInputs& in, const std::vector<SurfaceImages>& surfaces,
-                         graph::ImageHandle hdr, glm::ivec2 grid_vertices) const;
+                         const Grid& grid, graph::ImageHandle hdr) const;
 
   static constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
 
 private:
   vk::Pipeline pipeline_;
   const vk::Context& ctx_;
+  uint32_t cascades_;
 };
 
 } // namespace snell::passes

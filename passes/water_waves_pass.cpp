@@ -8,12 +8,12 @@ namespace snell::passes {
 
 using graph::Access;
 
-WaterWavesPass::WaterWavesPass(const vk::Context& ctx)
+WaterWavesPass::WaterWavesPass(const vk::Context& ctx, uint32_t waves, bool gerstner)
     : pipeline_(vk::make_compute_pipeline(ctx, "water_waves", snell_spv_water_waves_comp,
                                           {{0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT},
                                            {1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT},
                                            {2, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT}},
-                                          sizeof(float) * 4)),
+                                          sizeof(float) * 4, {waves, gerstner ? 1u : 0u})),
       ctx_(ctx) {}
 
 SurfaceImages WaterWavesPass::add(graph::Graph& g, graph::BufferHandle waves, uint32_t n, double size_m,

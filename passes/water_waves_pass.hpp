@@ -19,7 +19,8 @@ struct SurfaceImages {
 
 class WaterWavesPass {
 public:
-  explicit WaterWavesPass(const vk::Context& ctx);
+  // waves: the scene's wave count (0..SNELL_MAX_WAVES); gerstner: horizontal displacement too.
+  WaterWavesPass(const vk::Context& ctx, uint32_t waves, bool gerstner);
   SurfaceImages add(graph::Graph& g, graph::BufferHandle waves, uint32_t resolution, double size_m,
                     glm::dvec2 centre) const;
 

@@ -5,7 +5,7 @@ snell_add_shaders(TARGET snell_shaders SOURCES
   water_waves.comp
   ocean_spectrum.comp ocean_combine.comp
   fullscreen.vert background.frag
-  water_surface.vert water_surface.frag
+  water_surface.vert water_surface.frag water_grid.comp
   tonemap.frag
   floor.frag
   fft_lines.comp

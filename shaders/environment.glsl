@@ -3,7 +3,9 @@
 #define SNELL_ENVIRONMENT_GLSL
 
 vec3 environment_radiance(samplerCube env_cube, vec3 dir) {
-  return texture(env_cube, dir).rgb * frame.env.x;
+  // The cube has one mip level, so the explicit LOD is exact and skips the
+  // derivative work (the largest part of a cube lookup on CPU drivers).
+  return textureLod(env_cube, dir, 0.0).rgb * frame.env.x;
 }
 
 // Radiance of the sun disk seen along dir (0 outside it).

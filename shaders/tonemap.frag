@@ -7,6 +7,6 @@ layout(push_constant) uniform Push { vec4 exposure; } pc;
 layout(location = 0) in vec2 uv;
 layout(location = 0) out vec4 color;
 void main() {
-  vec3 x = texture(hdr, uv).rgb * pc.exposure.x;
+  vec3 x = textureLod(hdr, uv, 0.0).rgb * pc.exposure.x;  // one mip level: exact, no derivatives
   color = vec4(srgb_encode(aces_fitted(x)), 1.0);
 }

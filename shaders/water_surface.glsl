@@ -7,10 +7,15 @@
 // Needs `frame` and the sampler arrays displacement_tex / normal_tex declared
 // by the including shader (define SNELL_SURFACE_NORMALS to use normals).
 
+// Specialization constants (passes/water_surface_pass.cpp, water_grid_pass.cpp):
+// the shader carries no branch for cascades or edge fades the scene lacks.
+layout(constant_id = 0) const int kCascades = 1;    // 1..SNELL_MAX_CASCADES surface images
+layout(constant_id = 1) const bool kTiles = false;  // FFT patches tile; sines/Gerstner images fade at their edge
+
 vec2 cascade_uv(int i, vec2 p) { return (p - frame.cascades[i].yz) / frame.cascades[i].x + 0.5; }
 
 float cascade_weight(int i, vec2 p) {
-  if (frame.cascades[i].w > 0.5) return 1.0;
+  if (kTiles) return 1.0;
   vec2 d = abs(p - frame.cascades[i].yz) / (0.5 * frame.cascades[i].x);
   return 1.0 - smoothstep(0.7, 1.0, max(d.x, d.y));
 }
@@ -23,7 +28,7 @@ vec3 cascade_displacement(int i, sampler2D tex, vec2 p) {
 }
 // Sum of the cascades' displacements (dx, h, dz) at base position p.
 vec3 surface_displacement(vec2 p) {
-  int count = int(frame.water.y);
+  const int count = kCascades;
   vec3 d = cascade_displacement(0, displacement_tex[0], p);
   if (count > 1) d += cascade_displacement(1, displacement_tex[1], p);
   if (count > 2) d += cascade_displacement(2, displacement_tex[2], p);
@@ -35,11 +40,11 @@ vec3 surface_displacement(vec2 p) {
 #ifdef SNELL_SURFACE_NORMALS
 // Slope (n.xz / n.y) of one cascade; the cascades' slopes add.
 vec2 cascade_slope(int i, sampler2D tex, vec2 p) {
-  vec3 n = texture(tex, cascade_uv(i, p)).xyz;
+  vec3 n = textureLod(tex, cascade_uv(i, p), 0.0).xyz;  // one mip level: exact, no derivatives
   return n.xz / max(n.y, 1e-3) * cascade_weight(i, p);
 }
 vec3 surface_normal(vec2 p) {
-  int count = int(frame.water.y);
+  const int count = kCascades;
   vec2 s = cascade_slope(0, normal_tex[0], p);
   if (count > 1) s += cascade_slope(1, normal_tex[1], p);
   if (count > 2) s += cascade_slope(2, normal_tex[2], p);

@@ -9,6 +9,12 @@ layout(std430, binding = 0) readonly buffer Waves { WaveSet set; };
 layout(rgba32f, binding = 1) writeonly uniform image2D displacement_img;
 layout(rgba32f, binding = 2) writeonly uniform image2D normal_img;
 
+// Specialization constants (passes/water_waves_pass.cpp): the wave count is
+// known per scene, so the loop has a constant trip count and is unrolled; a
+// loop over a uniform count costs ~10x on lavapipe.
+layout(constant_id = 0) const int kWaves = 1;
+layout(constant_id = 1) const bool kGerstner = false;
+
 layout(push_constant) uniform Push {
   vec4 region;  // xy: centre (x, z) in m, z: size (m), w: texels per side
 } pc;
@@ -23,8 +29,8 @@ void main() {
   // d/dx and d/dz of the displaced position, for the normal and the Jacobian.
   vec3 dpdx = vec3(1.0, 0.0, 0.0);
   vec3 dpdz = vec3(0.0, 0.0, 1.0);
-  bool gerstner = set.count.y == 1;
-  for (int i = 0; i < set.count.x; ++i) {
+  const bool gerstner = kGerstner;
+  for (int i = 0; i < kWaves; ++i) {
     vec2 d = set.waves[i].dir_k.xy;
     float k = set.waves[i].dir_k.z;
     float a = set.waves[i].dir_k.w;

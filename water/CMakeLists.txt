@@ -18,5 +18,6 @@ add_library(snell_water STATIC
   gerstner.cpp
   sines.cpp
   projected_grid.cpp
+  grid_mesh.cpp
 )
 target_link_libraries(snell_water PUBLIC glm::glm fmt::fmt snell_base)

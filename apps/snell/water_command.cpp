@@ -52,7 +52,7 @@ render::OceanSurface waves_surface(const vk::Context& ctx, render::Executor& exe
   hs_theory = water::hs_from_m0(var);
   vk::Buffer buf(ctx, sizeof(set), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, vk::MemoryUse::Upload, "waves");
   std::memcpy(buf.mapped(), &set, sizeof(set));
-  passes::WaterWavesPass pass(ctx);
+  passes::WaterWavesPass pass(ctx, uint32_t(waves.size()), gerstner);
   graph::Graph g;
   const graph::ExternalState host{VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_WRITE_BIT, VK_IMAGE_LAYOUT_UNDEFINED};
   auto wh = g.import_buffer("waves", {sizeof(set)}, host, {}, false);

@@ -10,11 +10,13 @@
 #include "passes/background_pass.hpp"
 #include "passes/capture_pass.hpp"
 #include "passes/tonemap_pass.hpp"
+#include "passes/water_grid_pass.hpp"
 #include "passes/water_surface_pass.hpp"
 #include "passes/water_waves_pass.hpp"
 #include "shaders/shared/waves.h"
 #include "water/gerstner.hpp"
 #include "water/phase.hpp"
+#include "water/grid_mesh.hpp"
 #include "water/projected_grid.hpp"
 
 #include <algorithm>
@@ -26,7 +28,6 @@ namespace snell::render {
 namespace {
 
 constexpr uint32_t kSurfaceResolution = 512;  // sines / Gerstner surface images
-const glm::ivec2 kGridVertices{256, 320};     // projected grid: across, into the distance
 constexpr uint32_t kSkyCubeSize = 128;
 
 // The scene's waves as the CPU reference model sees them. Scene directions
@@ -59,9 +60,18 @@ Renderer::Renderer(const vk::Context& ctx, const scene::Scene& scene, VkFormat d
   background_pass_ = std::make_unique<passes::BackgroundPass>(ctx);
   tonemap_pass_ = std::make_unique<passes::TonemapPass>(ctx, display_format);
   if (!scene_.water.enabled) return;
-  surface_pass_ = std::make_unique<passes::WaterSurfacePass>(ctx);
-  if (scene_.water.model == scene::Water::Model::Fft) setup_ocean();
+  const bool fft = scene_.water.model == scene::Water::Model::Fft;
+  if (fft) setup_ocean();
   else setup_waves();
+  const uint32_t cascades = fft ? uint32_t(oceans_.size()) : 1u;
+  grid_pass_ = std::make_unique<passes::WaterGridPass>(ctx, cascades, fft);
+  surface_pass_ = std::make_unique<passes::WaterSurfacePass>(ctx, cascades, fft);
+  grid_dims_ = water::grid_dims_for_viewport(width_, height_, scene_.water.grid_spacing_px);
+  const auto indices = water::grid_triangle_indices(grid_dims_);
+  grid_index_count_ = uint32_t(indices.size());
+  grid_indices_ = vk::Buffer(ctx, indices.size() * sizeof(uint32_t), VK_BUFFER_USAGE_INDEX_BUFFER_BIT,
+                             vk::MemoryUse::Upload, "water_grid_indices");
+  std::memcpy(grid_indices_.mapped(), indices.data(), indices.size() * sizeof(uint32_t));
 }
 
 void Renderer::setup_waves() {
@@ -69,8 +79,8 @@ void Renderer::setup_waves() {
     bad_input("{}: water.waves has {} entries; at most {} are supported", scene_.source.string(),
               scene_.water.waves.size(), SNELL_MAX_WAVES);
   waves_ = vk::Buffer(ctx_, sizeof(gpu::WaveSet), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, vk::MemoryUse::Upload, "waves");
-  waves_pass_ = std::make_unique<passes::WaterWavesPass>(ctx_);
   const bool gerstner = scene_.water.model == scene::Water::Model::Gerstner;
+  waves_pass_ = std::make_unique<passes::WaterWavesPass>(ctx_, uint32_t(scene_.water.waves.size()), gerstner);
   waves_cpu_ = scene_waves(scene_.water);
   if (gerstner) {
     auto lim = water::limit_steepness(waves_cpu_);
@@ -157,7 +167,7 @@ FrameGraph Renderer::build_frame(double t, bool capture, const std::optional<Dis
   if (scene_.water.enabled) {
     const auto cam = camera_matrices(scene_.camera, double(width_) / double(height_));
     const auto grid = water::build_projected_grid(cam.view_proj, cam.position, volume_);
-    layout.grid = water::to_gpu(grid, volume_, cam.position, kGridVertices);
+    layout.grid = water::to_gpu(grid, volume_, cam.position, grid_dims_);
     b.water_drawn = grid.visible;
     b.grid_on_screen = grid.visible ? water::on_screen_fraction(grid, cam.view_proj, volume_.height_m, 64) : 0.0;
     // Nothing is declared when the frustum misses the water volume.
@@ -174,7 +184,10 @@ FrameGraph Renderer::build_frame(double t, bool capture, const std::optional<Dis
         surfaces.push_back(waves_pass_->add(g, b.waves, kSurfaceResolution, surface_size_m_, centre));
       }
       for (const auto& s : surfaces) layout.cascades.push_back({s.size_m, s.centre, s.tiles});
-      hdr = surface_pass_->add(g, in, surfaces, hdr, kGridVertices);
+      b.grid_indices = g.import_buffer("water_grid_indices", {grid_indices_.size()}, kHostWritten, {}, false);
+      const passes::WaterSurfacePass::Grid mesh{grid_pass_->add(g, in, surfaces, grid_dims_), b.grid_indices,
+                                                grid_index_count_};
+      hdr = surface_pass_->add(g, in, surfaces, mesh, hdr);
     }
   }
   auto uniforms = make_frame_uniforms(scene_, layout);
@@ -202,6 +215,7 @@ void Renderer::bind(const FrameGraph& f) {
   executor_.bind_image(b.environment, environment_.get(), environment_.spec());
   executor_.bind_buffer(b.uniforms, uniforms_.get());
   if (b.waves.valid()) executor_.bind_buffer(b.waves, waves_.get());
+  if (b.grid_indices.valid()) executor_.bind_buffer(b.grid_indices, grid_indices_.get());
   if (b.water_drawn)
     for (const auto& o : oceans_) o->bind(executor_);
   if (b.readback.valid()) executor_.bind_buffer(b.readback, readback_.get());

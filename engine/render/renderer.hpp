@@ -23,6 +23,7 @@ namespace snell::passes {
 class WaterWavesPass;
 class BackgroundPass;
 class WaterSurfacePass;
+class WaterGridPass;
 class TonemapPass;
 }
 
@@ -37,7 +38,7 @@ struct DisplayTarget {
 // This frame's imported resources, bound to their Vulkan objects at record().
 struct FrameBindings {
   graph::ImageHandle environment, display;
-  graph::BufferHandle uniforms, waves, readback;
+  graph::BufferHandle uniforms, waves, readback, grid_indices;
   std::optional<DisplayTarget> display_target;
   bool water_drawn = false;     // the projected grid met the water volume
   double grid_on_screen = 0;    // fraction of its vertices that land on screen (64x64 sample)
@@ -100,7 +101,11 @@ private:
   std::unique_ptr<passes::WaterWavesPass> waves_pass_;
   std::vector<std::unique_ptr<Ocean>> oceans_;  // FFT: one per cascade
   std::unique_ptr<passes::BackgroundPass> background_pass_;
+  std::unique_ptr<passes::WaterGridPass> grid_pass_;
   std::unique_ptr<passes::WaterSurfacePass> surface_pass_;
+  glm::ivec2 grid_dims_{0};
+  vk::Buffer grid_indices_;  // the grid's triangle list, written once (host-visible)
+  uint32_t grid_index_count_ = 0;
   std::unique_ptr<passes::TonemapPass> tonemap_pass_;
   std::vector<std::string> warnings_;
   water::WaterVolume volume_{};

@@ -198,6 +198,8 @@ std::vector<Field<Scene>> build_scene_fields() {
           "fft: horizontal displacement scale"),
       row("water.seed", &S::water, &W::seed, integer(0, 4294967295.0), "fft: random seed"),
       row("water.cascades", &S::water, &W::cascades, integer(1, 4), "fft: number of cascades"),
+      row("water.grid_spacing_px", &S::water, &W::grid_spacing_px, closed(1, 64),
+          "projected grid: about this many pixels between neighbouring vertices on screen"),
       row("water.enabled", &S::water, &W::enabled, boolean(), "draw the water surface"),
 
       row("render.width", &S::render, &R::width, integer(1, 16384), "image width (px)"),

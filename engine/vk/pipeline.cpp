@@ -40,17 +40,36 @@ void make_layout(const Context& ctx, const std::string& name, const std::vector<
   ctx.name(pl, VK_OBJECT_TYPE_PIPELINE_LAYOUT, name + " layout");
 }
 
+// Map entries for constant_id 0..n-1 over a tightly packed uint32_t array.
+struct Specialization {
+  explicit Specialization(const std::vector<uint32_t>& values) : values_(values) {
+    for (uint32_t i = 0; i < values_.size(); ++i) entries_.push_back({i, i * 4u, 4});
+    info_.mapEntryCount = uint32_t(entries_.size());
+    info_.pMapEntries = entries_.data();
+    info_.dataSize = values_.size() * 4;
+    info_.pData = values_.data();
+  }
+  const VkSpecializationInfo* get() const { return values_.empty() ? nullptr : &info_; }
+
+private:
+  std::vector<uint32_t> values_;
+  std::vector<VkSpecializationMapEntry> entries_;
+  VkSpecializationInfo info_{};
+};
+
 } // namespace
 
 Pipeline make_compute_pipeline(const Context& ctx, const std::string& name, std::span<const uint32_t> spirv,
-                               const std::vector<Binding>& bindings, uint32_t push_bytes) {
+                               const std::vector<Binding>& bindings, uint32_t push_bytes,
+                               const std::vector<uint32_t>& specialization) {
+  const Specialization spec(specialization);
   Pipeline p;
   p.bind_point = VK_PIPELINE_BIND_POINT_COMPUTE;
   make_layout(ctx, name, bindings, push_bytes, VK_SHADER_STAGE_COMPUTE_BIT, p);
   auto module = make_module(ctx, spirv, name + " cs");
   VkComputePipelineCreateInfo ci{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
   ci.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_COMPUTE_BIT,
-              module, "main", nullptr};
+              module, "main", spec.get()};
   ci.layout = p.layout;
   VkPipeline pipe;
   SNELL_VK(vkCreateComputePipelines(ctx.device(), VK_NULL_HANDLE, 1, &ci, nullptr, &pipe));
@@ -66,9 +85,10 @@ Pipeline make_graphics_pipeline(const Context& ctx, const std::string& name, con
               VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, p);
   auto vs = make_module(ctx, d.vertex_spirv, name + " vs");
   auto fs = make_module(ctx, d.fragment_spirv, name + " fs");
+  const Specialization spec(d.specialization);
   VkPipelineShaderStageCreateInfo stages[2] = {
-      {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_VERTEX_BIT, vs, "main", nullptr},
-      {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_FRAGMENT_BIT, fs, "main", nullptr}};
+      {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_VERTEX_BIT, vs, "main", spec.get()},
+      {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_FRAGMENT_BIT, fs, "main", spec.get()}};
 
   VkPipelineVertexInputStateCreateInfo vi{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
   VkPipelineInputAssemblyStateCreateInfo ia{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};

@@ -23,8 +23,11 @@ struct Pipeline {
   VkShaderStageFlags push_stages = 0;
 };
 
+// Specialization constants: constant_id i takes specialization[i] (32-bit each),
+// so a shader carries no branch for what the scene lacks.
 Pipeline make_compute_pipeline(const Context& ctx, const std::string& name, std::span<const uint32_t> spirv,
-                               const std::vector<Binding>& bindings, uint32_t push_constant_bytes);
+                               const std::vector<Binding>& bindings, uint32_t push_constant_bytes,
+                               const std::vector<uint32_t>& specialization = {});
 
 struct GraphicsPipelineDesc {
   std::span<const uint32_t> vertex_spirv;
@@ -42,6 +45,7 @@ struct GraphicsPipelineDesc {
   bool blend = false;               // premultiplied-alpha "over"
   bool alpha_to_coverage = false;
   uint32_t view_mask = 0;           // multiview
+  std::vector<uint32_t> specialization;  // constant_id i = specialization[i], both stages
 };
 
 Pipeline make_graphics_pipeline(const Context& ctx, const std::string& name, const GraphicsPipelineDesc& d);

@@ -8,6 +8,27 @@ if(SNELL_BUILD_BENCH)
   add_test(NAME bench.fft_help COMMAND ${EXPECT} 0 "--json" -- $<TARGET_FILE:snell-bench-fft> --help)
   add_test(NAME bench.fft_smoke COMMAND ${EXPECT} 0 "64" -- $<TARGET_FILE:snell-bench-fft>
            --sizes 64 --runs 1 --warmup 0 --json ${CMAKE_CURRENT_BINARY_DIR}/fft.json)
-  set_tests_properties(bench.ocean_help bench.ocean_smoke bench.fft_help bench.fft_smoke PROPERTIES
+  add_test(NAME bench.frame_help COMMAND ${EXPECT} 0 "--compare" -- $<TARGET_FILE:snell-bench-frame> --help)
+  add_test(NAME bench.frame_smoke COMMAND ${EXPECT} 0 "water_surface" -- $<TARGET_FILE:snell-bench-frame>
+           ${CMAKE_SOURCE_DIR}/scenes/default.json --sizes 64x36,128x72 --frames 1 --warmup 0
+           --json ${CMAKE_CURRENT_BINARY_DIR}/frame.json)
+  # Against its own output nothing is slower (threshold 1000%: two tiny runs differ by noise).
+  add_test(NAME bench.frame_compare_self COMMAND ${EXPECT} 0 "0 row\\(s\\) slower" -- $<TARGET_FILE:snell-bench-frame>
+           ${CMAKE_SOURCE_DIR}/scenes/default.json --sizes 64x36 --frames 1 --warmup 0
+           --compare ${CMAKE_CURRENT_BINARY_DIR}/frame.json --threshold 1000)
+  set_tests_properties(bench.frame_compare_self PROPERTIES DEPENDS bench.frame_smoke)
+  # A stored run that was 1000x faster: the frame row is a regression, exit 1.
+  add_test(NAME bench.frame_compare_regression COMMAND ${EXPECT} 1 "default 64x36 frame" -- $<TARGET_FILE:snell-bench-frame>
+           ${CMAKE_SOURCE_DIR}/scenes/default.json --sizes 64x36 --frames 1 --warmup 0
+           --compare ${CMAKE_CURRENT_SOURCE_DIR}/tiny-ratios.json)
+  add_test(NAME bench.frame_compare_missing COMMAND ${EXPECT} 2 "no-such.json" -- $<TARGET_FILE:snell-bench-frame>
+           --compare ${CMAKE_CURRENT_BINARY_DIR}/no-such.json)
+  add_executable(snell_frame_compare_tests frame_compare_test.cpp ${CMAKE_SOURCE_DIR}/bench/frame_compare.cpp)
+  target_include_directories(snell_frame_compare_tests PRIVATE ${CMAKE_SOURCE_DIR})
+  target_link_libraries(snell_frame_compare_tests PRIVATE nlohmann_json::nlohmann_json fmt::fmt GTest::gtest_main)
+  gtest_discover_tests(snell_frame_compare_tests PROPERTIES LABELS "bench")
+  set_tests_properties(bench.ocean_help bench.ocean_smoke bench.fft_help bench.fft_smoke bench.frame_help
+                       bench.frame_smoke bench.frame_compare_self bench.frame_compare_regression bench.frame_compare_missing
+                       PROPERTIES
                        LABELS "bench" ENVIRONMENT "XDG_RUNTIME_DIR=/tmp")
 endif()

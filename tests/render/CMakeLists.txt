@@ -8,3 +8,10 @@ add_custom_target(update-golden
   COMMAND ${CMAKE_COMMAND} -E env SNELL_UPDATE_GOLDEN=1 $<TARGET_FILE:snell_render_tests> --gtest_filter=GoldenTest.*
   DEPENDS snell_render_tests
   COMMENT "Regenerating golden images for this device in tests/golden/")
+# The profiling sum rule compares wall clocks: its tests run alone (RUN_SERIAL),
+# so that a parallel test does not load one timing mode only.
+add_executable(snell_profile_tests profile_test.cpp)
+target_link_libraries(snell_profile_tests PRIVATE snell_render snell_test_support GTest::gtest_main)
+target_compile_definitions(snell_profile_tests PRIVATE SNELL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+gtest_discover_tests(snell_profile_tests PROPERTIES LABELS "gpu;render" ENVIRONMENT "XDG_RUNTIME_DIR=/tmp"
+                     RUN_SERIAL TRUE DISCOVERY_TIMEOUT 60)

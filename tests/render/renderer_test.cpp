@@ -46,7 +46,7 @@ TEST_F(RendererTest, HeadlessCullsTheDisplayPassAndDumpsIt) {
   auto cap = r.capture(0.0);
   EXPECT_EQ(cap.culled, std::vector<std::string>{"tonemap"});
   auto scheduled = names(cap.passes);
-  EXPECT_EQ(scheduled, (std::vector<std::string>{"background", "water_waves", "water_surface", "capture"}));
+  EXPECT_EQ(scheduled, (std::vector<std::string>{"background", "water_waves", "water_grid", "water_surface", "capture"}));
   EXPECT_NE(cap.dot.find("tonemap"), std::string::npos);
   EXPECT_NE(cap.dot.find("culled"), std::string::npos);
 }
@@ -101,7 +101,7 @@ TEST_F(RendererTest, FftOceanRendersWithItsPasses) {
   EXPECT_TRUE(s.finite);
   EXPECT_GT(s.stddev, 0.01);
   EXPECT_EQ(names(cap.passes), (std::vector<std::string>{"background", "ocean_spectrum", "ocean_fft_rows",
-                                                         "ocean_fft_cols", "ocean_combine", "water_surface",
+                                                         "ocean_fft_cols", "ocean_combine", "water_grid", "water_surface",
                                                          "capture"}));
 }
 

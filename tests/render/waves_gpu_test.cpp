@@ -32,7 +32,7 @@ protected:
     vk::Buffer rb_disp(ctx(), bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::MemoryUse::Readback, "rb disp");
     vk::Buffer rb_nrm(ctx(), bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::MemoryUse::Readback, "rb normal");
 
-    passes::WaterWavesPass pass(ctx());
+    passes::WaterWavesPass pass(ctx(), uint32_t(waves.size()), gerstner);
     graph::Graph g;
     const graph::ExternalState host_w{VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_WRITE_BIT};
     const graph::ExternalState host_r{VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT};
