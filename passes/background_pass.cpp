@@ -1,5 +1,6 @@
 #include "passes/background_pass.hpp"
 #include "passes/render_targets.hpp"
+#include "passes/water_surface_pass.hpp"
 
 #include <cstdint>
 #include "shaders/background.frag.spv.h"
@@ -9,33 +10,70 @@ namespace snell::passes {
 
 using graph::Access;
 
-BackgroundPass::BackgroundPass(const vk::Context& ctx)
-    : pipeline_([&] {
-        vk::GraphicsPipelineDesc d;
-        d.vertex_spirv = snell_spv_fullscreen_vert;
-        d.fragment_spirv = snell_spv_background_frag;
-        d.bindings = {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_FRAGMENT_BIT},
-                      {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT}};
-        d.color_formats = {kHdrFormat};
-        return vk::make_graphics_pipeline(ctx, "background", d);
-      }()),
-      ctx_(ctx) {}
+namespace {
 
-graph::ImageHandle BackgroundPass::add(graph::Graph& g, const SceneInputs& in) const {
-  auto hdr = g.create_image("hdr_radiance", {kHdrFormat, in.width, in.height});
+vk::Pipeline make_pipeline(const vk::Context& ctx, bool behind) {
+  vk::GraphicsPipelineDesc d;
+  d.vertex_spirv = snell_spv_fullscreen_vert;
+  d.fragment_spirv = snell_spv_background_frag;
+  d.bindings = {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_FRAGMENT_BIT},
+                {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT}};
+  d.color_formats = {BackgroundPass::kHdrFormat};
+  if (behind) {
+    // Reversed Z: depth cleared to 0 (far); the triangle at z = 0 passes only where nothing was drawn.
+    d.depth_format = WaterSurfacePass::kDepthFormat;
+    d.depth_test = true;
+    d.depth_write = false;
+    d.depth_compare = VK_COMPARE_OP_GREATER_OR_EQUAL;
+  }
+  return vk::make_graphics_pipeline(ctx, behind ? "background (behind)" : "background", d);
+}
+
+} // namespace
+
+BackgroundPass::BackgroundPass(const vk::Context& ctx)
+    : pipeline_(make_pipeline(ctx, false)), behind_pipeline_(make_pipeline(ctx, true)), ctx_(ctx) {}
+
+graph::ImageHandle BackgroundPass::create_target(graph::Graph& g, const SceneInputs& in) {
+  return g.create_image("hdr_radiance", {kHdrFormat, in.width, in.height});
+}
+
+void BackgroundPass::draw(VkCommandBuffer cmd, const vk::Pipeline& p, const graph::PassResources& r,
+                          const SceneInputs& in) const {
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.pipeline);
+  vk::PushDescriptors()
+      .uniform_buffer(0, r.buffer(in.uniforms))
+      .sampled(1, r.view(in.environment), in.linear_clamp)
+      .push(ctx_, cmd, p);
+  vkCmdDraw(cmd, 3, 1, 0, 0);
+  vkCmdEndRendering(cmd);
+}
+
+graph::ImageHandle BackgroundPass::add(graph::Graph& g, const SceneInputs& in, graph::ImageHandle hdr) const {
   auto pass = g.add_pass("background", graph::QueueType::Graphics);
   pass.read(in.uniforms, Access::UniformBufferRead);
   pass.read(in.environment, Access::SampledFragment);
   hdr = pass.write(hdr, Access::ColorAttachmentWrite);
   pass.execute([this, in, hdr](const graph::PassResources& r, VkCommandBuffer cmd) {
-    begin_rendering(cmd, in.width, in.height, {r.view(hdr), VK_ATTACHMENT_LOAD_OP_CLEAR, {}});
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.pipeline);
-    vk::PushDescriptors()
-        .uniform_buffer(0, r.buffer(in.uniforms))
-        .sampled(1, r.view(in.environment), in.linear_clamp)
-        .push(ctx_, cmd, pipeline_);
-    vkCmdDraw(cmd, 3, 1, 0, 0);
-    vkCmdEndRendering(cmd);
+    // The fullscreen triangle writes every pixel: nothing to clear or load.
+    begin_rendering(cmd, in.width, in.height, {r.view(hdr), VK_ATTACHMENT_LOAD_OP_DONT_CARE, {}});
+    draw(cmd, pipeline_, r, in);
+  });
+  return hdr;
+}
+
+graph::ImageHandle BackgroundPass::add_behind(graph::Graph& g, const SceneInputs& in, graph::ImageHandle hdr,
+                                              graph::ImageHandle depth) const {
+  auto pass = g.add_pass("background", graph::QueueType::Graphics);
+  pass.read(in.uniforms, Access::UniformBufferRead);
+  pass.read(in.environment, Access::SampledFragment);
+  pass.read(depth, Access::DepthStencilRead);
+  hdr = pass.write(hdr, Access::ColorAttachmentReadWrite);
+  pass.execute([this, in, hdr, depth](const graph::PassResources& r, VkCommandBuffer cmd) {
+    begin_rendering(cmd, in.width, in.height, {r.view(hdr), VK_ATTACHMENT_LOAD_OP_LOAD, {}},
+                    {r.view(depth), VK_ATTACHMENT_LOAD_OP_LOAD, 0.0f, VK_ATTACHMENT_STORE_OP_NONE,
+                     VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL});
+    draw(cmd, behind_pipeline_, r, in);
   });
   return hdr;
 }

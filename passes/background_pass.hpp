@@ -1,21 +1,33 @@
 #pragma once
-// background (graphics): the environment (and sun disk) behind everything.
-// Reads the frame constants and the environment cube; writes (clears) the HDR
-// radiance target, RGBA32F at render size.
+// background (graphics): the environment (and sun disk) behind everything,
+// drawn last: where an earlier pass left depth, the reversed-Z depth test
+// (fullscreen triangle at the far plane, z = 0) keeps the sky from being
+// shaded under it. Reads the frame constants and the environment cube; writes
+// the HDR radiance target (RGBA32F at render size), loading it when an earlier
+// pass drew into it.
 #include "engine/vk/pipeline.hpp"
 #include "passes/scene_inputs.hpp"
+
+#include <optional>
 
 namespace snell::passes {
 
 class BackgroundPass {
 public:
   explicit BackgroundPass(const vk::Context& ctx);
-  graph::ImageHandle add(graph::Graph& g, const SceneInputs& in) const;
+  // The HDR target this frame's passes draw into (transient).
+  static graph::ImageHandle create_target(graph::Graph& g, const SceneInputs& in);
+  // Nothing drawn yet: writes every pixel of hdr.
+  graph::ImageHandle add(graph::Graph& g, const SceneInputs& in, graph::ImageHandle hdr) const;
+  // Over what was drawn: only where `depth` is still at the far plane.
+  graph::ImageHandle add_behind(graph::Graph& g, const SceneInputs& in, graph::ImageHandle hdr,
+                                graph::ImageHandle depth) const;
 
   static constexpr VkFormat kHdrFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
 
 private:
-  vk::Pipeline pipeline_;
+  void draw(VkCommandBuffer cmd, const vk::Pipeline& p, const graph::PassResources& r, const SceneInputs& in) const;
+  vk::Pipeline pipeline_, behind_pipeline_;
   const vk::Context& ctx_;
 };
 

@@ -11,9 +11,9 @@ void begin_rendering(VkCommandBuffer cmd, uint32_t w, uint32_t h, const ColorTar
   ca.clearValue.color = color.clear;
   VkRenderingAttachmentInfo da{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
   da.imageView = depth.view;
-  da.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
+  da.imageLayout = depth.layout;
   da.loadOp = depth.load;
-  da.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+  da.storeOp = depth.store;
   da.clearValue.depthStencil = {depth.clear, 0};
   VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
   ri.renderArea = {{0, 0}, {w, h}};

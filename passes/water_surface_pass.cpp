@@ -32,9 +32,9 @@ WaterSurfacePass::WaterSurfacePass(const vk::Context& ctx, uint32_t cascades, bo
       }()),
       ctx_(ctx), cascades_(cascades) {}
 
-graph::ImageHandle WaterSurfacePass::add(graph::Graph& g, const SceneInputs& in,
-                                         const std::vector<SurfaceImages>& surfaces, const Grid& grid,
-                                         graph::ImageHandle hdr) const {
+WaterSurfacePass::Output WaterSurfacePass::add(graph::Graph& g, const SceneInputs& in,
+                                               const std::vector<SurfaceImages>& surfaces, const Grid& grid,
+                                               graph::ImageHandle hdr) const {
   if (surfaces.size() != cascades_)
     fail(ErrorKind::Internal, "water_surface: built for {} cascades, given {}", cascades_, surfaces.size());
   auto depth = g.create_image("scene_depth", {kDepthFormat, in.width, in.height});
@@ -44,11 +44,12 @@ graph::ImageHandle WaterSurfacePass::add(graph::Graph& g, const SceneInputs& in,
   pass.read(grid.vertices, Access::StorageBufferReadVertex);
   pass.read(grid.indices, Access::IndexBuffer);
   for (const auto& s : surfaces) pass.read(s.normal, Access::SampledFragment);
-  hdr = pass.write(hdr, Access::ColorAttachmentReadWrite);
+  hdr = pass.write(hdr, Access::ColorAttachmentWrite);
   depth = pass.write(depth, Access::DepthStencilWrite);
   pass.execute([this, in, surfaces, grid, hdr, depth](const graph::PassResources& r, VkCommandBuffer cmd) {
-    begin_rendering(cmd, in.width, in.height, {r.view(hdr), VK_ATTACHMENT_LOAD_OP_LOAD, {}},
-                    {r.view(depth), VK_ATTACHMENT_LOAD_OP_CLEAR, 0.0f});
+    // Pixels without water are written by the background pass, behind this one.
+    begin_rendering(cmd, in.width, in.height, {r.view(hdr), VK_ATTACHMENT_LOAD_OP_DONT_CARE, {}},
+                    {r.view(depth), VK_ATTACHMENT_LOAD_OP_CLEAR, 0.0f, VK_ATTACHMENT_STORE_OP_STORE});
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.pipeline);
     vk::PushDescriptors d;
     d.uniform_buffer(0, r.buffer(in.uniforms))
@@ -65,7 +66,7 @@ graph::ImageHandle WaterSurfacePass::add(graph::Graph& g, const SceneInputs& in,
     vkCmdDrawIndexed(cmd, grid.index_count, 1, 0, 0, 0);
     vkCmdEndRendering(cmd);
   });
-  return hdr;
+  return {hdr, depth};
 }
 
 } // namespace snell::passes

@@ -3,7 +3,8 @@
 // from the water_grid pass drawn through a triangle index buffer, shaded with
 // Fresnel reflection of the environment plus the sun. Reads the frame
 // constants, the environment, the grid vertices, the index buffer and the
-// normal images; loads and writes the HDR radiance target; writes a transient
+// normal images; writes the HDR radiance target where the water is (it is the
+// first to draw: the background fills the rest behind it) and a transient
 // depth buffer.
 #include "engine/vk/pipeline.hpp"
 #include "passes/scene_inputs.hpp"
@@ -23,9 +24,13 @@ public:
     graph::BufferHandle indices;   // uint32 triangle list (water::grid_triangle_indices)
     uint32_t index_count = 0;
   };
-  // Returns the new version of hdr. `surfaces`: the cascades whose normals are summed.
-  graph::ImageHandle add(graph::Graph& g, const SceneInputs& in, const std::vector<SurfaceImages>& surfaces,
-                         const Grid& grid, graph::ImageHandle hdr) const;
+  struct Output {
+    graph::ImageHandle hdr;    // written where the water is; the rest is left for the background
+    graph::ImageHandle depth;  // reversed Z, cleared to 0 (far): the background is drawn where it stays 0
+  };
+  // The first pass to draw into hdr. `surfaces`: the cascades whose normals are summed.
+  Output add(graph::Graph& g, const SceneInputs& in, const std::vector<SurfaceImages>& surfaces, const Grid& grid,
+             graph::ImageHandle hdr) const;
 
   static constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
 

@@ -17,12 +17,20 @@ layout(location = 0) in vec3 world_pos;
 layout(location = 1) in vec2 base_xz;
 layout(location = 0) out vec4 radiance;
 
+// Both sides of the surface end in the same blend: a direction to look up
+// (reflected above, refracted through Snell's window below), the weight of
+// the light from that direction, and the water body's light for the rest.
+// Choosing the direction and weight per pixel and then doing one lookup and
+// one sun lobe keeps CPU drivers, which run both sides of a divergent branch,
+// from paying for two of each.
 void main() {
   vec3 n = surface_normal(base_xz);
   vec3 v = normalize(frame.camera_pos.xyz - world_pos);
   vec3 refr = frame.water_color.rgb;
   const float shininess = 1200.0;
   float solid_angle = 2.0 * PI * (1.0 - frame.sun_color.w);
+  vec3 dir;
+  float w;  // weight of the light arriving along dir
   if (frame.camera_pos.y < world_pos.y) {
     // Seen from below: light comes down through Snell's window; outside it the
     // surface reflects the water body totally (total internal reflection).
@@ -30,24 +38,18 @@ void main() {
     float cos_i = max(dot(n, v), 0.0);
     const float eta = 1.333;  // n_water / n_air
     float k = 1.0 - eta * eta * (1.0 - cos_i * cos_i);
-    vec3 result = refr;
-    if (k > 0.0) {
-      float f = fresnel_exact(cos_i, eta);
-      vec3 t = normalize(refract(-v, n, eta));
-      float lobe = pow(max(dot(t, frame.sun_dir.xyz), 0.0), shininess) * (shininess + 2.0) / (2.0 * PI);
-      vec3 sky = environment_radiance(env_cube, t) + frame.sun_color.rgb * frame.sun_dir.w * solid_angle * lobe;
-      result = f * refr + (1.0 - f) * sky;
-    }
-    radiance = vec4(result, 1.0);
-    return;
+    bool window = k > 0.0;
+    w = window ? 1.0 - fresnel_exact(cos_i, eta) : 0.0;
+    dir = window ? normalize(refract(-v, n, eta)) : n;  // any unit vector where w = 0
+  } else {
+    if (dot(n, v) < 0.0) n = normalize(n - 1.01 * dot(n, v) * v);  // back-facing normal at grazing view
+    dir = reflect(-v, n);
+    dir.y = abs(dir.y);  // light reflected downward would hit the water again: take the mirror direction
+    w = fresnel_schlick(clamp(dot(n, v), 0.0, 1.0), frame.water_color.w);
   }
-  if (dot(n, v) < 0.0) n = normalize(n - 1.01 * dot(n, v) * v);  // back-facing normal at grazing view
-  vec3 r = reflect(-v, n);
-  r.y = abs(r.y);  // light reflected downward would hit the water again: take the mirror direction
-  float f = fresnel_schlick(clamp(dot(n, v), 0.0, 1.0), frame.water_color.w);
-  vec3 env = environment_radiance(env_cube, r);
-  // Sun: a normalised Phong lobe around the mirror direction carrying the disk's irradiance.
-  float lobe = pow(max(dot(r, frame.sun_dir.xyz), 0.0), shininess) * (shininess + 2.0) / (2.0 * PI);
+  vec3 env = environment_radiance(env_cube, dir);
+  // Sun: a normalised Phong lobe around dir carrying the disk's irradiance.
+  float lobe = pow(max(dot(dir, frame.sun_dir.xyz), 0.0), shininess) * (shininess + 2.0) / (2.0 * PI);
   vec3 sun = frame.sun_color.rgb * frame.sun_dir.w * solid_angle * lobe;
-  radiance = vec4((1.0 - f) * refr + f * (env + sun), 1.0);
+  radiance = vec4((1.0 - w) * refr + w * (env + sun), 1.0);
 }

@@ -6,8 +6,11 @@
 
 layout(local_size_x = 8, local_size_y = 8) in;
 layout(std430, binding = 0) readonly buffer Waves { WaveSet set; };
-layout(rgba32f, binding = 1) writeonly uniform image2D displacement_img;
-layout(rgba32f, binding = 2) writeonly uniform image2D normal_img;
+// Texels in row-major order (n x n vec4): buffer stores are several times
+// cheaper than image stores on CPU drivers; water_waves_copy copies them into
+// the sampled images.
+layout(std430, binding = 1) writeonly buffer Displacement { vec4 displacement_texels[]; };
+layout(std430, binding = 2) writeonly buffer Normal { vec4 normal_texels[]; };
 
 // Specialization constants (passes/water_waves_pass.cpp): the wave count is
 // known per scene, so the loop has a constant trip count and is unrolled; a
@@ -51,6 +54,6 @@ void main() {
   }
   vec3 nrm = normalize(cross(dpdz, dpdx));
   float jacobian = dpdx.x * dpdz.z - dpdx.z * dpdz.x;
-  imageStore(displacement_img, id, vec4(disp, 0.0));
-  imageStore(normal_img, id, vec4(nrm, jacobian));
+  displacement_texels[id.y * n + id.x] = vec4(disp, 0.0);
+  normal_texels[id.y * n + id.x] = vec4(nrm, jacobian);
 }

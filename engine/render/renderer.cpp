@@ -163,7 +163,8 @@ FrameGraph Renderer::build_frame(double t, bool capture, const std::optional<Dis
 
   FrameLayout layout{width_, height_, env_mean_};
   layout.has_water = scene_.water.enabled;
-  auto hdr = background_pass_->add(g, in);
+  auto hdr = passes::BackgroundPass::create_target(g, in);
+  bool drawn = false;  // something is in hdr: the background goes behind it
   if (scene_.water.enabled) {
     const auto cam = camera_matrices(scene_.camera, double(width_) / double(height_));
     const auto grid = water::build_projected_grid(cam.view_proj, cam.position, volume_);
@@ -187,9 +188,12 @@ FrameGraph Renderer::build_frame(double t, bool capture, const std::optional<Dis
       b.grid_indices = g.import_buffer("water_grid_indices", {grid_indices_.size()}, kHostWritten, {}, false);
       const passes::WaterSurfacePass::Grid mesh{grid_pass_->add(g, in, surfaces, grid_dims_), b.grid_indices,
                                                 grid_index_count_};
-      hdr = surface_pass_->add(g, in, surfaces, mesh, hdr);
+      const auto water = surface_pass_->add(g, in, surfaces, mesh, hdr);
+      hdr = background_pass_->add_behind(g, in, water.hdr, water.depth);
+      drawn = true;
     }
   }
+  if (!drawn) hdr = background_pass_->add(g, in, hdr);
   auto uniforms = make_frame_uniforms(scene_, layout);
   std::memcpy(uniforms_.mapped(), &uniforms, sizeof(uniforms));
 

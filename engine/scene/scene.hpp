@@ -65,7 +65,7 @@ struct Water {
   double choppiness = 1.0;
   uint32_t seed = 1;
   int cascades = 1;
-  double grid_spacing_px = 6;  // projected grid: pixels between neighbouring vertices on screen
+  double grid_spacing_px = 8;  // projected grid: pixels between neighbouring vertices on screen
   bool enabled = true;
 };
 

@@ -14,7 +14,7 @@ d = json.load(open(sys.argv[1] + "/passes.json"))
 assert set(d) >= {"device", "frame_ms", "passes", "culled"}, d.keys()
 assert d["culled"] == ["tonemap"], d["culled"]
 names = [p["name"] for p in d["passes"]]
-assert names == ["background", "water_waves", "water_grid", "water_surface", "capture"], names
+assert names == ["water_waves", "water_waves_copy", "water_grid", "water_surface", "background", "capture"], names
 for p in d["passes"]:
     assert set(p) == {"name", "queue", "gpu_ms", "cpu_ms"}, p
     assert p["gpu_ms"] >= 0 and p["cpu_ms"] >= 0

@@ -17,6 +17,7 @@ namespace {
 TEST(GridMesh, DimsFollowTheViewportAndSpacing) {
   // sqrt(2) / spacing vertices per pixel along each side (half of the grid on screen).
   EXPECT_EQ(grid_dims_for_viewport(1280, 720, 6.0), glm::ivec2(303, 171));
+  EXPECT_EQ(grid_dims_for_viewport(1280, 720, 8.0), glm::ivec2(228, 129));
   EXPECT_EQ(grid_dims_for_viewport(1920, 1080, 6.0), glm::ivec2(454, 256));
   // Four times the pixels: about twice the vertices per side.
   auto small = grid_dims_for_viewport(640, 360, 4.0), big = grid_dims_for_viewport(1280, 720, 4.0);

@@ -46,7 +46,7 @@ TEST_F(RendererTest, HeadlessCullsTheDisplayPassAndDumpsIt) {
   auto cap = r.capture(0.0);
   EXPECT_EQ(cap.culled, std::vector<std::string>{"tonemap"});
   auto scheduled = names(cap.passes);
-  EXPECT_EQ(scheduled, (std::vector<std::string>{"background", "water_waves", "water_grid", "water_surface", "capture"}));
+  EXPECT_EQ(scheduled, (std::vector<std::string>{"water_waves", "water_waves_copy", "water_grid", "water_surface", "background", "capture"}));
   EXPECT_NE(cap.dot.find("tonemap"), std::string::npos);
   EXPECT_NE(cap.dot.find("culled"), std::string::npos);
 }
@@ -100,8 +100,8 @@ TEST_F(RendererTest, FftOceanRendersWithItsPasses) {
   auto s = rgb_stats(cap.radiance);
   EXPECT_TRUE(s.finite);
   EXPECT_GT(s.stddev, 0.01);
-  EXPECT_EQ(names(cap.passes), (std::vector<std::string>{"background", "ocean_spectrum", "ocean_fft_rows",
-                                                         "ocean_fft_cols", "ocean_combine", "water_grid", "water_surface",
+  EXPECT_EQ(names(cap.passes), (std::vector<std::string>{"ocean_spectrum", "ocean_fft_rows", "ocean_fft_cols",
+                                                         "ocean_combine", "water_grid", "water_surface", "background",
                                                          "capture"}));
 }
 
