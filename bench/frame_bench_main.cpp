@@ -26,6 +26,8 @@ namespace {
 using namespace snell;
 namespace fs = std::filesystem;
 
+constexpr VkFormat kDisplayFormat = VK_FORMAT_B8G8R8A8_SRGB;
+
 struct Options {
   int warmup = 2, frames = 8;
   render::PassTimingMode mode{};
@@ -42,7 +44,7 @@ std::vector<fs::path> bundled_scenes() {
 nlohmann::json row(const std::string& scene, const cli::Size& s, const std::string& pass, double ms, double floor,
                    render::PassTimingMode mode) {
   return {{"scene", scene}, {"width", s.width}, {"height", s.height}, {"pass", pass}, {"ms", ms},
-          {"floor_ratio", floor > 0 ? ms / floor : 0.0}, {"timing", pass == "frame" ? "frame-wall-clock" : render::to_string(mode)}};
+          {"floor_ratio", floor > 0 ? ms / floor : 0.0}, {"timing", pass == "frame" || pass == "display_frame" ? "frame-wall-clock" : render::to_string(mode)}};
 }
 
 // Rows for one scene at one size: each pass (median over the frames, in the
@@ -51,8 +53,18 @@ nlohmann::json bench_scene(const vk::Context& ctx, const fs::path& path, const c
                            const bench::FloorTimes& floor, const Options& o) {
   auto scene = scene::load_scene(path, {fmt::format("render.width={}", size.width),
                                         fmt::format("render.height={}", size.height)});
-  render::Renderer r(ctx, scene);
+  render::Renderer r(ctx, scene, kDisplayFormat);
   const std::string name = path.stem().string();
+  // The demo's frame: tonemapped into an 8-bit sRGB display image (the format
+  // the demo's swapchain prefers) instead of captured.
+  vk::ImageSpec display_spec{kDisplayFormat, uint32_t(size.width), uint32_t(size.height)};
+  display_spec.usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT;
+  vk::Image display(ctx, display_spec, "bench display");
+  const render::DisplayTarget target{display.get(), display_spec,
+                                     {VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, 0, VK_IMAGE_LAYOUT_UNDEFINED},
+                                     {VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, 0,
+                                      VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL}};
+  std::vector<double> display_ms;
   std::map<std::string, std::vector<double>> pass_ms;
   std::vector<std::string> order;
   std::vector<double> frame_ms;
@@ -61,8 +73,13 @@ nlohmann::json bench_scene(const vk::Context& ctx, const fs::path& path, const c
     fmt::print(stderr, "\r  {} {}x{} frame {}/{}   ", name, size.width, size.height, i + 1, o.warmup + o.frames);
     auto whole = r.capture(t, render::PassTimingMode::Timestamps);
     auto prof = r.capture(t, o.mode);
+    auto shown = r.display_frame(t, target, render::PassTimingMode::Timestamps);
+    auto shown_prof = r.display_frame(t, target, o.mode);
     if (i < o.warmup) continue;
     frame_ms.push_back(whole.frame_ms);
+    display_ms.push_back(shown.frame_ms);
+    for (const auto& p : shown_prof.passes)
+      if (p.name == "tonemap") pass_ms["tonemap"].push_back(p.gpu_ms);
     for (const auto& p : prof.passes) {
       if (!pass_ms.count(p.name)) order.push_back(p.name);
       pass_ms[p.name].push_back(p.gpu_ms);
@@ -71,7 +88,9 @@ nlohmann::json bench_scene(const vk::Context& ctx, const fs::path& path, const c
   fmt::print(stderr, "\n");
   nlohmann::json rows = nlohmann::json::array();
   for (const auto& p : order) rows.push_back(row(name, size, p, median(pass_ms[p]), floor.pass_ms, o.mode));
+  rows.push_back(row(name, size, "tonemap", median(pass_ms["tonemap"]), floor.pass_ms, o.mode));
   rows.push_back(row(name, size, "frame", median(frame_ms), floor.frame_ms, o.mode));
+  rows.push_back(row(name, size, "display_frame", median(display_ms), floor.frame_ms, o.mode));
   return rows;
 }
 

@@ -8,6 +8,17 @@
 
 namespace snell::passes {
 
+bool is_srgb_format(VkFormat f) {
+  switch (f) {
+  case VK_FORMAT_R8G8B8A8_SRGB:
+  case VK_FORMAT_B8G8R8A8_SRGB:
+  case VK_FORMAT_A8B8G8R8_SRGB_PACK32:
+    return true;
+  default:
+    return false;
+  }
+}
+
 using graph::Access;
 
 TonemapPass::TonemapPass(const vk::Context& ctx, VkFormat display_format)
@@ -18,6 +29,7 @@ TonemapPass::TonemapPass(const vk::Context& ctx, VkFormat display_format)
         d.bindings = {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT}};
         d.push_constant_bytes = 16;
         d.color_formats = {display_format};
+        d.specialization = {is_srgb_format(display_format) ? 0u : 1u};
         return vk::make_graphics_pipeline(ctx, "tonemap", d);
       }()),
       ctx_(ctx) {}

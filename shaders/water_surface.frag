@@ -31,7 +31,8 @@ void main() {
   float solid_angle = 2.0 * PI * (1.0 - frame.sun_color.w);
   vec3 dir;
   float w;  // weight of the light arriving along dir
-  if (frame.camera_pos.y < world_pos.y) {
+  // frame.water.w is uniform: above every crest the driver skips this side whole.
+  if (frame.water.w > 0.5 && frame.camera_pos.y < world_pos.y) {
     // Seen from below: light comes down through Snell's window; outside it the
     // surface reflects the water body totally (total internal reflection).
     n = -n;

@@ -15,13 +15,15 @@ VkSurfaceFormatKHR Swapchain::choose_format(const vk::Context& ctx, VkSurfaceKHR
   SNELL_VK(vkGetPhysicalDeviceSurfaceFormatsKHR(ctx.physical_device(), surface, &n, nullptr));
   std::vector<VkSurfaceFormatKHR> formats(n);
   SNELL_VK(vkGetPhysicalDeviceSurfaceFormatsKHR(ctx.physical_device(), surface, &n, formats.data()));
-  for (VkFormat want : {VK_FORMAT_B8G8R8A8_UNORM, VK_FORMAT_R8G8B8A8_UNORM})
+  // _SRGB first: the attachment encodes on store (cheaper than the tonemap shader doing it).
+  for (VkFormat want : {VK_FORMAT_B8G8R8A8_SRGB, VK_FORMAT_R8G8B8A8_SRGB, VK_FORMAT_B8G8R8A8_UNORM,
+                        VK_FORMAT_R8G8B8A8_UNORM})
     for (const auto& f : formats)
       if (f.format == want && f.colorSpace == VK_COLOR_SPACE_SRGB_NONLINEAR_KHR) return f;
   std::vector<int> offered;
   for (const auto& f : formats) offered.push_back(int(f.format));
   fail(ErrorKind::Unsupported,
-       "device '{}' offers no B8G8R8A8_UNORM or R8G8B8A8_UNORM sRGB-nonlinear surface format (offered VkFormat {})",
+       "device '{}' offers no B8G8R8A8 or R8G8B8A8 (_SRGB or _UNORM) sRGB-nonlinear surface format (offered VkFormat {})",
        ctx.device_name(), fmt::join(offered, ", "));
 }
 

@@ -22,7 +22,8 @@ gpu::FrameUniforms make_frame_uniforms(const scene::Scene& s, const FrameLayout&
   u.sun_color = glm::vec4(glm::vec3(sun), float(std::cos(kSunAngularRadius)));
   u.env = glm::vec4(float(env.intensity), 0.0f, float(sky ? SNELL_ENV_SKY : SNELL_ENV_EXR), 0.0f);
 
-  u.water = glm::vec4(float(s.water.height_m), float(l.cascades.size()), l.has_water ? 1.0f : 0.0f, 0.0f);
+  u.water = glm::vec4(float(s.water.height_m), float(l.cascades.size()), l.has_water ? 1.0f : 0.0f,
+                       l.may_see_underside ? 1.0f : 0.0f);
   for (size_t i = 0; i < l.cascades.size() && i < SNELL_MAX_CASCADES; ++i) {
     const auto& c = l.cascades[i];
     u.cascades[i] = glm::vec4(float(c.size_m), float(c.centre.x), float(c.centre.y), c.tiles ? 1.0f : 0.0f);

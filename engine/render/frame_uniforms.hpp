@@ -18,6 +18,7 @@ struct FrameLayout {
   };
   std::vector<Cascade> cascades;  // at most SNELL_MAX_CASCADES; empty when no water is drawn
   bool has_water = false;
+  bool may_see_underside = false; // the camera is below the highest crest the waves can reach
   gpu::ProjectedGrid grid{};      // water/projected_grid.hpp to_gpu()
 };
 

@@ -163,6 +163,7 @@ FrameGraph Renderer::build_frame(double t, bool capture, const std::optional<Dis
 
   FrameLayout layout{width_, height_, env_mean_};
   layout.has_water = scene_.water.enabled;
+  layout.may_see_underside = scene_.water.enabled && scene_.camera.position.y <= volume_.height_m + volume_.up_m;
   auto hdr = passes::BackgroundPass::create_target(g, in);
   bool drawn = false;  // something is in hdr: the background goes behind it
   if (scene_.water.enabled) {
@@ -229,6 +230,12 @@ void Renderer::bind(const FrameGraph& f) {
 void Renderer::record(FrameGraph& f, VkCommandBuffer cmd) {
   bind(f);
   executor_.record(f.graph, f.compiled, cmd);
+}
+
+SubmittedFrame Renderer::display_frame(double t, const DisplayTarget& display, PassTimingMode timing) {
+  auto frame = build_frame(t, false, display);
+  bind(frame);
+  return submit_frame(ctx_, executor_, frame.graph, frame.compiled, timing);
 }
 
 FrameCapture Renderer::capture(double t, PassTimingMode timing) {

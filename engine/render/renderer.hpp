@@ -76,6 +76,10 @@ public:
   // pass is its own submission and its gpu_ms is that submission's wall clock.
   FrameCapture capture(double t, PassTimingMode timing = PassTimingMode::Timestamps);
 
+  // Build, record, submit and wait for a frame that ends in `display` (what the
+  // demo presents, without the present): no capture, the tonemap pass kept.
+  SubmittedFrame display_frame(double t, const DisplayTarget& display, PassTimingMode timing);
+
   // Moves the camera for the next build_frame (the demo's fly camera).
   void set_camera(const scene::Camera& camera) { scene_.camera = camera; }
 

@@ -22,7 +22,8 @@ struct FrameUniforms {
   vec4 sun_dir;          // xyz: unit vector toward the sun; w: sun radiance scale (0 for exr envs)
   vec4 sun_color;        // rgb: sun disk radiance; w: cos of the sun's angular radius
   vec4 env;              // x: intensity, y: unused, z: kind (SNELL_ENV_*), w: unused
-  vec4 water;            // x: mean water height (m), y: number of surface cascades (0..4), z: 1 = scene has water
+  vec4 water;            // x: mean water height (m), y: number of surface cascades (0..4), z: 1 = scene has water,
+                         // w: 1 = the camera is below the highest possible crest (some water may be seen from below)
   vec4 water_color;      // rgb: radiance scattered up from the water body (stands in for refraction); w: F0
   vec4 cascades[SNELL_MAX_CASCADES]; // per surface cascade: x: image side (m), yz: image centre (x, z), w: 1 = tiles (FFT), 0 = fades at its edge
   vec4 viewport;         // xy: size in pixels, zw: 1/size

@@ -12,11 +12,10 @@ if(SNELL_BUILD_BENCH)
   add_test(NAME bench.frame_smoke COMMAND ${EXPECT} 0 "water_surface" -- $<TARGET_FILE:snell-bench-frame>
            ${CMAKE_SOURCE_DIR}/scenes/default.json --sizes 64x36,128x72 --frames 1 --warmup 0
            --json ${CMAKE_CURRENT_BINARY_DIR}/frame.json)
-  # Against its own output nothing is slower (threshold 1000%: two tiny runs differ by noise).
-  add_test(NAME bench.frame_compare_self COMMAND ${EXPECT} 0 "0 row\\(s\\) slower" -- $<TARGET_FILE:snell-bench-frame>
+  # A stored run that was a million times slower: nothing regressed, exit 0.
+  add_test(NAME bench.frame_compare_faster COMMAND ${EXPECT} 0 "0 row.s. slower" -- $<TARGET_FILE:snell-bench-frame>
            ${CMAKE_SOURCE_DIR}/scenes/default.json --sizes 64x36 --frames 1 --warmup 0
-           --compare ${CMAKE_CURRENT_BINARY_DIR}/frame.json --threshold 1000)
-  set_tests_properties(bench.frame_compare_self PROPERTIES DEPENDS bench.frame_smoke)
+           --compare ${CMAKE_CURRENT_SOURCE_DIR}/huge-ratios.json)
   # A stored run that was 1000x faster: the frame row is a regression, exit 1.
   add_test(NAME bench.frame_compare_regression COMMAND ${EXPECT} 1 "default 64x36 frame" -- $<TARGET_FILE:snell-bench-frame>
            ${CMAKE_SOURCE_DIR}/scenes/default.json --sizes 64x36 --frames 1 --warmup 0
@@ -28,7 +27,7 @@ if(SNELL_BUILD_BENCH)
   target_link_libraries(snell_frame_compare_tests PRIVATE nlohmann_json::nlohmann_json fmt::fmt GTest::gtest_main)
   gtest_discover_tests(snell_frame_compare_tests PROPERTIES LABELS "bench")
   set_tests_properties(bench.ocean_help bench.ocean_smoke bench.fft_help bench.fft_smoke bench.frame_help
-                       bench.frame_smoke bench.frame_compare_self bench.frame_compare_regression bench.frame_compare_missing
+                       bench.frame_smoke bench.frame_compare_faster bench.frame_compare_regression bench.frame_compare_missing
                        PROPERTIES
                        LABELS "bench" ENVIRONMENT "XDG_RUNTIME_DIR=/tmp")
 endif()
