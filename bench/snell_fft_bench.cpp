@@ -1,5 +1,7 @@
 #include "bench/fft_benches.hpp"
+#include "engine/core/median.hpp"
 #include "engine/render/executor.hpp"
+#include "engine/render/frame_submit.hpp"
 #include "engine/render/upload.hpp"
 #include "engine/vk/memory.hpp"
 #include "passes/fft_pass.hpp"
@@ -31,8 +33,26 @@ RunTime bench_snell_fft(const vk::Context& ctx, uint32_t n, uint32_t layers, boo
     exec.record(g, compiled, cmd);
   });
   auto t = median_time(timer, o.warmup, o.runs);
-  if (o.per_pass)
-    for (auto& p : exec.timings()) std::fprintf(stderr, "  n=%u layers=%u %s %.3f ms (last run)\n", n, layers, p.name.c_str(), p.gpu_ms);
+  if (o.per_pass) {
+    // The profiling mode that is true on this device (per-pass submission on CPU drivers), medians.
+    const auto mode = render::profiling_mode_for(ctx);
+    std::vector<std::vector<double>> ms;
+    std::vector<std::string> names;
+    for (int i = 0; i < o.warmup + o.runs; ++i) {
+      exec.bind_image(in, image.get(), spec);
+      auto f = render::submit_frame(ctx, exec, g, compiled, mode);
+      if (i < o.warmup) continue;
+      ms.resize(f.passes.size());
+      names.resize(f.passes.size());
+      for (size_t k = 0; k < f.passes.size(); ++k) {
+        ms[k].push_back(f.passes[k].gpu_ms);
+        names[k] = f.passes[k].name;
+      }
+    }
+    for (size_t k = 0; k < ms.size(); ++k)
+      std::fprintf(stderr, "  n=%u layers=%u %s %.3f ms (%s, median)\n", n, layers, names[k].c_str(), median(ms[k]),
+                   render::to_string(mode));
+  }
   return t;
 }
 
