@@ -68,10 +68,10 @@ int run(int argc, char** argv) {
   nlohmann::json out = nlohmann::json::array();
   std::vector<std::string> notes;
   for (uint32_t n : sizes) {
-    auto s4 = snell::bench::bench_snell_fft(ctx, n, 2, true, o);
+    auto s4 = snell::bench::bench_snell_fft(ctx, n, 4, true, o);
     auto vb = snell::bench::bench_vkfft(ctx, n, 4, true, VkfftFields::Batches, o);
     auto vc = snell::bench::bench_vkfft(ctx, n, 4, true, VkfftFields::CoordinateFeatures, o);
-    auto s2 = snell::bench::bench_snell_fft(ctx, n, 1, true, o);
+    auto s2 = snell::bench::bench_snell_fft(ctx, n, 2, true, o);
     auto v1 = snell::bench::bench_vkfft(ctx, n, 1, true, VkfftFields::Batches, o);
     auto v2 = snell::bench::bench_vkfft(ctx, n, 2, true, VkfftFields::Batches, o);
     // The faster of VkFFT's two ways of doing 4 fields is the one we compare with.

@@ -14,9 +14,10 @@ struct BenchOptions {
   bool per_pass = false;  // print each graph pass's GPU time (snell) to stderr
 };
 
-// snell's FftPass on an RGBA32F image with `layers` layers (2 x layers complex
-// fields: a texel holds two), one fft.add() of all layers.
-RunTime bench_snell_fft(const vk::Context& ctx, uint32_t n, uint32_t layers, bool inverse, const BenchOptions& o);
+// snell's FftPass on a device-local buffer of `fields` (1, 2 or 4) n x n
+// complex fields: vec2 elements for 1, vec4 (two fields each) in 1 or 2 layers
+// for 2 and 4; one fft.add() of all of them.
+RunTime bench_snell_fft(const vk::Context& ctx, uint32_t n, uint32_t fields, bool inverse, const BenchOptions& o);
 
 struct VkfftResult {
   std::optional<RunTime> time;  // empty: VkFFT unavailable or failed

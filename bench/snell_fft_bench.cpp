@@ -2,7 +2,6 @@
 #include "engine/core/median.hpp"
 #include "engine/render/executor.hpp"
 #include "engine/render/frame_submit.hpp"
-#include "engine/render/upload.hpp"
 #include "engine/vk/memory.hpp"
 #include "passes/fft_pass.hpp"
 
@@ -11,25 +10,25 @@
 
 namespace snell::bench {
 
-RunTime bench_snell_fft(const vk::Context& ctx, uint32_t n, uint32_t layers, bool inverse, const BenchOptions& o) {
-  passes::FftPass fft(ctx, n);
-  const vk::ImageSpec spec{VK_FORMAT_R32G32B32A32_SFLOAT, n, n, layers, 1, VK_SAMPLE_COUNT_1_BIT, false,
-                           VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT};
-  vk::Image image(ctx, spec, "bench fft data");
-  render::Executor exec(ctx);
+RunTime bench_snell_fft(const vk::Context& ctx, uint32_t n, uint32_t fields, bool inverse, const BenchOptions& o) {
+  // 1 field: vec2 elements; 2 or 4: vec4 elements (two fields each) in 1 or 2 layers.
+  const uint32_t per = fields == 1 ? 1 : 2, layers = fields / per;
+  passes::FftPass fft(ctx, n, per);
+  const VkDeviceSize bytes = fft.bytes(layers);
+  vk::Buffer data(ctx, bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                  vk::MemoryUse::DeviceLocal, "bench fft data");
   // Zeros: repeated unscaled transforms of real data would overflow to inf.
-  const graph::ExternalState state{VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
-                                   VK_IMAGE_LAYOUT_GENERAL};
-  std::vector<float> zeros(size_t(layers) * n * n * 4, 0.0f);
-  render::upload_image(ctx, exec, image, zeros.data(), zeros.size() * sizeof(float), state);
+  ctx.submit_and_wait([&](VkCommandBuffer cmd) { vkCmdFillBuffer(cmd, data.get(), 0, VK_WHOLE_SIZE, 0); });
+  render::Executor exec(ctx);
+  const graph::ExternalState state{VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT};
 
   graph::Graph g;
-  auto in = g.import_image("bench_fft_data", {spec.format, n, n, layers}, state, state, true);
+  auto in = g.import_buffer("bench_fft_data", {bytes}, state, state, true);
   fft.add(g, in, layers, inverse, "fft");
   auto compiled = g.compile();
   SubmitTimer timer(ctx);
   timer.record([&](VkCommandBuffer cmd) {
-    exec.bind_image(in, image.get(), spec);
+    exec.bind_buffer(in, data.get());
     exec.record(g, compiled, cmd);
   });
   auto t = median_time(timer, o.warmup, o.runs);
@@ -39,7 +38,7 @@ RunTime bench_snell_fft(const vk::Context& ctx, uint32_t n, uint32_t layers, boo
     std::vector<std::vector<double>> ms;
     std::vector<std::string> names;
     for (int i = 0; i < o.warmup + o.runs; ++i) {
-      exec.bind_image(in, image.get(), spec);
+      exec.bind_buffer(in, data.get());
       auto f = render::submit_frame(ctx, exec, g, compiled, mode);
       if (i < o.warmup) continue;
       ms.resize(f.passes.size());
@@ -50,7 +49,7 @@ RunTime bench_snell_fft(const vk::Context& ctx, uint32_t n, uint32_t layers, boo
       }
     }
     for (size_t k = 0; k < ms.size(); ++k)
-      std::fprintf(stderr, "  n=%u layers=%u %s %.3f ms (%s, median)\n", n, layers, names[k].c_str(), median(ms[k]),
+      std::fprintf(stderr, "  n=%u fields=%u %s %.3f ms (%s, median)\n", n, fields, names[k].c_str(), median(ms[k]),
                    render::to_string(mode));
   }
   return t;

@@ -5,6 +5,7 @@ add_library(snell_passes STATIC
   ocean_spectrum_pass.cpp ocean_combine_pass.cpp
   background_pass.cpp
   water_surface_pass.cpp water_grid_pass.cpp
+  surface_copy_pass.cpp
   capture_pass.cpp
   tonemap_pass.cpp
   floor_pass.cpp

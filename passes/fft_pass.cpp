@@ -8,10 +8,10 @@
 #include <cstring>
 #include <numbers>
 #include <vector>
-#include "shaders/fft_lines.comp.spv.h"
-#include "shaders/fft_lines_array.comp.spv.h"
 #include "shaders/fft_cols.comp.spv.h"
-#include "shaders/fft_cols_array.comp.spv.h"
+#include "shaders/fft_cols_1f.comp.spv.h"
+#include "shaders/fft_rows.comp.spv.h"
+#include "shaders/fft_rows_1f.comp.spv.h"
 
 namespace snell::passes {
 namespace {
@@ -19,7 +19,6 @@ namespace {
 using graph::Access;
 
 constexpr uint32_t kElemsPerInvocation = 16;  // radix-16 stages: n/16 invocations per line
-constexpr VkFormat kFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
 constexpr uint32_t kTmpPad = 4;  // elements (64 bytes) added to each row of the intermediate (= PITCH - N in shared/fft.h)
 
 // 512 = 32 x 16 and 1024 = 32 x 32: two stages, one shared-memory exchange
@@ -35,21 +34,28 @@ uint32_t threads_per_line(uint32_t n) { return n / (uses_two_stages32(n) ? 32u :
 // lavapipe than 16 KiB (1 line), it crowds the CPU's L1 cache.
 constexpr uint32_t kMinInvocations = 64;
 constexpr uint32_t kMaxSharedBytes = 16384;
-uint32_t lines_per_workgroup(const vk::Context& ctx, uint32_t n) {
+uint32_t lines_per_workgroup(const vk::Context& ctx, uint32_t n, uint32_t elem_bytes) {
   const auto& lim = ctx.properties().limits;
   const uint32_t t = threads_per_line(n);
   uint32_t lines = 1;
-  while (t * lines * 2 <= kMinInvocations && lines * 2 <= n && n * 16 * lines * 2 <= std::min(kMaxSharedBytes, lim.maxComputeSharedMemorySize) &&
+  while (t * lines * 2 <= kMinInvocations && lines * 2 <= n &&
+         n * elem_bytes * lines * 2 <= std::min(kMaxSharedBytes, lim.maxComputeSharedMemorySize) &&
          t * lines * 2 <= lim.maxComputeWorkGroupInvocations && lines * 2 <= lim.maxComputeWorkGroupSize[1])
     lines *= 2;
   return lines;
 }
 
-uint32_t checked_n(const vk::Context& ctx, uint32_t n) {
+uint32_t checked_fields(uint32_t fields) {
+  if (fields != 1 && fields != 2)
+    bad_input("FftPass: fields_per_element = {} is not supported (1: vec2, 2: vec4 elements)", fields);
+  return fields;
+}
+
+uint32_t checked_n(const vk::Context& ctx, uint32_t n, uint32_t fields) {
   if (n < 16 || n > 4096 || (n & (n - 1)) != 0)
     bad_input("FftPass: n = {} is not supported (n must be a power of two in 16..4096)", n);
   const auto& lim = ctx.properties().limits;
-  const uint32_t shared_bytes = n * 16;  // one vec4 (two complex) per element
+  const uint32_t shared_bytes = n * 8 * fields;  // one element (vec2 or vec4) per line element
   if (shared_bytes > lim.maxComputeSharedMemorySize)
     fail(ErrorKind::Unsupported, "FftPass: n = {} needs {} bytes of shared memory > maxComputeSharedMemorySize = {} on '{}'",
          n, shared_bytes, lim.maxComputeSharedMemorySize, ctx.device_name());
@@ -72,7 +78,7 @@ vk::Pipeline make_pipeline(const vk::Context& ctx, const std::string& name, std:
   p.bind_point = VK_PIPELINE_BIND_POINT_COMPUTE;
   p.push_stages = VK_SHADER_STAGE_COMPUTE_BIT;
   const VkDescriptorSetLayoutBinding b[3] = {
-      {0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr},
+      {0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr},
       {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr},
       {2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr}};
   VkDescriptorSetLayoutCreateInfo dci{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
@@ -84,7 +90,7 @@ vk::Pipeline make_pipeline(const vk::Context& ctx, const std::string& name, std:
   p.set_layout = vk::UniqueDescriptorSetLayout(ctx.device(), dsl);
   ctx.name(dsl, VK_OBJECT_TYPE_DESCRIPTOR_SET_LAYOUT, name + " set layout");
 
-  VkPushConstantRange range{VK_SHADER_STAGE_COMPUTE_BIT, 0, 2 * sizeof(uint32_t)};
+  VkPushConstantRange range{VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(float)};
   VkPipelineLayoutCreateInfo lci{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
   lci.setLayoutCount = 1;
   lci.pSetLayouts = &dsl;
@@ -124,10 +130,11 @@ vk::Pipeline make_pipeline(const vk::Context& ctx, const std::string& name, std:
 
 } // namespace
 
-FftPass::FftPass(const vk::Context& ctx, uint32_t n)
+FftPass::FftPass(const vk::Context& ctx, uint32_t n, uint32_t fields_per_element)
     : ctx_(ctx),
-      n_(checked_n(ctx, n)),
-      lines_(lines_per_workgroup(ctx, n)),
+      n_(checked_n(ctx, n, checked_fields(fields_per_element))),
+      fields_(fields_per_element),
+      lines_(lines_per_workgroup(ctx, n, 8 * fields_per_element)),
       twiddles_(ctx, VkDeviceSize(n) * 2 * sizeof(float), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, vk::MemoryUse::Upload,
                 fmt::format("fft{} twiddles", n)) {
   // e^{+2 pi i m/n} from the exact rational angle m/n, in double, rounded once.
@@ -138,40 +145,38 @@ FftPass::FftPass(const vk::Context& ctx, uint32_t n)
     tw[2 * m + 1] = float(std::sin(a));
   }
   std::memcpy(twiddles_.mapped(), tw.data(), tw.size() * sizeof(float));
-  for (int arr = 0; arr < 2; ++arr)
-    for (int col = 0; col < 2; ++col) {
-      auto spirv = col ? (arr ? std::span<const uint32_t>(snell_spv_fft_cols_array_comp)
-                              : std::span<const uint32_t>(snell_spv_fft_cols_comp))
-                       : (arr ? std::span<const uint32_t>(snell_spv_fft_lines_array_comp)
-                              : std::span<const uint32_t>(snell_spv_fft_lines_comp));
-      pipe_[arr][col] = make_pipeline(ctx, fmt::format("fft{}_{}{}", n, col ? "cols" : "rows", arr ? "_array" : ""),
-                                      spirv, n, lines_);
-    }
+  const bool one = fields_ == 1;
+  const std::string tag = fmt::format("fft{}{}", n, one ? "_1f" : "");
+  rows_ = make_pipeline(ctx, tag + "_rows", one ? std::span<const uint32_t>(snell_spv_fft_rows_1f_comp)
+                                                : std::span<const uint32_t>(snell_spv_fft_rows_comp), n, lines_);
+  cols_ = make_pipeline(ctx, tag + "_cols", one ? std::span<const uint32_t>(snell_spv_fft_cols_1f_comp)
+                                                : std::span<const uint32_t>(snell_spv_fft_cols_comp), n, lines_);
 }
 
-graph::ImageHandle FftPass::add(graph::Graph& g, graph::ImageHandle in, uint32_t layers, bool inverse,
-                                const std::string& name) const {
-  const graph::ImageDesc& d = g.image_desc(in.index);
-  const std::string& img = g.image_name(in.index);
-  if (d.format != kFormat)
-    bad_input("FftPass '{}': image '{}' has format {} (need VK_FORMAT_R32G32B32A32_SFLOAT = {})", name, img,
-              int(d.format), int(kFormat));
-  if (d.width != n_ || d.height != n_)
-    bad_input("FftPass '{}': image '{}' is {}x{}, this FftPass is for {}x{}", name, img, d.width, d.height, n_, n_);
-  if (layers == 0 || layers > d.layers)
-    bad_input("FftPass '{}': layers = {} for image '{}' with {} layer(s)", name, layers, img, d.layers);
-  if (layers > ctx_.properties().limits.maxComputeWorkGroupCount[2])
+graph::BufferHandle FftPass::add(graph::Graph& g, graph::BufferHandle data, uint32_t layers, bool inverse,
+                                 const std::string& name) const {
+  const auto& lim = ctx_.properties().limits;
+  const std::string& buf = g.buffer_name(data.index);
+  if (layers == 0) bad_input("FftPass '{}': layers = 0 for buffer '{}'", name, buf);
+  if (g.buffer_desc(data.index).size < bytes(layers))
+    bad_input("FftPass '{}': buffer '{}' has {} bytes; {} layers of {}x{} {}-byte elements need {}", name, buf,
+              g.buffer_desc(data.index).size, layers, n_, n_, element_bytes(), bytes(layers));
+  if (layers > lim.maxComputeWorkGroupCount[2])
     fail(ErrorKind::Unsupported, "FftPass '{}': layers = {} > maxComputeWorkGroupCount[2] = {}", name, layers,
-         ctx_.properties().limits.maxComputeWorkGroupCount[2]);
+         lim.maxComputeWorkGroupCount[2]);
 
-  // The intermediate is a storage buffer (see shared/fft.h), one per group of
-  // layers that fits maxStorageBufferRange; each group is one dispatch.
-  const VkDeviceSize layer_bytes = VkDeviceSize(n_) * (n_ + kTmpPad) * 4 * sizeof(float);
-  const VkDeviceSize max_range = ctx_.properties().limits.maxStorageBufferRange;
-  if (layer_bytes > max_range)
+  // One dispatch per group of layers whose data and intermediate fit
+  // maxStorageBufferRange; each binds its own range of the data buffer.
+  const VkDeviceSize layer_bytes = bytes(1);
+  const VkDeviceSize tmp_layer_bytes = VkDeviceSize(n_) * (n_ + kTmpPad) * element_bytes();
+  const VkDeviceSize max_range = lim.maxStorageBufferRange;
+  if (tmp_layer_bytes > max_range)
     fail(ErrorKind::Unsupported, "FftPass '{}': n = {} needs a {}-byte intermediate per layer > maxStorageBufferRange = {}",
-         name, n_, layer_bytes, max_range);
-  const uint32_t per_group = uint32_t(std::min<VkDeviceSize>(layers, max_range / layer_bytes));
+         name, n_, tmp_layer_bytes, max_range);
+  if (layer_bytes % lim.minStorageBufferOffsetAlignment != 0)
+    fail(ErrorKind::Unsupported, "FftPass '{}': a {}-byte layer is not a multiple of minStorageBufferOffsetAlignment = {}",
+         name, layer_bytes, lim.minStorageBufferOffsetAlignment);
+  const uint32_t per_group = uint32_t(std::min<VkDeviceSize>(layers, max_range / tmp_layer_bytes));
   struct Group {
     uint32_t layer0, count;
     graph::BufferHandle tmp;
@@ -179,43 +184,43 @@ graph::ImageHandle FftPass::add(graph::Graph& g, graph::ImageHandle in, uint32_t
   std::vector<Group> groups;
   for (uint32_t l = 0; l < layers; l += per_group) {
     const uint32_t c = std::min(per_group, layers - l);
-    groups.push_back({l, c, g.create_buffer(fmt::format("{}_tmp{}", name, groups.size()), {layer_bytes * c})});
+    groups.push_back({l, c, g.create_buffer(fmt::format("{}_tmp{}", name, groups.size()), {tmp_layer_bytes * c})});
   }
 
-  const graph::Subresource sub{0, 1, 0, layers};
-  struct Push {
-    float conj;
-    uint32_t layer0;
-  };
   const float conj = inverse ? 1.0f : -1.0f;
-  const vk::Pipeline* rows = &pipe_[layers > 1][0];
-  const vk::Pipeline* cols = &pipe_[layers > 1][1];
   VkBuffer tw = twiddles_.get();
   const uint32_t groups_x = n_ / lines_;
   const vk::Context* ctx = &ctx_;
-  auto record = [ctx, tw, groups_x, conj](const vk::Pipeline* p, VkImageView view, const std::vector<Group>& gs,
-                                   const graph::PassResources& res, VkCommandBuffer cmd) {
+  auto record = [ctx, tw, groups_x, conj, layer_bytes](const vk::Pipeline* p, VkBuffer buffer,
+                                                       const std::vector<Group>& gs, const graph::PassResources& res,
+                                                       VkCommandBuffer cmd) {
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, p->pipeline);
     for (const Group& gr : gs) {
-      vk::PushDescriptors().storage_image(0, view).storage_buffer(1, res.buffer(gr.tmp)).storage_buffer(2, tw).push(
-          *ctx, cmd, *p);
-      vk::push_constants(cmd, *p, Push{conj, gr.layer0});
+      VkDescriptorBufferInfo range{buffer, layer_bytes * gr.layer0, layer_bytes * gr.count};
+      vk::PushDescriptors()
+          .storage_buffer(0, range.buffer, range.range, range.offset)
+          .storage_buffer(1, res.buffer(gr.tmp))
+          .storage_buffer(2, tw)
+          .push(*ctx, cmd, *p);
+      vk::push_constants(cmd, *p, conj);
       vkCmdDispatch(cmd, groups_x, 1, gr.count);
     }
   };
 
   auto r = g.add_pass(name + "_rows", graph::QueueType::Compute);
-  r.read(in, Access::StorageImageReadCompute, sub);
+  r.read(data, Access::StorageBufferReadCompute);
   for (Group& gr : groups) gr.tmp = r.write(gr.tmp, Access::StorageBufferWriteCompute);
-  r.execute([record, rows, in, sub, groups](const graph::PassResources& res, VkCommandBuffer cmd) {
-    record(rows, res.view(in, sub), groups, res, cmd);
+  const vk::Pipeline* rows = &rows_;
+  const vk::Pipeline* cols = &cols_;
+  r.execute([record, rows, data, groups](const graph::PassResources& res, VkCommandBuffer cmd) {
+    record(rows, res.buffer(data), groups, res, cmd);
   });
 
   auto c = g.add_pass(name + "_cols", graph::QueueType::Compute);
   for (const Group& gr : groups) c.read(gr.tmp, Access::StorageBufferReadCompute);
-  auto out = c.write(in, Access::StorageImageWriteCompute, sub);
-  c.execute([record, cols, out, sub, groups](const graph::PassResources& res, VkCommandBuffer cmd) {
-    record(cols, res.view(out, sub), groups, res, cmd);
+  auto out = c.write(data, Access::StorageBufferWriteCompute);
+  c.execute([record, cols, out, groups](const graph::PassResources& res, VkCommandBuffer cmd) {
+    record(cols, res.buffer(out), groups, res, cmd);
   });
   return out;
 }

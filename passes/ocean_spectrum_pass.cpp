@@ -17,24 +17,24 @@ OceanSpectrumPass::OceanSpectrumPass(const vk::Context& ctx)
     : pipeline_(vk::make_compute_pipeline(ctx, "ocean_spectrum", snell_spv_ocean_spectrum_comp,
                                           {{0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT},
                                            {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT},
-                                           {2, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT}},
+                                           {2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT}},
                                           sizeof(Push))),
       ctx_(ctx) {}
 
-graph::ImageHandle OceanSpectrumPass::add(graph::Graph& g, graph::ImageHandle h0, graph::BufferHandle phases,
+graph::BufferHandle OceanSpectrumPass::add(graph::Graph& g, graph::ImageHandle h0, graph::BufferHandle phases,
                                           uint32_t n, float choppiness, const std::string& suffix) const {
-  auto out = g.create_image("ocean_spectrum" + suffix, graph::ImageDesc{VK_FORMAT_R32G32B32A32_SFLOAT, n, n, 2});
+  auto out = g.create_buffer("ocean_spectrum" + suffix, graph::BufferDesc{VkDeviceSize(n) * n * 2 * 16});
   auto pass = g.add_pass("ocean_spectrum" + suffix, graph::QueueType::Compute);
   pass.read(h0, Access::StorageImageReadCompute);
   pass.read(phases, Access::StorageBufferReadCompute);
-  out = pass.write(out, Access::StorageImageWriteCompute);
+  out = pass.write(out, Access::StorageBufferWriteCompute);
   const Push push{choppiness, n};
   pass.execute([this, h0, phases, out, n, push](const graph::PassResources& r, VkCommandBuffer cmd) {
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_.pipeline);
     vk::PushDescriptors()
         .storage_image(0, r.view(h0))
         .storage_buffer(1, r.buffer(phases))
-        .storage_image(2, r.view(out))
+        .storage_buffer(2, r.buffer(out))
         .push(ctx_, cmd, pipeline_);
     vk::push_constants(cmd, pipeline_, push);
     vkCmdDispatch(cmd, (n + 7) / 8, (n + 7) / 8, 1);

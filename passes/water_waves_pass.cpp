@@ -1,4 +1,5 @@
 #include "passes/water_waves_pass.hpp"
+#include "passes/surface_copy_pass.hpp"
 
 #include <array>
 #include <cstdint>
@@ -19,42 +20,24 @@ WaterWavesPass::WaterWavesPass(const vk::Context& ctx, uint32_t waves, bool gers
 SurfaceImages WaterWavesPass::add(graph::Graph& g, graph::BufferHandle waves, uint32_t n, double size_m,
                                   glm::dvec2 centre) const {
   graph::ImageDesc desc{VK_FORMAT_R32G32B32A32_SFLOAT, n, n};
-  const graph::BufferDesc texels{VkDeviceSize(n) * n * 16};
   SurfaceImages out{g.create_image("water_displacement", desc), g.create_image("water_normal", desc), size_m, centre};
-  auto disp_texels = g.create_buffer("water_displacement_texels", texels);
-  auto nrm_texels = g.create_buffer("water_normal_texels", texels);
+  auto texels = create_surface_texels(g, "water", n);
   auto pass = g.add_pass("water_waves", graph::QueueType::Compute);
   pass.read(waves, Access::StorageBufferReadCompute);
-  disp_texels = pass.write(disp_texels, Access::StorageBufferWriteCompute);
-  nrm_texels = pass.write(nrm_texels, Access::StorageBufferWriteCompute);
+  texels.displacement = pass.write(texels.displacement, Access::StorageBufferWriteCompute);
+  texels.normal = pass.write(texels.normal, Access::StorageBufferWriteCompute);
   const float push[4] = {float(centre.x), float(centre.y), float(size_m), float(n)};
-  pass.execute([this, waves, disp_texels, nrm_texels, n, p = std::to_array(push)](const graph::PassResources& r,
-                                                                                 VkCommandBuffer cmd) {
+  pass.execute([this, waves, texels, n, p = std::to_array(push)](const graph::PassResources& r, VkCommandBuffer cmd) {
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_.pipeline);
     vk::PushDescriptors()
         .storage_buffer(0, r.buffer(waves))
-        .storage_buffer(1, r.buffer(disp_texels))
-        .storage_buffer(2, r.buffer(nrm_texels))
+        .storage_buffer(1, r.buffer(texels.displacement))
+        .storage_buffer(2, r.buffer(texels.normal))
         .push(ctx_, cmd, pipeline_);
     vk::push_constants(cmd, pipeline_, p);
     vkCmdDispatch(cmd, (n + 7) / 8, (n + 7) / 8, 1);
   });
-
-  auto copy = g.add_pass("water_waves_copy", graph::QueueType::Transfer);
-  copy.read(disp_texels, Access::TransferSrc);
-  copy.read(nrm_texels, Access::TransferSrc);
-  out.displacement = copy.write(out.displacement, Access::TransferDst);
-  out.normal = copy.write(out.normal, Access::TransferDst);
-  copy.execute([disp_texels, nrm_texels, out, n](const graph::PassResources& r, VkCommandBuffer cmd) {
-    VkBufferImageCopy region{};
-    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-    region.imageExtent = {n, n, 1};
-    vkCmdCopyBufferToImage(cmd, r.buffer(disp_texels), r.image(out.displacement), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                           1, &region);
-    vkCmdCopyBufferToImage(cmd, r.buffer(nrm_texels), r.image(out.normal), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1,
-                           &region);
-  });
-  return out;
+  return add_surface_copy_pass(g, "water_waves_copy", texels, out, n);
 }
 
 } // namespace snell::passes

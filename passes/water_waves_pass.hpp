@@ -2,9 +2,8 @@
 // water_waves (compute): sum of sines or Gerstner waves into the surface
 // images. Reads the wave buffer; writes displacement (dx, h, dz) and
 // normal + Jacobian, both RGBA32F, resolution x resolution texels, as two
-// transient texel buffers that water_waves_copy (transfer) copies into the
-// images: on lavapipe an image store costs ~3 ms per 512^2 image, the copy
-// a fraction of that.
+// transient texel buffers that water_waves_copy copies into the images
+// (passes/surface_copy_pass.hpp).
 #include "engine/vk/pipeline.hpp"
 #include "passes/scene_inputs.hpp"
 

@@ -8,9 +8,7 @@ snell_add_shaders(TARGET snell_shaders SOURCES
   water_surface.vert water_surface.frag water_grid.comp
   tonemap.frag
   floor.frag
-  fft_lines.comp
-  fft_lines_array.comp
-  fft_cols.comp
-  fft_cols_array.comp)
+  fft_rows.comp fft_cols.comp
+  fft_rows_1f.comp fft_cols_1f.comp)
 add_library(snell_shader_headers INTERFACE)
 target_include_directories(snell_shader_headers INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -9,7 +9,8 @@
 layout(local_size_x = 8, local_size_y = 8) in;
 layout(rgba32f, binding = 0) readonly uniform image2DArray h0_img;  // layer 0: h0(k), conj h0(-k); layer 1: m, kx, kz
 layout(std430, binding = 1) readonly buffer Phases { vec2 phase[]; };  // (cos, sin) per index m
-layout(rgba32f, binding = 2) writeonly uniform image2DArray spectrum_img;
+// 2 layers of n x n vec4, row-major (passes/fft_pass.hpp).
+layout(std430, binding = 2) writeonly buffer Spectrum { vec4 spectrum[]; };
 
 layout(push_constant) uniform Push {
   float lambda;  // choppiness
@@ -37,6 +38,7 @@ void main() {
   vec2 dxx = h * (-l * kx * kx * kinv);
   vec2 dzz = h * (-l * kz * kz * kinv);
   vec2 dxz = h * (-l * kx * kz * kinv);
-  imageStore(spectrum_img, ivec3(id, 0), vec4(h + times_i(dx), dz + times_i(sx)));
-  imageStore(spectrum_img, ivec3(id, 1), vec4(sz + times_i(dxx), dzz + times_i(dxz)));
+  const uint i = uint(id.y) * pc.n + uint(id.x);
+  spectrum[i] = vec4(h + times_i(dx), dz + times_i(sx));
+  spectrum[pc.n * pc.n + i] = vec4(sz + times_i(dxx), dzz + times_i(dxz));
 }

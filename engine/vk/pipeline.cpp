@@ -164,9 +164,10 @@ PushDescriptors& PushDescriptors::storage_image(uint32_t binding, VkImageView vi
   images_.push_back({VK_NULL_HANDLE, view, VK_IMAGE_LAYOUT_GENERAL});
   return *this;
 }
-PushDescriptors& PushDescriptors::storage_buffer(uint32_t binding, VkBuffer b, VkDeviceSize size) {
+PushDescriptors& PushDescriptors::storage_buffer(uint32_t binding, VkBuffer b, VkDeviceSize size,
+                                                VkDeviceSize offset) {
   entries_.push_back({binding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, buffers_.size()});
-  buffers_.push_back({b, 0, size});
+  buffers_.push_back({b, offset, size});
   return *this;
 }
 PushDescriptors& PushDescriptors::uniform_buffer(uint32_t binding, VkBuffer b, VkDeviceSize size) {

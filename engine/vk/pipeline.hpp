@@ -56,7 +56,8 @@ public:
   PushDescriptors& sampled(uint32_t binding, VkImageView view, VkSampler sampler,
                            VkImageLayout layout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, uint32_t element = 0);
   PushDescriptors& storage_image(uint32_t binding, VkImageView view);
-  PushDescriptors& storage_buffer(uint32_t binding, VkBuffer buffer, VkDeviceSize size = VK_WHOLE_SIZE);
+  PushDescriptors& storage_buffer(uint32_t binding, VkBuffer buffer, VkDeviceSize size = VK_WHOLE_SIZE,
+                                  VkDeviceSize offset = 0);
   PushDescriptors& uniform_buffer(uint32_t binding, VkBuffer buffer, VkDeviceSize size = VK_WHOLE_SIZE);
   void push(const Context& ctx, VkCommandBuffer cmd, const Pipeline& p);
 

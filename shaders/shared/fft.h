@@ -1,14 +1,21 @@
-// Body of the FFT compute shaders: rows fft_lines.comp (image2D) and
-// fft_lines_array.comp (image2DArray); columns (FFT_COLS) fft_cols.comp and
-// fft_cols_array.comp. One workgroup transforms one line (a row, or a column when
-// COLUMNS) of N texels of one layer; each texel holds two complex numbers
-// (r,g) and (b,a), transformed together. Stockham autosort, all log2(N) stages
+// Body of the FFT compute shaders: rows fft_rows.comp / fft_rows_1f.comp,
+// columns (FFT_COLS) fft_cols.comp / fft_cols_1f.comp. The data is a storage
+// buffer of layers of N x N elements, row-major, layer after layer, transformed
+// in place (rows: data -> tmp, columns: tmp -> data). An element is ELEM: ELEM
+// holding two complex numbers (r,g) and (b,a), transformed together
+// (FFT_FIELDS 2), or vec2 holding one (FFT_FIELDS 1). One workgroup
+// transforms LINES lines (rows, or columns when FFT_COLS) of one layer. Stockham autosort, all log2(N) stages
 // in shared memory: radix-16 stages, then one radix-2/4/8 stage for the
 // remainder. Each of the N/16 invocations owns 16 elements per stage.
 // Only the inverse (e^{+i...}) is implemented; the forward transform is
 // conj(inverse(conj(x))), applied on load/store (pc.conj = -1).
 // Twiddles: tw[m] = e^{+2 pi i m / N}, computed in double on the CPU.
 #extension GL_EXT_scalar_block_layout : require
+#if FFT_FIELDS == 1
+#define ELEM vec2
+#else
+#define ELEM vec4
+#endif
 
 // x: N / 16 (N / 32) invocations per line; y: LINES lines per workgroup (so a
 // workgroup has >= 64 invocations at small N: fewer, larger workgroups).
@@ -23,66 +30,56 @@ layout(constant_id = 4) const bool TWO_STAGES32 = false;
 layout(constant_id = 5) const uint LINES = 1;
 // N = 256 as 16 x 16 with straight-line stages (main16x16).
 layout(constant_id = 6) const bool TWO_STAGES16 = false;
-#ifdef FFT_COLS
-#define FFT_IMG_ACCESS writeonly  // columns: buffer -> image
-#else
-#define FFT_IMG_ACCESS readonly   // rows: image -> buffer
-#endif
-
-// The intermediate (rows output, columns input) is a storage buffer, not an
-// image: on CPU drivers a buffer store/load costs a fraction of an image one.
-// Layout: element (x, y) of layer z at tmp[(z * N + y) * PITCH + x]; the row
-// pitch is padded so a column does not map onto a few cache sets.
+// The intermediate (rows output, columns input) is a separate buffer: element
+// (x, y) of the dispatch's layer z at tmp[(z * N + y) * PITCH + x]; the row
+// pitch is padded so a column does not map onto a few cache sets. Buffers, not
+// images: on CPU drivers a buffer store costs a fraction of an image store.
 const uint PITCH = N + 4u;
-#ifdef FFT_ARRAY
-layout(set = 0, binding = 0, rgba32f) FFT_IMG_ACCESS uniform image2DArray img;
-#define FFT_IMG_COORD(x, y) ivec3(x, y, layer + int(pc.layer0))
-#else
-layout(set = 0, binding = 0, rgba32f) FFT_IMG_ACCESS uniform image2D img;
-#define FFT_IMG_COORD(x, y) ivec2(x, y)
-#endif
-layout(set = 0, binding = 1, std430) buffer Tmp { vec4 tmp[]; };
+layout(set = 0, binding = 0, std430) buffer Data { ELEM data[]; };  // this dispatch's layers, from its first
+layout(set = 0, binding = 1, std430) buffer Tmp { ELEM tmp[]; };
 layout(set = 0, binding = 2, std430) readonly buffer Twiddles { vec2 tw[]; };
-// conj: +1 inverse, -1 forward; layer0: image layer of dispatch z = 0.
-layout(push_constant) uniform Push { float conj; uint layer0; } pc;
+// conj: +1 inverse, -1 forward.
+layout(push_constant) uniform Push { float conj; } pc;
 
-shared vec4 sdata[N * LINES];
+shared ELEM sdata[N * LINES];
 uint sbase;  // this line's part of sdata
 #define SD(i) sdata[sbase + (i)]
 
-// v holds two complex numbers; w one.
+// v holds two complex numbers (ELEM) or one (vec2); w one.
 vec4 cmul(vec4 v, vec2 w) { return vec4(v.x * w.x - v.y * w.y, v.x * w.y + v.y * w.x, v.z * w.x - v.w * w.y, v.z * w.y + v.w * w.x); }
+vec2 cmul(vec2 v, vec2 w) { return vec2(v.x * w.x - v.y * w.y, v.x * w.y + v.y * w.x); }
 vec4 mul_i(vec4 v) { return vec4(-v.y, v.x, -v.w, v.z); }
+vec2 mul_i(vec2 v) { return vec2(-v.y, v.x); }
 
 const uint T = N / 16;
 
 // All indices into v[] are compile-time constants (no scratch memory on CPU drivers).
 // Inverse DFTs (W_R = e^{+2 pi i / R}), in place, natural output order.
-void dft2(inout vec4 a, inout vec4 b) {
-  vec4 t = a; a = t + b; b = t - b;
+void dft2(inout ELEM a, inout ELEM b) {
+  ELEM t = a; a = t + b; b = t - b;
 }
-void dft4(inout vec4 a0, inout vec4 a1, inout vec4 a2, inout vec4 a3) {
-  vec4 t0 = a0 + a2, t1 = a0 - a2, t2 = a1 + a3, t3 = mul_i(a1 - a3);
+void dft4(inout ELEM a0, inout ELEM a1, inout ELEM a2, inout ELEM a3) {
+  ELEM t0 = a0 + a2, t1 = a0 - a2, t2 = a1 + a3, t3 = mul_i(a1 - a3);
   a0 = t0 + t2; a2 = t0 - t2; a1 = t1 + t3; a3 = t1 - t3;
 }
 const float H = 0.70710678118654752;  // cos(pi/4)
 const float C1 = 0.92387953251128674; // cos(pi/8)
 const float S1 = 0.38268343236508977; // sin(pi/8)
-void dft8(inout vec4 a0, inout vec4 a1, inout vec4 a2, inout vec4 a3, inout vec4 a4, inout vec4 a5, inout vec4 a6,
-          inout vec4 a7) {
+void dft8(inout ELEM a0, inout ELEM a1, inout ELEM a2, inout ELEM a3, inout ELEM a4, inout ELEM a5, inout ELEM a6,
+          inout ELEM a7) {
   dft4(a0, a2, a4, a6);  // even
   dft4(a1, a3, a5, a7);  // odd
   a3 = cmul(a3, vec2(H, H));
   a5 = mul_i(a5);
   a7 = cmul(a7, vec2(-H, H));
-  const vec4 e0 = a0, e1 = a2, e2 = a4, e3 = a6, o0 = a1, o1 = a3, o2 = a5, o3 = a7;
+  const ELEM e0 = a0, e1 = a2, e2 = a4, e3 = a6, o0 = a1, o1 = a3, o2 = a5, o3 = a7;
   a0 = e0 + o0; a4 = e0 - o0;
   a1 = e1 + o1; a5 = e1 - o1;
   a2 = e2 + o2; a6 = e2 - o2;
   a3 = e3 + o3; a7 = e3 - o3;
 }
 // 4 x 4: n = 4 n1 + n2, k = k1 + 4 k2.
-void dft16(inout vec4 v[16]) {
+void dft16(inout ELEM v[16]) {
   for (uint n2 = 0; n2 < 4; ++n2) dft4(v[n2], v[n2 + 4], v[n2 + 8], v[n2 + 12]);  // -> v[n2 + 4 k1]
   v[5] = cmul(v[5], vec2(C1, S1));   // W^1
   v[6] = cmul(v[6], vec2(H, H));     // W^2
@@ -94,16 +91,16 @@ void dft16(inout vec4 v[16]) {
   v[14] = cmul(v[14], vec2(-H, H));  // W^6
   v[15] = cmul(v[15], vec2(-C1, -S1)); // W^9
   for (uint k1 = 0; k1 < 4; ++k1) dft4(v[4 * k1], v[4 * k1 + 1], v[4 * k1 + 2], v[4 * k1 + 3]);  // X[k1 + 4 k2] in v[4 k1 + k2]
-  vec4 t[16] = v;
+  ELEM t[16] = v;
   for (uint k = 0; k < 16; ++k) v[k] = t[4 * (k % 4) + k / 4];
 }
 
 // Twiddles w^r, r = 0..15, for w = tw[step]: four exact table entries, the rest
 // as products of at most three of them (error a few float ulp).
-void twiddle16(inout vec4 v[16], uint step) {
+void twiddle16(inout ELEM v[16], uint step) {
   const vec2 w1 = tw[step], w2 = tw[2 * step], w4 = tw[4 * step], w8 = tw[8 * step];
-  const vec2 w3 = cmul(vec4(w1, 0, 0), w2).xy, w5 = cmul(vec4(w1, 0, 0), w4).xy, w6 = cmul(vec4(w2, 0, 0), w4).xy;
-  const vec2 w7 = cmul(vec4(w3, 0, 0), w4).xy;
+  const vec2 w3 = cmul(w1, w2), w5 = cmul(w1, w4), w6 = cmul(w2, w4);
+  const vec2 w7 = cmul(w3, w4);
   v[1] = cmul(v[1], w1); v[2] = cmul(v[2], w2); v[3] = cmul(v[3], w3); v[4] = cmul(v[4], w4);
   v[5] = cmul(v[5], w5); v[6] = cmul(v[6], w6); v[7] = cmul(v[7], w7); v[8] = cmul(v[8], w8);
   v[9] = cmul(cmul(v[9], w1), w8); v[10] = cmul(cmul(v[10], w2), w8); v[11] = cmul(cmul(v[11], w3), w8);
@@ -120,8 +117,8 @@ const vec2 W32[16] = vec2[16](  // e^{+2 pi i k/32}
     vec2(-0.70710678118654746, 0.70710678118654757), vec2(-0.83146961230254535, 0.55557023301960218),
     vec2(-0.92387953251128674, 0.38268343236508989), vec2(-0.98078528040323043, 0.19509032201612861));
 // Radix 2 x 16: X[k] = E[k] + W^k O[k], X[k + 16] = E[k] - W^k O[k].
-void dft32(inout vec4 v[32]) {
-  vec4 e[16], o[16];
+void dft32(inout ELEM v[32]) {
+  ELEM e[16], o[16];
   for (uint i = 0; i < 16; ++i) {
     e[i] = v[2 * i];
     o[i] = v[2 * i + 1];
@@ -129,29 +126,29 @@ void dft32(inout vec4 v[32]) {
   dft16(e);
   dft16(o);
   for (uint k = 0; k < 16; ++k) {
-    const vec4 t = cmul(o[k], W32[k]);
+    const ELEM t = cmul(o[k], W32[k]);
     v[k] = e[k] + t;
     v[k + 16] = e[k] - t;
   }
 }
 
-int line, layer;
-// Element e of this workgroup's line: rows read the image, columns the buffer.
+int line, layer;  // this workgroup's line (row, or column when FFT_COLS) and layer of the dispatch
+// Element e of this workgroup's line: rows read the data, columns the intermediate.
 #ifdef FFT_COLS
-vec4 load_elem(uint e) { return tmp[(uint(layer) * N + e) * PITCH + uint(line)]; }
-void store_elem(uint e, vec4 v) { imageStore(img, FFT_IMG_COORD(line, int(e)), v); }
+ELEM load_elem(uint e) { return tmp[(uint(layer) * N + e) * PITCH + uint(line)]; }
+void store_elem(uint e, ELEM v) { data[(uint(layer) * N + e) * N + uint(line)] = v; }
 #else
-vec4 load_elem(uint e) { return imageLoad(img, FFT_IMG_COORD(int(e), line)); }
-void store_elem(uint e, vec4 v) { tmp[(uint(layer) * N + uint(line)) * PITCH + e] = v; }
+ELEM load_elem(uint e) { return data[(uint(layer) * N + uint(line)) * N + e]; }
+void store_elem(uint e, ELEM v) { tmp[(uint(layer) * N + uint(line)) * PITCH + e] = v; }
 #endif
 
 // TWO_STAGES32: stage 1, radix 32 (Ns = 1): butterfly tid reads tid + r T32 and
 // writes 32 tid + r. Stage 2, radix M = N/32 (Ns = 32, the last): butterfly j
 // reads j + 32 r, twiddles by tw[j r], writes j + 32 r... in natural order
 // (N/M = 32 butterflies: j = tid for M = 32, j = tid + 16 b for M = 16).
-void main32(uint tid, vec4 cj) {
+void main32(uint tid, ELEM cj) {
   const uint T32 = N / 32, M = N / 32;
-  vec4 v[32];
+  ELEM v[32];
   for (uint r = 0; r < 32; ++r) v[r] = load_elem(tid + r * T32) * cj;
   dft32(v);
   for (uint r = 0; r < 32; ++r) SD(32 * tid + r) = v[r];
@@ -159,7 +156,7 @@ void main32(uint tid, vec4 cj) {
   if (M == 32) {
     for (uint r = 0; r < 32; ++r) v[r] = SD(tid + 32 * r);
     const vec2 w16 = tw[16 * tid];
-    vec4 a[16], b[16];
+    ELEM a[16], b[16];
     for (uint r = 0; r < 16; ++r) {
       a[r] = v[r];
       b[r] = cmul(v[r + 16], w16);
@@ -175,7 +172,7 @@ void main32(uint tid, vec4 cj) {
   } else {  // M == 16: two butterflies j = tid + 16 b; element (b, r) = tid + 16 (b + 2 r)
     for (uint bb = 0; bb < 2; ++bb) {
       const uint j = tid + 16 * bb;
-      vec4 a[16];
+      ELEM a[16];
       for (uint r = 0; r < 16; ++r) a[r] = SD(j + 32 * r);
       twiddle16(a, j);
       dft16(a);
@@ -187,8 +184,8 @@ void main32(uint tid, vec4 cj) {
 // N = 256: stage 1 radix 16 (Ns = 1) reads tid + 16 r, writes 16 tid + r;
 // stage 2 radix 16 (Ns = 16, last) reads tid + 16 r, twiddles by tw[tid r],
 // writes tid + 16 r.
-void main16x16(uint tid, vec4 cj) {
-  vec4 v[16];
+void main16x16(uint tid, ELEM cj) {
+  ELEM v[16];
   for (uint r = 0; r < 16; ++r) v[r] = load_elem(tid + 16 * r) * cj;
   dft16(v);
   for (uint r = 0; r < 16; ++r) SD(16 * tid + r) = v[r];
@@ -204,7 +201,11 @@ void main() {
   line = int(gl_WorkGroupID.x * LINES + gl_LocalInvocationID.y);
   sbase = gl_LocalInvocationID.y * N;
   layer = int(gl_WorkGroupID.z);
-  const vec4 cj = vec4(1.0, pc.conj, 1.0, pc.conj);
+#if FFT_FIELDS == 1
+  const ELEM cj = vec2(1.0, pc.conj);
+#else
+  const ELEM cj = vec4(1.0, pc.conj, 1.0, pc.conj);
+#endif
   if (TWO_STAGES32) {
     main32(tid, cj);
     return;
@@ -214,7 +215,7 @@ void main() {
     return;
   }
   const bool has_rem = REM > 1;
-  vec4 v[16];
+  ELEM v[16];
   // Stockham stage of radix R with sub-length Ns: butterfly j reads elements
   // j + r N/R, multiplies element r by tw[(j mod Ns) r N/(Ns R)], does a DFT-R
   // and writes element r to (j - j mod Ns) R + j mod Ns + r Ns.
@@ -260,8 +261,8 @@ void main() {
       const vec2 w2 = REM >= 4 ? tw[2 * j] : w1;
       const vec2 w4 = REM == 8 ? tw[4 * j] : w1;
       vec2 w[8];
-      w[1] = w1; w[2] = w2; w[3] = cmul(vec4(w1, 0, 0), w2).xy; w[4] = w4;
-      w[5] = cmul(vec4(w1, 0, 0), w4).xy; w[6] = cmul(vec4(w2, 0, 0), w4).xy; w[7] = cmul(vec4(w[3], 0, 0), w4).xy;
+      w[1] = w1; w[2] = w2; w[3] = cmul(w1, w2); w[4] = w4;
+      w[5] = cmul(w1, w4); w[6] = cmul(w2, w4); w[7] = cmul(w[3], w4);
       for (uint r = 1; r < REM; ++r) v[b + B * r] = cmul(v[b + B * r], w[r]);
     }
     if (REM == 8) {

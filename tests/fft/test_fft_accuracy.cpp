@@ -15,10 +15,10 @@ namespace {
 using Grid = std::vector<std::complex<double>>;
 constexpr double kTol = 1e-5;
 
-std::vector<float> random_texels(uint32_t n, uint32_t layers, uint32_t seed) {
+std::vector<float> random_texels(uint32_t n, uint32_t layers, uint32_t seed, uint32_t per = 2) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<float> u(-1.0f, 1.0f);
-  std::vector<float> t(size_t(layers) * n * n * 4);
+  std::vector<float> t(size_t(layers) * n * n * 2 * per);
   for (auto& x : t) x = u(rng);
   return t;
 }
@@ -84,8 +84,8 @@ TEST_P(FftAccuracy, InverseForwardAndRoundTripMatchDoubleReference) {
 
 INSTANTIATE_TEST_SUITE_P(Sizes, FftAccuracy, ::testing::Values(64u, 128u, 256u, 512u, 1024u));
 
-// Several layers (the image2DArray pipelines, dispatch z = layer): every one of
-// the 2L fields is transformed independently.
+// Several layers (dispatch z = layer): every one of the 2L fields is
+// transformed independently.
 class FftLayers : public VulkanTest {};
 TEST_F(FftLayers, EveryFieldOfEveryLayerIsTransformed) {
   const uint32_t n = 64, layers = 3;
@@ -110,6 +110,27 @@ TEST_F(FftLayers, OtherSizes) {
     EXPECT_LE(relative_rms(field(out, n, 1), water::ifft2(field(texels, n, 1), int(n))), kTol) << n;
   }
 }
+
+// One complex number per element (vec2, the single-field pipelines): inverse,
+// forward and several layers against the double reference.
+class FftOneField : public VulkanTest, public ::testing::WithParamInterface<uint32_t> {};
+TEST_P(FftOneField, MatchesDoubleReference) {
+  const uint32_t n = GetParam(), layers = 2;
+  passes::FftPass fft(ctx(), n, 1);
+  ASSERT_EQ(fft.fields_per_element(), 1u);
+  auto data = random_texels(n, layers, 4321 + n, 1);
+  auto inv = run_fft(ctx(), fft, data, layers, {true});
+  auto fwd = run_fft(ctx(), fft, data, layers, {false});
+  for (uint32_t f = 0; f < layers; ++f) {
+    const Grid in = field(data, n, f, 1);
+    const double e_inv = relative_rms(field(inv, n, f, 1), water::ifft2(in, int(n)));
+    const double e_fwd = relative_rms(field(fwd, n, f, 1), forward_unscaled(in, n));
+    std::printf("n=%4u field %u (1 per element) rel RMS: inverse %.2e forward %.2e\n", n, f, e_inv, e_fwd);
+    EXPECT_LE(e_inv, kTol) << "field " << f;
+    EXPECT_LE(e_fwd, kTol) << "field " << f;
+  }
+}
+INSTANTIATE_TEST_SUITE_P(Sizes, FftOneField, ::testing::Values(16u, 64u, 256u, 512u, 1024u, 2048u));
 
 } // namespace
 } // namespace snell::test

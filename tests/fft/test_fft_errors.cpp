@@ -35,16 +35,26 @@ TEST_F(FftErrors, OverDeviceLimitIsUnsupportedNamingTheLimit) {
   }
 }
 
-TEST_F(FftErrors, WrongImageIsBadInput) {
+TEST_F(FftErrors, TooSmallBufferOrBadLayersIsBadInput) {
   passes::FftPass fft(ctx(), 64);
   graph::Graph g;
-  auto wrong_size = g.create_image("x", {VK_FORMAT_R32G32B32A32_SFLOAT, 128, 128});
-  EXPECT_THROW(fft.add(g, wrong_size, 1, true), Error);
-  auto wrong_format = g.create_image("y", {VK_FORMAT_R16G16B16A16_SFLOAT, 64, 64});
-  EXPECT_THROW(fft.add(g, wrong_format, 1, true), Error);
-  auto ok = g.create_image("z", {VK_FORMAT_R32G32B32A32_SFLOAT, 64, 64, 2});
+  auto small = g.create_buffer("x", {64 * 64 * 16 - 16});
+  EXPECT_THROW(fft.add(g, small, 1, true), Error);
+  auto ok = g.create_buffer("z", {2 * 64 * 64 * 16});
   EXPECT_THROW(fft.add(g, ok, 3, true), Error);
   EXPECT_THROW(fft.add(g, ok, 0, true), Error);
+  try {
+    fft.add(g, small, 1, true, "named");
+    ADD_FAILURE() << "small buffer accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("'x'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("65536"), std::string::npos) << e.what();
+  }
+}
+
+TEST_F(FftErrors, FieldsPerElementOtherThanOneOrTwoIsBadInput) {
+  EXPECT_THROW(passes::FftPass(ctx(), 64, 3), Error);
+  EXPECT_THROW(passes::FftPass(ctx(), 64, 0), Error);
 }
 
 } // namespace

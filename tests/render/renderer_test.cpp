@@ -101,7 +101,7 @@ TEST_F(RendererTest, FftOceanRendersWithItsPasses) {
   EXPECT_TRUE(s.finite);
   EXPECT_GT(s.stddev, 0.01);
   EXPECT_EQ(names(cap.passes), (std::vector<std::string>{"ocean_spectrum", "ocean_fft_rows", "ocean_fft_cols",
-                                                         "ocean_combine", "water_grid", "water_surface", "background",
+                                                         "ocean_combine", "ocean_combine_copy", "water_grid", "water_surface", "background",
                                                          "capture"}));
 }
 

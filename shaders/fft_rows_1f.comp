@@ -1,0 +1,5 @@
+#version 460
+// Row FFT (data -> intermediate), one complex number (vec2) per element; see shared/fft.h.
+#extension GL_GOOGLE_include_directive : require
+#define FFT_FIELDS 1
+#include "shared/fft.h"
