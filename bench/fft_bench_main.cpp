@@ -1,6 +1,8 @@
-// snell-bench-fft: 2D C2C FFTs, snell's FftPass vs VkFFT, same device, same run; the
-// headline is the ocean's per-cascade frame transform (inverse, 4 complex fields).
+// snell-bench-fft: 2D C2C FFTs, snell's FftPass vs VkFFT on the same device and
+// FFTW on the CPU (one thread), same run; the headline is the ocean's
+// per-cascade frame transform (inverse, 4 complex fields), with 1 and 2 fields beside it.
 #include "bench/fft_benches.hpp"
+#include "bench/fftw_bench.hpp"
 #include "engine/core/error.hpp"
 #include "engine/core/guarded_main.hpp"
 #include "engine/image/atomic_write.hpp"
@@ -28,25 +30,28 @@ nlohmann::json num(const std::optional<snell::bench::RunTime>& t, bool gpu) {
 int run(int argc, char** argv) {
   snell::cli::Parser parser(
       "snell-bench-fft",
-      "2D complex-to-complex FFTs, snell's FftPass (compute shaders in the render graph) vs VkFFT on the same device. "
-      "Headline (snell_ms, vkfft_ms, ratio): the transform one frame of the FFT ocean needs per cascade, an INVERSE "
-      "transform of one 2-layer RGBA32F image = 4 separate n x n single-precision complex fields; VkFFT does the same "
-      "4 fields in one buffer (numberBatches = 4 and coordinateFeatures = 4 are both timed, the faster counts). Extra "
-      "columns: snell on 1 layer (2 fields) and VkFFT on 1 and 2 fields (numberBatches). Times are the median over "
-      "--runs submissions after --warmup: wall-clock from vkQueueSubmit2 to the fence, and the GPU timestamp interval.");
-  parser.flag("sizes", "LIST", "comma-separated powers of two (default 128,256,512,1024)")
+      "2D complex-to-complex FFTs, snell's FftPass (compute shaders in the render graph) vs VkFFT on the same device "
+      "and FFTW (single precision, one thread) on the CPU. Headline (snell_ms, vkfft_ms, ratio): the transform one "
+      "frame of the FFT ocean needs per cascade, an INVERSE transform of 4 separate n x n single-precision complex "
+      "fields in one buffer (snell: 2 layers of vec4 elements; VkFFT: numberBatches = 4 and coordinateFeatures = 4 "
+      "are both timed, the faster counts). Beside it: 2 fields (snell: 1 layer of vec4) and 1 field (snell: vec2 "
+      "elements) against VkFFT numberBatches, and FFTW on the 4 fields. GPU times are the median over --runs "
+      "submissions after --warmup: wall-clock from vkQueueSubmit2 to the fence, and the GPU timestamp interval; "
+      "FFTW's the median wall clock of fftwf_execute.");
+  parser.flag("sizes", "LIST", "comma-separated powers of two (default 64,128,256,512,1024,2048)")
       .flag("runs", "N", "measured submissions per size and library (default 20)")
       .flag("warmup", "N", "unmeasured submissions first (default 3)")
       .flag("json", "FILE",
             "also write [{n, snell_ms, vkfft_ms, ratio, snell_gpu_ms, vkfft_gpu_ms, vkfft_mode, snell_2f_ms, "
-            "vkfft_1f_ms, vkfft_2f_ms}] to FILE (headline = 4-field frame transform)")
+            "vkfft_2f_ms, ratio_2f, snell_1f_ms, vkfft_1f_ms, ratio_1f, fftw_ms, ratio_fftw}] to FILE "
+            "(headline = 4-field frame transform; ratios = snell / peer)")
       .flag("device", "NAME", "device index or name substring (default: best)")
       .flag("validate", "", "enable the validation layers (slow; for debugging)")
       .flag("per-pass", "", "print the GPU time of each snell graph pass (last run) to stderr");
   auto args = parser.parse_or_exit(argc, argv);
   std::vector<uint32_t> sizes;
   {
-    std::stringstream ss(args.get("sizes", "128,256,512,1024"));
+    std::stringstream ss(args.get("sizes", "64,128,256,512,1024,2048"));
     for (std::string item; std::getline(ss, item, ',');)
       sizes.push_back(uint32_t(snell::cli::parse_int(item, "--sizes", 1, 1 << 20)));
   }
@@ -60,20 +65,30 @@ int run(int argc, char** argv) {
   co.device = args.get("device");
   snell::vk::Context ctx(co);
   using snell::bench::VkfftFields;
-  fmt::print("device: {}   VkFFT {}   median of {} runs after {} warm-up\n", ctx.device_name(),
-             snell::bench::vkfft_version(), o.runs, o.warmup);
-  fmt::print("frame transform: inverse, 4 complex fields (snell: 1 image x 2 layers; VkFFT: 4 fields)\n");
-  fmt::print("{:>5} {:>9} {:>9} {:>6} {:>9} {:>9} {:>6} | {:>9} {:>9} {:>9} {:>9}\n", "n", "snell_ms", "vkfft_ms",
-             "ratio", "snell_gpu", "vkfft_gpu", "vkmode", "snell_2f", "vkfft_1f", "vkfft_2f", "vk4f_alt");
+  fmt::print("device: {}   VkFFT {}   FFTW {} (1 thread)   median of {} runs after {} warm-up\n", ctx.device_name(),
+             snell::bench::vkfft_version(), snell::bench::fftw_version(), o.runs, o.warmup);
+  fmt::print("inverse 2D C2C, n x n single-precision complex fields, wall-clock medians in ms\n");
+  fmt::print("{:>5} | {:>9} {:>9} {:>6} {:>6} | {:>9} {:>9} {:>6} | {:>9} {:>9} {:>6} | {:>9} {:>6}\n", "n",
+             "snell_4f", "vkfft_4f", "ratio", "vkmode", "snell_2f", "vkfft_2f", "ratio", "snell_1f", "vkfft_1f",
+             "ratio", "fftw_4f", "ratio");
   nlohmann::json out = nlohmann::json::array();
   std::vector<std::string> notes;
+  auto ratio = [](double a, const std::optional<snell::bench::RunTime>& b) {
+    return b ? nlohmann::json(a / b->wall_ms) : nlohmann::json(nullptr);
+  };
+  auto ratio_cell = [](double a, const std::optional<snell::bench::RunTime>& b) {
+    return b ? fmt::format("{:.3f}", a / b->wall_ms) : std::string("null");
+  };
   for (uint32_t n : sizes) {
+    fmt::print(stderr, "n = {}: snell, VkFFT, FFTW\n", n);
     auto s4 = snell::bench::bench_snell_fft(ctx, n, 4, true, o);
     auto vb = snell::bench::bench_vkfft(ctx, n, 4, true, VkfftFields::Batches, o);
     auto vc = snell::bench::bench_vkfft(ctx, n, 4, true, VkfftFields::CoordinateFeatures, o);
     auto s2 = snell::bench::bench_snell_fft(ctx, n, 2, true, o);
+    auto s1 = snell::bench::bench_snell_fft(ctx, n, 1, true, o);
     auto v1 = snell::bench::bench_vkfft(ctx, n, 1, true, VkfftFields::Batches, o);
     auto v2 = snell::bench::bench_vkfft(ctx, n, 2, true, VkfftFields::Batches, o);
+    auto fw = snell::bench::bench_fftw(n, 4, true, o.warmup, o.runs);
     // The faster of VkFFT's two ways of doing 4 fields is the one we compare with.
     const bool use_c = vc.time && (!vb.time || vc.time->wall_ms < vb.time->wall_ms);
     const auto& v = use_c ? vc : vb;
@@ -82,28 +97,33 @@ int run(int argc, char** argv) {
     nlohmann::json row = {{"n", n},
                           {"snell_ms", s4.wall_ms},
                           {"vkfft_ms", num(v.time, false)},
-                          {"ratio", v.time ? nlohmann::json(s4.wall_ms / v.time->wall_ms) : nlohmann::json(nullptr)},
+                          {"ratio", ratio(s4.wall_ms, v.time)},
                           {"snell_gpu_ms", s4.gpu_ms},
                           {"vkfft_gpu_ms", num(v.time, true)},
                           {"vkfft_mode", v.time ? nlohmann::json(mode) : nlohmann::json(nullptr)},
                           {"vkfft_4f_other_mode_ms", num(alt.time, false)},
                           {"snell_2f_ms", s2.wall_ms},
+                          {"vkfft_2f_ms", num(v2.time, false)},
+                          {"ratio_2f", ratio(s2.wall_ms, v2.time)},
+                          {"snell_1f_ms", s1.wall_ms},
                           {"vkfft_1f_ms", num(v1.time, false)},
-                          {"vkfft_2f_ms", num(v2.time, false)}};
+                          {"ratio_1f", ratio(s1.wall_ms, v1.time)},
+                          {"fftw_ms", num(fw.time, false)},
+                          {"ratio_fftw", ratio(s4.wall_ms, fw.time)}};
     if (!v.time) {
       row["vkfft_error"] = v.error;
       notes.push_back(fmt::format("n={}: VkFFT: {}", n, v.error));
     }
-    fmt::print("{:>5} {:>9.3f} {:>9} {:>6} {:>9.3f} {:>9} {:>6} | {:>9.3f} {:>9} {:>9} {:>9}\n", n, s4.wall_ms,
-               cell(v.time, false), v.time ? fmt::format("{:.3f}", s4.wall_ms / v.time->wall_ms) : std::string("null"),
-               s4.gpu_ms, cell(v.time, true), v.time ? (use_c ? "coord" : "batch") : "-", s2.wall_ms,
-               cell(v1.time, false), cell(v2.time, false), cell(alt.time, false));
+    if (!fw.time) notes.push_back(fmt::format("n={}: FFTW: {}", n, fw.error));
+    fmt::print("{:>5} | {:>9.3f} {:>9} {:>6} {:>6} | {:>9.3f} {:>9} {:>6} | {:>9.3f} {:>9} {:>6} | {:>9} {:>6}\n", n,
+               s4.wall_ms, cell(v.time, false), ratio_cell(s4.wall_ms, v.time), v.time ? (use_c ? "coord" : "batch") : "-",
+               s2.wall_ms, cell(v2.time, false), ratio_cell(s2.wall_ms, v2.time), s1.wall_ms, cell(v1.time, false),
+               ratio_cell(s1.wall_ms, v1.time), cell(fw.time, false), ratio_cell(s4.wall_ms, fw.time));
     std::fflush(stdout);
     out.push_back(row);
   }
-  fmt::print("ratio = snell_ms / vkfft_ms (< 1: snell faster). vkmode: VkFFT's faster 4-field layout (batch =\n"
-             "numberBatches, coord = coordinateFeatures; vk4f_alt is the other). snell_2f: snell on 1 layer (2 fields);\n"
-             "vkfft_1f / vkfft_2f: VkFFT on 1 / 2 fields. All inverse, wall-clock medians in ms.\n");
+  fmt::print("ratio = snell / peer (< 1: snell faster). vkmode: VkFFT's faster 4-field layout (batch = numberBatches,\n"
+             "coord = coordinateFeatures). fftw_4f: FFTW on the CPU, one thread, the same 4 fields.\n");
   for (auto& note : notes) fmt::print("{}\n", note);
   if (auto file = args.value("json")) snell::image::write_text_atomically(*file, out.dump(2) + "\n");
   return 0;

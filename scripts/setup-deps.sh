@@ -12,7 +12,7 @@ PACKAGES=(
   libopenexr-dev
   libfmt-dev nlohmann-json3-dev libstb-dev libtinygltf-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  libvkfft-dev
+  libvkfft-dev libfftw3-dev
   xvfb xauth
 )
 
