@@ -19,11 +19,13 @@
 namespace {
 
 // Median wall-clock (or GPU) ms of a result, or JSON null / "null".
+// (GPU times are < 0 where the device has no real timestamps.)
 std::string cell(const std::optional<snell::bench::RunTime>& t, bool gpu) {
-  return t ? fmt::format("{:.3f}", gpu ? t->gpu_ms : t->wall_ms) : std::string("null");
+  if (!t || (gpu && t->gpu_ms < 0)) return "null";
+  return fmt::format("{:.3f}", gpu ? t->gpu_ms : t->wall_ms);
 }
 nlohmann::json num(const std::optional<snell::bench::RunTime>& t, bool gpu) {
-  if (!t) return nullptr;
+  if (!t || (gpu && t->gpu_ms < 0)) return nullptr;
   return gpu ? t->gpu_ms : t->wall_ms;
 }
 
@@ -98,7 +100,7 @@ int run(int argc, char** argv) {
                           {"snell_ms", s4.wall_ms},
                           {"vkfft_ms", num(v.time, false)},
                           {"ratio", ratio(s4.wall_ms, v.time)},
-                          {"snell_gpu_ms", s4.gpu_ms},
+                          {"snell_gpu_ms", num(s4, true)},
                           {"vkfft_gpu_ms", num(v.time, true)},
                           {"vkfft_mode", v.time ? nlohmann::json(mode) : nlohmann::json(nullptr)},
                           {"vkfft_4f_other_mode_ms", num(alt.time, false)},

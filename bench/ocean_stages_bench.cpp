@@ -1,11 +1,12 @@
-// snell-bench-ocean: per-stage GPU time of the FFT ocean (ocean_spectrum,
-// ocean_fft_rows, ocean_fft_cols, ocean_combine) for N = 128 .. 1024, with the
+// snell-bench-ocean: per-stage time of the FFT ocean (ocean_spectrum,
+// ocean_fft_rows, ocean_fft_cols, ocean_combine, ocean_combine_copy) for N = 128 .. 1024, with the
 // wall-clock of the whole submission beside it. Medians over --runs frames.
 #include "engine/core/error.hpp"
 #include "engine/core/median.hpp"
 #include "engine/core/guarded_main.hpp"
 #include "engine/image/atomic_write.hpp"
 #include "engine/render/executor.hpp"
+#include "engine/render/frame_submit.hpp"
 #include "engine/render/ocean.hpp"
 #include "engine/scene/cli_args.hpp"
 #include "water/ocean_reference.hpp"
@@ -37,9 +38,9 @@ double height_error(const vk::Context& ctx, render::Executor& executor, const re
   return den > 0 ? std::sqrt(num / den) : 0.0;
 }
 
-const char* kStages[] = {"ocean_spectrum", "ocean_fft_rows", "ocean_fft_cols", "ocean_combine"};
+const char* kStages[] = {"ocean_spectrum", "ocean_fft_rows", "ocean_fft_cols", "ocean_combine", "ocean_combine_copy"};
 
-nlohmann::json bench_size(const vk::Context& ctx, uint32_t n, int warmup, int runs) {
+nlohmann::json bench_size(const vk::Context& ctx, uint32_t n, int warmup, int runs, render::PassTimingMode mode) {
   water::OceanParams p;
   p.resolution = int(n);
   p.patch_m = 256;
@@ -56,14 +57,16 @@ nlohmann::json bench_size(const vk::Context& ctx, uint32_t n, int warmup, int ru
     sink.read(surface.normal, graph::Access::SampledCompute);
     sink.side_effect();
     auto compiled = g.compile();
+    // The whole frame's ocean work in one submission (wall clock), then per
+    // stage in the profiling mode that is true on this device.
     ocean.bind(executor);
-    auto t0 = std::chrono::steady_clock::now();
-    ctx.submit_and_wait([&](VkCommandBuffer cmd) { executor.record(g, compiled, cmd); });
-    auto t1 = std::chrono::steady_clock::now();
+    const auto whole = render::submit_frame(ctx, executor, g, compiled, render::PassTimingMode::Timestamps);
+    ocean.bind(executor);
+    const auto staged = render::submit_frame(ctx, executor, g, compiled, mode);
     if (i < warmup) continue;
-    wall.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+    wall.push_back(whole.frame_ms);
     double sum = 0;
-    for (auto& t : executor.timings()) {
+    for (auto& t : staged.passes) {
       gpu[t.name].push_back(t.gpu_ms);
       sum += t.gpu_ms;
     }
@@ -77,11 +80,11 @@ nlohmann::json bench_size(const vk::Context& ctx, uint32_t n, int warmup, int ru
 
 int run(int argc, char** argv) {
   cli::Parser parser("snell-bench-ocean",
-                     "Per-stage GPU time (timestamp queries) of the FFT ocean at each N, and the wall-clock from "
-                     "submit to fence of the whole frame's ocean work; medians over --runs frames after --warmup; and the "
-                     "relative RMS error of the GPU height against the double-precision CPU reference. "
-                     "On lavapipe the timestamps are CPU clock reads at queue flush: for sub-millisecond stages the "
-                     "wall-clock is the honest figure.");
+                     "Per-stage time of the FFT ocean at each N in the profiling mode that is true on the device "
+                     "(one submission per stage timed by the wall clock on CPU drivers such as lavapipe, timestamp "
+                     "queries on GPUs), and the wall-clock from submit to fence of the whole frame's ocean work in one "
+                     "submission; medians over --runs frames after --warmup; and the relative RMS error of the GPU "
+                     "height against the double-precision CPU reference.");
   parser.flag("sizes", "LIST", "comma-separated powers of two (default 128,256,512,1024)")
       .flag("runs", "N", "measured frames per size (default 15)")
       .flag("warmup", "N", "unmeasured frames first (default 3)")
@@ -96,15 +99,17 @@ int run(int argc, char** argv) {
   vk::ContextOptions co;
   co.device = args.get("device");
   vk::Context ctx(co);
-  fmt::print("device: {}   median of {} frames after {} warm-up\n", ctx.device_name(), runs, warmup);
-  fmt::print("{:>5} {:>12} {:>12} {:>12} {:>12} {:>12} {:>10} {:>15}\n", "n", "spectrum_ms", "fft_rows_ms",
-             "fft_cols_ms", "combine_ms", "gpu_total_ms", "wall_ms", "height_rel_rms");
+  fmt::print("device: {}   stage timing: {}   median of {} frames after {} warm-up\n", ctx.device_name(),
+             render::to_string(render::profiling_mode_for(ctx)), runs, warmup);
+  fmt::print("{:>5} {:>12} {:>12} {:>12} {:>12} {:>12} {:>12} {:>10} {:>15}\n", "n", "spectrum_ms", "fft_rows_ms",
+             "fft_cols_ms", "combine_ms", "copy_ms", "stages_ms", "wall_ms", "height_rel_rms");
   nlohmann::json rows = nlohmann::json::array();
   for (uint32_t n : sizes) {
-    auto r = bench_size(ctx, n, warmup, runs);
-    fmt::print("{:>5} {:>12.3f} {:>12.3f} {:>12.3f} {:>12.3f} {:>12.3f} {:>10.3f} {:>15.2e}\n", n,
+    auto r = bench_size(ctx, n, warmup, runs, render::profiling_mode_for(ctx));
+    fmt::print("{:>5} {:>12.3f} {:>12.3f} {:>12.3f} {:>12.3f} {:>12.3f} {:>12.3f} {:>10.3f} {:>15.2e}\n", n,
                r["ocean_spectrum_ms"].get<double>(), r["ocean_fft_rows_ms"].get<double>(),
                r["ocean_fft_cols_ms"].get<double>(), r["ocean_combine_ms"].get<double>(),
+               r["ocean_combine_copy_ms"].get<double>(),
                r["gpu_total_ms"].get<double>(), r["wall_ms"].get<double>(), r["height_rel_rms"].get<double>());
     std::fflush(stdout);
     rows.push_back(r);

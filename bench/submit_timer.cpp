@@ -1,4 +1,6 @@
 #include "bench/submit_timer.hpp"
+#include "engine/core/median.hpp"
+#include "engine/render/frame_submit.hpp"
 #include "engine/vk/check.hpp"
 
 #include <algorithm>
@@ -19,7 +21,7 @@ SubmitTimer::SubmitTimer(const vk::Context& ctx) : ctx_(ctx) {
   SNELL_VK(vkAllocateCommandBuffers(ctx.device(), &ai, &cmd_));
   VkFenceCreateInfo fci{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
   SNELL_VK(vkCreateFence(ctx.device(), &fci, nullptr, &fence_));
-  if (ctx.features().timestamps) {
+  if (render::profiling_mode_for(ctx) == render::PassTimingMode::Timestamps) {
     VkQueryPoolCreateInfo qci{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
     qci.queryType = VK_QUERY_TYPE_TIMESTAMP;
     qci.queryCount = 2;
@@ -77,12 +79,8 @@ RunTime median_time(SubmitTimer& t, int warmup, int runs) {
     wall.push_back(r.wall_ms);
     gpu.push_back(r.gpu_ms);
   }
-  auto median = [](std::vector<double> v) {
-    std::sort(v.begin(), v.end());
-    const size_t m = v.size() / 2;
-    return v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
-  };
-  return {median(wall), median(gpu)};
+  const bool timed = !gpu.empty() && gpu.front() >= 0;
+  return {median(wall), timed ? median(gpu) : -1.0};
 }
 
 } // namespace snell::bench

@@ -2,6 +2,9 @@
 // SubmitTimer: one reusable command buffer, recorded once with a GPU timestamp
 // pair around the work, then submitted many times; each run() returns the
 // wall-clock time from vkQueueSubmit2 to the fence and the GPU timestamp interval.
+// On CPU drivers (lavapipe) no timestamps are recorded: they are clock reads at
+// queue flush, not GPU times, and writing them cost ~0.2 ms per submission,
+// which would inflate every small transform's wall clock.
 #include "engine/vk/context.hpp"
 
 #include <functional>
@@ -10,7 +13,7 @@ namespace snell::bench {
 
 struct RunTime {
   double wall_ms = 0;
-  double gpu_ms = 0;  // 0 if the device has no timestamps
+  double gpu_ms = -1;  // < 0: no real timestamps on this device (reported as null)
 };
 
 class SubmitTimer {
