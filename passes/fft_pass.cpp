@@ -19,7 +19,7 @@ namespace {
 using graph::Access;
 
 constexpr uint32_t kElemsPerInvocation = 16;  // radix-16 stages: n/16 invocations per line
-constexpr uint32_t kTmpPad = 4;  // elements (64 bytes) added to each row of the intermediate (= PITCH - N in shared/fft.h)
+constexpr uint32_t kTmpPad = 4;  // elements added to each row of the intermediate (= PITCH - N in shared/fft.h)
 
 // 512 = 32 x 16 and 1024 = 32 x 32: two stages, one shared-memory exchange
 // (radix 16 would need three stages, two exchanges).

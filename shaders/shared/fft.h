@@ -30,9 +30,12 @@ layout(constant_id = 4) const bool TWO_STAGES32 = false;
 layout(constant_id = 5) const uint LINES = 1;
 // N = 256 as 16 x 16 with straight-line stages (main16x16).
 layout(constant_id = 6) const bool TWO_STAGES16 = false;
-// The intermediate (rows output, columns input) is a separate buffer: element
-// (x, y) of the dispatch's layer z at tmp[(z * N + y) * PITCH + x]; the row
-// pitch is padded so a column does not map onto a few cache sets. Buffers, not
+// The intermediate (rows output, columns input) is a separate buffer with four
+// consecutive rows interleaved: element (x, y) of the dispatch's layer z at
+// tmp[((z * N/4 + y/4) * PITCH + x) * 4 + y % 4], so the column pass uses all
+// of each cache line it reads (elements y..y+3 of its column) instead of one
+// element in four (lavapipe, n = 1024: fft_cols 38-42 -> 29-35 ms). The pitch
+// is padded so a column does not map onto a few cache sets. Buffers, not
 // images: on CPU drivers a buffer store costs a fraction of an image store.
 const uint PITCH = N + 4u;
 layout(set = 0, binding = 0, std430) buffer Data { ELEM data[]; };  // this dispatch's layers, from its first
@@ -134,12 +137,13 @@ void dft32(inout ELEM v[32]) {
 
 int line, layer;  // this workgroup's line (row, or column when FFT_COLS) and layer of the dispatch
 // Element e of this workgroup's line: rows read the data, columns the intermediate.
+uint tmp_index(uint x, uint y) { return ((uint(layer) * (N / 4u) + y / 4u) * PITCH + x) * 4u + (y & 3u); }
 #ifdef FFT_COLS
-ELEM load_elem(uint e) { return tmp[(uint(layer) * N + e) * PITCH + uint(line)]; }
+ELEM load_elem(uint e) { return tmp[tmp_index(uint(line), e)]; }
 void store_elem(uint e, ELEM v) { data[(uint(layer) * N + e) * N + uint(line)] = v; }
 #else
 ELEM load_elem(uint e) { return data[(uint(layer) * N + uint(line)) * N + e]; }
-void store_elem(uint e, ELEM v) { tmp[(uint(layer) * N + uint(line)) * PITCH + e] = v; }
+void store_elem(uint e, ELEM v) { tmp[tmp_index(e, uint(line))] = v; }
 #endif
 
 // TWO_STAGES32: stage 1, radix 32 (Ns = 1): butterfly tid reads tid + r T32 and
