@@ -1,11 +1,11 @@
 // Body of the FFT compute shaders: rows fft_rows.comp / fft_rows_1f.comp,
 // columns (FFT_COLS) fft_cols.comp / fft_cols_1f.comp. The data is a storage
 // buffer of layers of N x N elements, row-major, layer after layer, transformed
-// in place (rows: data -> tmp, columns: tmp -> data). An element is ELEM: ELEM
-// holding two complex numbers (r,g) and (b,a), transformed together
-// (FFT_FIELDS 2), or vec2 holding one (FFT_FIELDS 1). One workgroup
-// transforms LINES lines (rows, or columns when FFT_COLS) of one layer. Stockham autosort, all log2(N) stages
-// in shared memory: radix-16 stages, then one radix-2/4/8 stage for the
+// in place (rows: data -> tmp, columns: tmp -> data). An element (ELEM) is a
+// vec4 holding two complex numbers (x,y) and (z,w), transformed together
+// (FFT_FIELDS 2), or a vec2 holding one (FFT_FIELDS 1). One workgroup
+// transforms LINES lines (rows, or columns when FFT_COLS) of one layer.
+// Stockham autosort, all log2(N) stages in shared memory: radix-16 stages, then one radix-2/4/8 stage for the
 // remainder. Each of the N/16 invocations owns 16 elements per stage.
 // Only the inverse (e^{+i...}) is implemented; the forward transform is
 // conj(inverse(conj(x))), applied on load/store (pc.conj = -1).
@@ -48,7 +48,7 @@ shared ELEM sdata[N * LINES];
 uint sbase;  // this line's part of sdata
 #define SD(i) sdata[sbase + (i)]
 
-// v holds two complex numbers (ELEM) or one (vec2); w one.
+// v holds two complex numbers (vec4) or one (vec2); w one.
 vec4 cmul(vec4 v, vec2 w) { return vec4(v.x * w.x - v.y * w.y, v.x * w.y + v.y * w.x, v.z * w.x - v.w * w.y, v.z * w.y + v.w * w.x); }
 vec2 cmul(vec2 v, vec2 w) { return vec2(v.x * w.x - v.y * w.y, v.x * w.y + v.y * w.x); }
 vec4 mul_i(vec4 v) { return vec4(-v.y, v.x, -v.w, v.z); }
