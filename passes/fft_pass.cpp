@@ -51,24 +51,30 @@ uint32_t checked_fields(uint32_t fields) {
   return fields;
 }
 
-uint32_t checked_n(const vk::Context& ctx, uint32_t n, uint32_t fields) {
-  if (n < 16 || n > 4096 || (n & (n - 1)) != 0)
-    bad_input("FftPass: n = {} is not supported (n must be a power of two in 16..4096)", n);
+// Empty when the device can run n; else the limit it exceeds.
+std::string device_limit_reason(const vk::Context& ctx, uint32_t n, uint32_t fields) {
   const auto& lim = ctx.properties().limits;
   const uint32_t shared_bytes = n * 8 * fields;  // one element (vec2 or vec4) per line element
   if (shared_bytes > lim.maxComputeSharedMemorySize)
-    fail(ErrorKind::Unsupported, "FftPass: n = {} needs {} bytes of shared memory > maxComputeSharedMemorySize = {} on '{}'",
-         n, shared_bytes, lim.maxComputeSharedMemorySize, ctx.device_name());
+    return fmt::format("FftPass: n = {} needs {} bytes of shared memory > maxComputeSharedMemorySize = {} on '{}'", n,
+                       shared_bytes, lim.maxComputeSharedMemorySize, ctx.device_name());
   const uint32_t threads = threads_per_line(n);
   if (threads > lim.maxComputeWorkGroupInvocations)
-    fail(ErrorKind::Unsupported, "FftPass: n = {} needs {} invocations > maxComputeWorkGroupInvocations = {}", n,
-         threads, lim.maxComputeWorkGroupInvocations);
+    return fmt::format("FftPass: n = {} needs {} invocations > maxComputeWorkGroupInvocations = {}", n, threads,
+                       lim.maxComputeWorkGroupInvocations);
   if (threads > lim.maxComputeWorkGroupSize[0])
-    fail(ErrorKind::Unsupported, "FftPass: n = {} needs {} invocations > maxComputeWorkGroupSize[0] = {}", n, threads,
-         lim.maxComputeWorkGroupSize[0]);
+    return fmt::format("FftPass: n = {} needs {} invocations > maxComputeWorkGroupSize[0] = {}", n, threads,
+                       lim.maxComputeWorkGroupSize[0]);
   if (n > lim.maxComputeWorkGroupCount[0])
-    fail(ErrorKind::Unsupported, "FftPass: n = {} workgroups > maxComputeWorkGroupCount[0] = {}", n,
-         lim.maxComputeWorkGroupCount[0]);
+    return fmt::format("FftPass: n = {} workgroups > maxComputeWorkGroupCount[0] = {}", n,
+                       lim.maxComputeWorkGroupCount[0]);
+  return {};
+}
+
+uint32_t checked_n(const vk::Context& ctx, uint32_t n, uint32_t fields) {
+  if (n < 16 || n > 4096 || (n & (n - 1)) != 0)
+    bad_input("FftPass: n = {} is not supported (n must be a power of two in 16..4096)", n);
+  if (auto why = device_limit_reason(ctx, n, fields); !why.empty()) fail(ErrorKind::Unsupported, "{}", why);
   return n;
 }
 
@@ -129,6 +135,10 @@ vk::Pipeline make_pipeline(const vk::Context& ctx, const std::string& name, std:
 }
 
 } // namespace
+
+std::string FftPass::unsupported_reason(const vk::Context& ctx, uint32_t n, uint32_t fields_per_element) {
+  return device_limit_reason(ctx, n, fields_per_element);
+}
 
 FftPass::FftPass(const vk::Context& ctx, uint32_t n, uint32_t fields_per_element)
     : ctx_(ctx),

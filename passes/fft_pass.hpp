@@ -32,6 +32,9 @@ public:
   // Unsupported if n exceeds a device limit (maxComputeSharedMemorySize,
   // maxComputeWorkGroupInvocations, ...; named in the message).
   FftPass(const vk::Context& ctx, uint32_t n, uint32_t fields_per_element = 2);
+  // Why this device cannot run an FftPass of n (a device limit, named), or ""
+  // if it can. For checking a scene before any work is done.
+  static std::string unsupported_reason(const vk::Context& ctx, uint32_t n, uint32_t fields_per_element);
   // Declares the passes transforming layers [0, layers) of `data` in place.
   // Returns the new version of `data` holding the result. Throws BadInput if
   // the buffer is smaller than bytes(layers), Unsupported if one layer exceeds

@@ -8,6 +8,7 @@
 #include "engine/image/atomic_write.hpp"
 #include "engine/image/exr_write.hpp"
 #include "engine/render/ocean.hpp"
+#include "engine/render/scene_limits.hpp"
 #include "engine/scene/cli_args.hpp"
 #include "passes/water_waves_pass.hpp"
 #include "shaders/shared/waves.h"
@@ -91,6 +92,7 @@ int water_command(int argc, const char* const* argv) {
   opts.validate = args.has("validate");
   opts.device = args.get("device");
   vk::Context ctx(opts);
+  render::check_ocean_limits(ctx, scene);  // before the spectra are built
   render::Executor executor(ctx);
   nlohmann::json j;
   std::vector<std::string> warnings;

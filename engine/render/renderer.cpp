@@ -1,4 +1,5 @@
 #include "engine/render/renderer.hpp"
+#include "engine/render/scene_limits.hpp"
 #include "engine/core/error.hpp"
 #include "engine/image/exr_read.hpp"
 #include "engine/render/camera.hpp"
@@ -49,6 +50,7 @@ double snap(double v, double step) { return std::floor(v / step) * step; }
 Renderer::Renderer(const vk::Context& ctx, const scene::Scene& scene, VkFormat display_format)
     : ctx_(ctx), scene_(scene), width_(uint32_t(scene.render.width)), height_(uint32_t(scene.render.height)),
       executor_(ctx) {
+  check_scene_limits(ctx, scene);  // before any work: device and host limits, named
   linear_clamp_ = vk::make_sampler(ctx, "linear clamp", VK_FILTER_LINEAR, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE);
   linear_repeat_ = vk::make_sampler(ctx, "linear repeat", VK_FILTER_LINEAR, VK_SAMPLER_ADDRESS_MODE_REPEAT);
   upload_environment();

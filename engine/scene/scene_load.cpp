@@ -1,4 +1,5 @@
 // load_scene / load_scene_json: read, parse, override, validate, convert.
+#include <cmath>
 #include <algorithm>
 #include <cstdlib>
 #include <fstream>
@@ -133,7 +134,12 @@ void check_cross_fields(const Scene& s, const std::string& ctx) {
   if (c.position == c.target)
     bad_input("{}: camera.position and camera.target are both {}; they must differ", ctx,
               vec_text(c.position));
-  glm::dvec3 view = glm::normalize(c.target - c.position);
+  const glm::dvec3 d = c.target - c.position;
+  if (!std::isfinite(d.x) || !std::isfinite(d.y) || !std::isfinite(d.z) || !std::isfinite(glm::length(d)))
+    bad_input("{}: camera.target - camera.position = {} overflows double precision (camera.position = {}, "
+              "camera.target = {}); keep coordinates within +-1e150 m",
+              ctx, vec_text(d), vec_text(c.position), vec_text(c.target));
+  glm::dvec3 view = glm::normalize(d);
   if (glm::length(glm::cross(view, glm::normalize(c.up))) < 1e-6)
     bad_input("{}: camera.up = {} is parallel to the view direction {} (target - position)", ctx,
               vec_text(c.up), vec_text(view));

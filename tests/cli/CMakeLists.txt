@@ -32,6 +32,30 @@ add_test(NAME cli.water_sidecar COMMAND python3 -c
   "import json; d=json.load(open('${TMP}/water.json')); assert d['resolution'] == 64 and d['patch_m'] == 256, d; assert all(k in d for k in ('hs_full_spectrum_m', 'hs_band_m', 'hs_measured_m', 'water')), sorted(d); assert 0.5 < d['hs_measured_m'] / d['hs_band_m'] < 1.5, d; print('sidecar ok', d['hs_band_m'], d['hs_measured_m'])")
 set_tests_properties(cli.water_sidecar PROPERTIES DEPENDS cli.water_fft LABELS cli)
 
+# Fail fast: what the scene asks beyond the device or the host-memory cap is
+# refused before any work (exit 2 within 3 s), naming the field, value and
+# limit. Device limits are lavapipe's (--device llvmpipe), so the verdict does
+# not depend on the machine's GPU.
+function(snell_fast_test name regex)
+  snell_cli_test(${name} 2 "${regex}" ${ARGN})
+  set_tests_properties(cli.${name} PROPERTIES ENVIRONMENT "XDG_RUNTIME_DIR=/tmp;EXPECT_TIMEOUT=3")
+endfunction()
+snell_fast_test(fail_fast_ocean_memory "water.resolution = 4096 with water.cascades = 4 needs about 12.00 GiB.*cap of 4.00 GiB"
+                ${SNELL_BIN} render ${SCENE} --out ${TMP}/o --set water.model=fft --set water.resolution=4096
+                --set water.cascades=4)
+snell_fast_test(fail_fast_ocean_memory_water "water.resolution = 4096 with water.cascades = 4"
+                ${SNELL_BIN} water ${CMAKE_SOURCE_DIR}/scenes/fft-ocean.json --out ${TMP}/w4.exr
+                --set water.resolution=4096 --set water.cascades=4)
+snell_fast_test(fail_fast_ocean_shared_memory "water.resolution = 4096: .*maxComputeSharedMemorySize = 32768"
+                ${SNELL_BIN} render ${SCENE} --out ${TMP}/o --device llvmpipe --set water.model=fft
+                --set water.resolution=4096)
+snell_fast_test(fail_fast_render_size "render.width x render.height = 16384 x 16384 needs a 4.00 GiB.*maxMemoryAllocationSize"
+                ${SNELL_BIN} render ${SCENE} --out ${TMP}/o --device llvmpipe --size 16384x16384)
+snell_fast_test(fail_fast_camera_overflow "camera.target - camera.position = .* overflows double precision.*camera.position = \\[1e\\+308"
+                ${SNELL_BIN} render ${SCENE} --out ${TMP}/o --set "camera.position=[1e308,1e308,1e308]")
+snell_cli_test(scene_fields_device_limits 0 "water.resolution \\(fft\\) +<= 2048"
+               ${SNELL_BIN} scene-fields --device llvmpipe)
+
 # bad input: exit 2, message naming file / field / value
 snell_cli_test(missing_scene 2 "no-such-scene.json" ${SNELL_BIN} render ${TMP}/no-such-scene.json --out ${TMP}/o)
 snell_cli_test(invalid_json 2 "broken.json:3:" ${SNELL_BIN} render ${TMP}/broken.json --out ${TMP}/o)
@@ -59,6 +83,11 @@ endforeach()
 # Gerstner steepness above the no-loop limit renders, with a warning naming the sum.
 snell_cli_test(gerstner_steepness_warning 0 "warning: .*steepness" ${SNELL_BIN} render ${SCENE} --out ${TMP}/g --size 32x16
                --set water.model=gerstner --set water.waves.5.amplitude_m=0.3 --set water.waves.5.steepness=1)
+
+# The shared assets the suite reads: a failure in CI (SNELL_REQUIRE_ASSETS=1), a skip elsewhere.
+add_test(NAME cli.shared_assets_present COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/assets_present.sh
+         ${SNELL_ASSETS_DIR}/openexr-images ${SNELL_ASSETS_DIR}/openexr-images/damaged)
+set_tests_properties(cli.shared_assets_present PROPERTIES LABELS cli SKIP_RETURN_CODE 77)
 
 # A few damaged EXR files through the whole program (the full corpus runs in snell_image_tests).
 set(DAMAGED ${SNELL_ASSETS_DIR}/openexr-images/damaged)

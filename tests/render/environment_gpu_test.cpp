@@ -8,6 +8,7 @@
 #include "engine/render/env_cube.hpp"
 #include "engine/render/renderer.hpp"
 #include "tests/render/render_test_util.hpp"
+#include "tests/support/assets_required.hpp"
 #include "tests/support/vulkan_fixture.hpp"
 
 #include <algorithm>
@@ -50,7 +51,7 @@ protected:
   void SetUp() override {
     VulkanTest::SetUp();
     assets_ = assets_dir_or_empty();
-    if (assets_.empty()) GTEST_SKIP() << "shared assets not found (set SNELL_ASSETS_DIR); skipping env-map tests";
+    if (assets_.empty()) SNELL_ASSETS_MISSING("shared assets not found (set SNELL_ASSETS_DIR); skipping env-map tests");
   }
   std::string assets_;
 };
