@@ -52,6 +52,19 @@ std::vector<double> cell_variance(const OceanParams& p) {
   return v;
 }
 
+double hs_sampling_rel_sd(const OceanParams& p) {
+  const std::vector<double> cv = cell_variance(p);
+  const int n = p.resolution;
+  double m0 = 0.0, var_m0 = 0.0;
+  for (int iz = 0; iz < n; ++iz)
+    for (int ix = 0; ix < n; ++ix) {
+      const double mu = 0.5 * (cv[size_t(iz) * n + ix] + cv[size_t(mirror_index(iz, n)) * n + mirror_index(ix, n)]);
+      m0 += cv[size_t(iz) * n + ix];
+      var_m0 += 2.0 * mu * mu;
+    }
+  return m0 > 0.0 ? 0.5 * std::sqrt(var_m0) / m0 : 0.0;
+}
+
 OceanSpectrumGridD build_spectrum_grid_double(const OceanParams& p) {
   validate(p);
   const int n = p.resolution;

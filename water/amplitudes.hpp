@@ -54,6 +54,13 @@ double directional_density(const Spectrum& s, const SpreadingParams& d, double w
 // The sum is the expected height variance of the patch.
 std::vector<double> cell_variance(const OceanParams& p);
 
+// How far one draw of the random amplitudes may stray: each pair {k, -k} of a
+// grid holds 2|z|^2 with z complex Gaussian of variance mu = (v(k) + v(-k)) / 2
+// (v = cell_variance), so the field's m0 has mean sum v and variance
+// sum 2 mu^2 over cells; Hs = 4 sqrt(m0) then has relative standard deviation
+// 0.5 sd(m0) / m0, returned here (0 for an empty spectrum).
+double hs_sampling_rel_sd(const OceanParams& p);
+
 // Validates p (snell::Error BadInput) and builds h0 and omega.
 OceanSpectrumGridD build_spectrum_grid_double(const OceanParams& p);
 OceanSpectrumGrid build_spectrum_grid(const OceanParams& p);

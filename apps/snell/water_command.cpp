@@ -12,8 +12,10 @@
 #include "engine/scene/cli_args.hpp"
 #include "passes/water_waves_pass.hpp"
 #include "shaders/shared/waves.h"
+#include "water/amplitudes.hpp"
 #include "water/gerstner.hpp"
 #include "water/hs.hpp"
+#include "water/ocean_reference.hpp"
 #include "water/phase.hpp"
 
 #include <cmath>
@@ -106,6 +108,16 @@ int water_command(int argc, const char* const* argv) {
     j["loop_period_s"] = ocean.loop_period_s();
     j["hs_full_spectrum_m"] = water::hs(spectrum);
     j["hs_band_m"] = water::band_hs(spectrum, ocean.patch_m(), int(surface.n));
+    // What this grid's random amplitudes make of it: the expected Hs and one draw's spread.
+    double m0 = 0;
+    for (double v : water::cell_variance(ocean.params())) m0 += v;
+    j["hs_grid_expected_m"] = 4.0 * std::sqrt(m0);
+    j["hs_sampling_rel_std"] = water::hs_sampling_rel_sd(ocean.params());
+    // This run's draws at time t, by Parseval in double (the height's mean square
+    // is the sum of |h~(k, t)|^2): what the GPU field must measure, to float precision.
+    double ms = 0;
+    for (const auto& h : water::evolve_spectrum(ocean.reference_grid(), t)) ms += std::norm(h);
+    j["hs_draws_m"] = 4.0 * std::sqrt(ms);
   } else {
     double hs_theory = 0;
     surface = waves_surface(ctx, executor, scene.water, t, hs_theory, warnings);

@@ -22,14 +22,16 @@ snell_cli_test(scene_fields 0 "camera.fov_y_deg" ${SNELL_BIN} scene-fields)
 snell_cli_test(devices 0 "\\[0\\]" ${SNELL_BIN} devices)
 
 snell_cli_test(water_help 0 "--out" ${SNELL_BIN} water --help)
-snell_cli_test(water_fft 0 "" ${SNELL_BIN} water ${CMAKE_SOURCE_DIR}/scenes/fft-ocean.json --time 2.5 --out ${TMP}/water.exr
+snell_cli_test(water_fft 0 "fft 64x64 patch 256 m at t = 2.5 s .*Hs measured [0-9.]+ m, theory [0-9.]+ m" ${SNELL_BIN} water ${CMAKE_SOURCE_DIR}/scenes/fft-ocean.json --time 2.5 --out ${TMP}/water.exr
                --set water.resolution=64 --validate)
 snell_cli_test(water_bad_resolution 2 "water.resolution.*100" ${SNELL_BIN} water ${CMAKE_SOURCE_DIR}/scenes/fft-ocean.json
                --out ${TMP}/w2.exr --set water.resolution=100)
 snell_cli_test(water_negative_wind 2 "water.wind_speed" ${SNELL_BIN} water ${CMAKE_SOURCE_DIR}/scenes/fft-ocean.json
                --out ${TMP}/w3.exr --set water.wind_speed=-3)
-add_test(NAME cli.water_sidecar COMMAND python3 -c
-  "import json; d=json.load(open('${TMP}/water.json')); assert d['resolution'] == 64 and d['patch_m'] == 256, d; assert all(k in d for k in ('hs_full_spectrum_m', 'hs_band_m', 'hs_measured_m', 'water')), sorted(d); assert 0.5 < d['hs_measured_m'] / d['hs_band_m'] < 1.5, d; print('sidecar ok', d['hs_band_m'], d['hs_measured_m'])")
+# The sidecar's Hs: the GPU field against this run's own draws (Parseval in
+# double, float FFT precision: 1e-5) and against the spectrum's expectation for
+# this grid within 4 sampling standard deviations of the random amplitudes.
+add_test(NAME cli.water_sidecar COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_water_sidecar.py ${TMP}/water.json 64 256)
 set_tests_properties(cli.water_sidecar PROPERTIES DEPENDS cli.water_fft LABELS cli)
 
 # Fail fast: what the scene asks beyond the device or the host-memory cap is
@@ -55,6 +57,15 @@ snell_fast_test(fail_fast_camera_overflow "camera.target - camera.position = .* 
                 ${SNELL_BIN} render ${SCENE} --out ${TMP}/o --set "camera.position=[1e308,1e308,1e308]")
 snell_cli_test(scene_fields_device_limits 0 "water.resolution \\(fft\\) +<= 2048"
                ${SNELL_BIN} scene-fields --device llvmpipe)
+
+# Determinism across processes: bit-identical frames from two runs of one command
+# (sines over 3 frames at t = 1e7 s; the FFT ocean with two cascades).
+add_test(NAME cli.deterministic_sines COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/deterministic.sh ${SNELL_BIN} ${SCENE}
+         ${TMP}/det_sines --size 96x54 --frames 3 --time 1e7 --validate)
+add_test(NAME cli.deterministic_fft COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/deterministic.sh ${SNELL_BIN}
+         ${CMAKE_SOURCE_DIR}/scenes/fft-ocean.json ${TMP}/det_fft --size 96x54 --set water.cascades=2
+         --set water.resolution=64 --validate)
+set_tests_properties(cli.deterministic_sines cli.deterministic_fft PROPERTIES LABELS cli ENVIRONMENT XDG_RUNTIME_DIR=/tmp)
 
 # bad input: exit 2, message naming file / field / value
 snell_cli_test(missing_scene 2 "no-such-scene.json" ${SNELL_BIN} render ${TMP}/no-such-scene.json --out ${TMP}/o)

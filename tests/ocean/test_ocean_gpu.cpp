@@ -5,7 +5,10 @@
 #include "engine/render/ocean_cascades.hpp"
 #include "tests/ocean/ocean_test_util.hpp"
 #include "tests/support/vulkan_fixture.hpp"
+#include "water/amplitudes.hpp"
+#include "water/dispersion.hpp"
 #include "water/hs.hpp"
+#include "water/ocean_reference.hpp"
 
 #include <gtest/gtest.h>
 
@@ -33,20 +36,22 @@ protected:
   render::Executor executor_{ctx()};
 };
 
-// Tolerance: relative RMS <= 1e-4 (float FFT and float h0 vs double reference);
-// for J the error is normalised by RMS(J - 1).
-constexpr double kRelRms = 1e-4;
+// Tolerance: relative RMS <= 1e-6 (float FFT and float h0 vs double reference;
+// measured 1.0-1.7e-7 for h, dx, dz at N = 32..64); for J, whose error is
+// normalised by RMS(J - 1), 2e-6 (measured 5.4e-7); normals 1e-6 absolute
+// (measured 1.6e-7).
+constexpr double kRelRms = 1e-6;
 
 void expect_matches_reference(const render::OceanSurface& s, const water::OceanFields& ref) {
   EXPECT_LE(relative_rms(s.height, ref.height), kRelRms);
   EXPECT_LE(relative_rms(s.dx, ref.dx), kRelRms);
   EXPECT_LE(relative_rms(s.dz, ref.dz), kRelRms);
-  EXPECT_LE(relative_rms(s.jacobian, ref.jacobian, 1.0), kRelRms);
+  EXPECT_LE(relative_rms(s.jacobian, ref.jacobian, 1.0), 2 * kRelRms);
   double nerr = 0;
   for (size_t i = 0; i < ref.normal.size(); ++i)
     nerr = std::max({nerr, std::fabs(s.nx[i] - ref.normal[i].x), std::fabs(s.ny[i] - ref.normal[i].y),
                      std::fabs(s.nz[i] - ref.normal[i].z)});
-  EXPECT_LE(nerr, 1e-4);
+  EXPECT_LE(nerr, kRelRms);
   std::printf("rel RMS h %.2e dx %.2e dz %.2e J %.2e, max normal err %.2e\n", relative_rms(s.height, ref.height),
               relative_rms(s.dx, ref.dx), relative_rms(s.dz, ref.dz), relative_rms(s.jacobian, ref.jacobian, 1.0),
               nerr);
@@ -77,19 +82,28 @@ TEST_F(OceanGpu, PiersonMoskowitzHs) {
   const water::Spectrum spec(water::spectrum_params(p));
   const double full = water::hs(spec), band = water::band_hs(spec, p.patch_m, p.resolution);
   EXPECT_NEAR(full, 2.25, 0.02 * 2.25);
+  // Sampling tolerance: 4 standard errors of the mean of 4 seeds' Hs.
+  const int seeds = 4;
+  const double tol = 4.0 * water::hs_sampling_rel_sd(p) / std::sqrt(double(seeds));
+  ASSERT_LT(tol, 0.05) << "the sampling tolerance would make a weak test";
   double sum = 0;
-  for (uint64_t seed = 1; seed <= 4; ++seed) {
+  for (uint64_t seed = 1; seed <= uint64_t(seeds); ++seed) {
     p.seed = seed;
     Ocean o(ctx(), executor_, p, "test");
-    auto s = surface(o, 10.0 * seed);
+    const double t = 10.0 * double(seed);
+    auto s = surface(o, t);
+    // The GPU field is this seed's draws (Parseval in double), to float FFT precision.
+    double ms = 0;
+    for (const auto& h : water::evolve_spectrum(o.reference_grid(), t)) ms += std::norm(h);
+    EXPECT_NEAR(measured_hs(s.height) / (4.0 * std::sqrt(ms)), 1.0, 1e-5) << "seed " << seed;
     sum += measured_hs(s.height);
   }
-  const double measured = sum / 4.0;
-  std::printf("PM U10=10: full Hs %.4f m, band Hs %.4f m (energy kept %.1f %%), measured %.4f m\n", full, band,
-              100.0 * band * band / (full * full), measured);
-  EXPECT_NEAR(measured / band, 1.0, 0.05);
-  // Within the band's stated energy loss of the full-spectrum 2.25 m (plus the 5 % sampling tolerance).
-  EXPECT_NEAR(measured / 2.25, band / full, 0.05);
+  const double measured = sum / seeds;
+  std::printf("PM U10=10: full Hs %.4f m, band Hs %.4f m (energy kept %.1f %%), measured %.4f m, tolerance %.2f %%\n",
+              full, band, 100.0 * band * band / (full * full), measured, 100 * tol);
+  EXPECT_NEAR(measured / band, 1.0, tol);
+  // Within the band's stated energy loss of the full-spectrum 2.25 m (plus the sampling tolerance).
+  EXPECT_NEAR(measured / 2.25, band / full, tol + 0.02);
 }
 
 TEST_F(OceanGpu, NoChoppinessGivesUnitJacobian) {
@@ -204,6 +218,34 @@ TEST_F(OceanGpu, CascadeBandsPartitionTheSpectrum) {
           EXPECT_EQ(std::abs(g.h0[size_t(iz) * g.n + ix]), 0.0) << "cascade " << i << " k " << k;
       }
   }
+  // The cascades' energies add up: over each cascade's band (to its own
+  // Nyquist pi N / L), the grid's cell variances sum to the spectrum's
+  // integral. The grid is a square of cells sampled at their centres, so each
+  // cascade carries a discretisation error (here -3.9 %, +4.2 %, +2.4 %) that
+  // largely cancels in the sum (-0.7 %). Tolerance 2 %: the smallest cascade
+  // carries 7.4 % of the total, so a dropped or double-counted band fails.
+  const water::Spectrum spec(water::spectrum_params(p));
+  double grid_total = 0, integral_total = 0;
+  for (const auto& c : plan) {
+    const auto cv = water::cell_variance(c.params);
+    const int n = c.params.resolution;
+    const double dk = 2 * M_PI / c.params.patch_m, k_nyq = M_PI * n / c.params.patch_m;
+    const double k_hi = std::min(c.band.k_max, k_nyq);
+    double grid = 0;
+    for (int iz = 0; iz < n; ++iz)
+      for (int ix = 0; ix < n; ++ix) {
+        const double k = dk * std::hypot(double(water::wave_index(ix, n)), double(water::wave_index(iz, n)));
+        if (k >= c.band.k_min && k < k_hi) grid += cv[size_t(iz) * n + ix];
+      }
+    const double integral = water::m0_between(spec, water::dispersion_omega(c.band.k_min, c.params.depth_m),
+                                              water::dispersion_omega(k_hi, c.params.depth_m));
+    std::printf("cascade L = %.1f m: band [%.4f, %.4f) rad/m, grid m0 %.5e, integral %.5e (%.2f %%)\n",
+                c.params.patch_m, c.band.k_min, k_hi, grid, integral, 100.0 * (grid / integral - 1));
+    EXPECT_GT(grid, 0.0) << "each cascade carries energy";
+    grid_total += grid;
+    integral_total += integral;
+  }
+  EXPECT_NEAR(grid_total / integral_total, 1.0, 0.02);
   EXPECT_THROW(plan_cascades(p, 5), Error);
 }
 

@@ -114,6 +114,8 @@ TEST(Amplitudes, VarianceConventionParsevalRealness) {
       const double mu = 0.5 * (cv[iz * n + ix] + cv[mirror_index(iz, n) * n + mirror_index(ix, n)]);
       var_sum += 0.5 * 4.0 * mu * mu; // each pair visited twice
     }
+  // The library's spread of one draw's Hs is half this relative sd of m0.
+  EXPECT_NEAR(hs_sampling_rel_sd(p), 0.5 * std::sqrt(var_sum) / expected, 1e-9);
   const int seeds = 24;
   const double tol = 4.0 * std::sqrt(var_sum / seeds) / expected;
   EXPECT_LT(tol, 0.1) << "test would be too weak";
@@ -138,7 +140,8 @@ TEST(Amplitudes, VarianceConventionParsevalRealness) {
 // wavelength 2 pi g / wp^2 = 84 m; L = 1000 m, N = 256 resolves it with
 // 12 fundamentals and ~25 samples per wavelength. The band (omega 0.25..2.81
 // rad/s) misses ~1 % of m0 (the tail above Nyquist: alpha g^2 / (4 w^4)),
-// so band Hs is within 0.6 % of the full Hs. Measured over 4 seeds: 5 %.
+// so band Hs is within 0.6 % of the full Hs. Measured over 4 seeds: within 4
+// standard errors of the random amplitudes (hs_sampling_rel_sd / sqrt(4)).
 TEST(Amplitudes, PatchHsMatchesBandHs) {
   OceanParams p;
   p.spectrum = SpectrumKind::PiersonMoskowitz;
@@ -157,7 +160,9 @@ TEST(Amplitudes, PatchHsMatchesBandHs) {
     p.seed = seed;
     var += mean_square(evaluate_ocean(build_spectrum_grid_double(p), 0.0, 0.0).height) / 4.0;
   }
-  EXPECT_NEAR(hs_from_m0(var) / hs_from_m0(band), 1.0, 0.05);
+  const double tol = 4.0 * hs_sampling_rel_sd(p) / 2.0;
+  ASSERT_LT(tol, 0.05) << "the sampling tolerance would make a weak test";
+  EXPECT_NEAR(hs_from_m0(var) / hs_from_m0(band), 1.0, tol) << "tolerance " << tol;
 }
 
 // The float grid is the double grid rounded.

@@ -126,7 +126,10 @@ TEST(Jonswap, PeakEnhancement) {
 
 // TMA -> JONSWAP as depth -> inf; finite depth has less energy. Phi from
 // Thompson & Vincent (1983) is compared with Kitaigorodskii's exact
-// Phi = (k_inf/k)^3 cg_inf/cg (Kitaigorodskii et al. 1975) within 0.06 absolute.
+// Phi = (k_inf/k)^3 cg_inf/cg (Kitaigorodskii et al. 1975), relatively: the
+// piecewise-quadratic fit is within kPhiRelTol of it everywhere from deep
+// water to omega_h = 0.05 (an absolute bound let Phi = 0 pass where Phi < 0.06).
+constexpr double kPhiRelTol = 0.05;  // measured worst: 4.1 %
 TEST(Tma, DeepLimitAndShallowReduction) {
   SpectrumParams p;
   p.kind = SpectrumKind::Tma;
@@ -143,12 +146,15 @@ TEST(Tma, DeepLimitAndShallowReduction) {
     EXPECT_LT(m, prev) << h;
     prev = m;
   }
+  double worst = 0;
   for (double h : {1.0, 5.0, 20.0})
     for (double w = 0.05; w < 5.0; w *= 1.05) {
       const double k = dispersion_k(w, h), kinf = w * w / g;
       const double exact = std::pow(kinf / k, 3) * (0.5 * g / w) / group_speed(k, h);
-      EXPECT_NEAR(kitaigorodskii_phi(w, h), exact, 0.06) << "h=" << h << " w=" << w;
+      worst = std::max(worst, std::abs(kitaigorodskii_phi(w, h) / exact - 1));
+      EXPECT_NEAR(kitaigorodskii_phi(w, h) / exact, 1.0, kPhiRelTol) << "h=" << h << " w=" << w;
     }
+  std::printf("Thompson-Vincent Phi vs exact: worst relative error %.4f\n", worst);
 }
 
 // Phillips: with l = 0, m0 = pi A L^2 / 2 (substitute u = 1/(kL)^2), L = U^2/g.
