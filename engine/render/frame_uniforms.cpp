@@ -31,7 +31,9 @@ gpu::FrameUniforms make_frame_uniforms(const scene::Scene& s, const FrameLayout&
   // Light scattered up out of the water body: a deep-ocean albedo (blue-green)
   // times the mean sky radiance. Stands in for the refraction target.
   const glm::dvec3 albedo(0.004, 0.016, 0.024);
-  u.water_color = glm::vec4(glm::vec3(albedo * l.env_mean * env.intensity), 0.02f);  // F0 of water (n = 1.333)
+  // F0 of water at normal incidence, ((n - 1) / (n + 1))^2 for n = 1.333: 0.020373.
+  const double n_water = 1.333, f0 = std::pow((n_water - 1.0) / (n_water + 1.0), 2.0);
+  u.water_color = glm::vec4(glm::vec3(albedo * l.env_mean * env.intensity), float(f0));
   u.grid = l.grid;
   u.viewport = glm::vec4(float(l.width), float(l.height), 1.0f / float(l.width), 1.0f / float(l.height));
   return u;
