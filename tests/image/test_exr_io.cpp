@@ -80,6 +80,29 @@ TEST(ExrIo, RgbaRoundTripIsBitExact) {
   for (size_t i = 0; i < im.data.size(); ++i) ASSERT_TRUE(same_bits(im.data[i], back.data[i])) << "float " << i;
   // Top row first: pixel (3, 0) of the written image is pixel (3, 0) read back.
   EXPECT_EQ(back.at(3, 0, 1), im.at(3, 0, 1));
+
+  // The writer checked by OpenEXR's own reader, not snell's: 32-bit float
+  // R, G, B, A channels, bit-exact, top row first.
+  Imf::InputFile in(p.string().c_str());
+  const auto dw = in.header().dataWindow();
+  ASSERT_EQ(dw.max.x - dw.min.x + 1, 37);
+  ASSERT_EQ(dw.max.y - dw.min.y + 1, 19);
+  std::vector<float> planes[4];
+  Imf::FrameBuffer fb;
+  const char* names[4] = {"R", "G", "B", "A"};
+  for (int c = 0; c < 4; ++c) {
+    ASSERT_NE(in.header().channels().findChannel(names[c]), nullptr) << names[c];
+    EXPECT_EQ(in.header().channels().findChannel(names[c])->type, Imf::FLOAT) << names[c];
+    planes[c].assign(37 * 19, -9.0f);
+    fb.insert(names[c], Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(planes[c].data() - dw.min.x - dw.min.y * 37),
+                                   sizeof(float), sizeof(float) * 37));
+  }
+  in.setFrameBuffer(fb);
+  in.readPixels(dw.min.y, dw.max.y);
+  for (uint32_t y = 0; y < 19; ++y)
+    for (uint32_t x = 0; x < 37; ++x)
+      for (int c = 0; c < 4; ++c)
+        ASSERT_TRUE(same_bits(planes[c][y * 37 + x], im.at(x, y, uint32_t(c)))) << x << "," << y << " " << names[c];
 }
 
 TEST(ExrIo, NamedChannelsRoundTripIsBitExact) {

@@ -1,22 +1,90 @@
-// The environment seen through the camera (background pass, GPU) against the
-// double-precision CPU lookup of the OpenEXR map along each pixel's ray
-// (OpenEXR's envmap conventions, engine/image/envmap_dirs). Proves the
-// lat-long/cube -> Vulkan cube conversion, the cube face convention and the
-// camera agree. Uses the shared assets; skips when they are absent.
-#include "engine/image/exr_read.hpp"
-#include "engine/render/camera.hpp"
-#include "engine/render/env_cube.hpp"
+// The environment seen through the camera (background pass, GPU) against a
+// reference that shares no code with the renderer: the map read by OpenEXR's
+// Imf::RgbaInputFile, each pixel's ray from the camera's basis and field of
+// view written out here, the lookup position from OpenEXR's own
+// Imf::LatLongMap / Imf::CubeMap, and a bilinear filter of this file's own.
+// Proves the lat-long/cube -> Vulkan cube conversion, the cube face
+// convention and the camera agree. Uses the shared assets; skips when they are
+// absent (fails under SNELL_REQUIRE_ASSETS=1).
 #include "engine/render/renderer.hpp"
 #include "tests/render/render_test_util.hpp"
 #include "tests/support/assets_required.hpp"
 #include "tests/support/vulkan_fixture.hpp"
 
+#include <OpenEXR/ImfArray.h>
+#include <OpenEXR/ImfEnvmap.h>
+#include <OpenEXR/ImfEnvmapAttribute.h>
+#include <OpenEXR/ImfHeader.h>
+#include <OpenEXR/ImfRgbaFile.h>
+
 #include <algorithm>
+#include <cmath>
 #include <glm/geometric.hpp>
-#include <glm/matrix.hpp>
 
 namespace snell::test {
 namespace {
+
+// An OpenEXR environment map as OpenEXR reads it, looked up bilinearly.
+struct ReferenceEnvmap {
+  explicit ReferenceEnvmap(const std::string& path) {
+    Imf::RgbaInputFile file(path.c_str());
+    window = file.dataWindow();
+    w = window.max.x - window.min.x + 1;
+    h = window.max.y - window.min.y + 1;
+    pixels.resizeErase(h, w);
+    file.setFrameBuffer(&pixels[0][0] - window.min.x - window.min.y * w, 1, w);
+    file.readPixels(window.min.y, window.max.y);
+    const auto* attr = file.header().findTypedAttribute<Imf::EnvmapAttribute>("envmap");
+    cube = attr && attr->value() == Imf::ENVMAP_CUBE;
+  }
+  glm::dvec3 texel(int x, int y) const {
+    const Imf::Rgba& p = pixels[y][x];
+    return {float(p.r), float(p.g), float(p.b)};
+  }
+  // Bilinear around pixel centres at integer positions (OpenEXR's convention);
+  // lat-long wraps in x, a cube face clamps to its own square.
+  glm::dvec3 lookup(const glm::dvec3& dir) const {
+    const Imath::V3f d(float(dir.x), float(dir.y), float(dir.z));
+    Imath::V2f pos;
+    int y_lo = 0, y_hi = h - 1;
+    if (cube) {
+      Imf::CubeMapFace face;
+      Imath::V2f in_face;
+      Imf::CubeMap::faceAndPixelPosition(d, window, face, in_face);
+      pos = Imf::CubeMap::pixelPosition(face, window, in_face);
+      const int side = w;
+      y_lo = (int(std::floor(pos.y - window.min.y + 0.5f)) / side) * side;
+      y_hi = y_lo + side - 1;
+    } else {
+      pos = Imf::LatLongMap::pixelPosition(window, d);
+    }
+    const double px = pos.x - window.min.x, py = pos.y - window.min.y;
+    const int x0 = int(std::floor(px)), y0 = int(std::floor(py));
+    const double fx = px - x0, fy = py - y0;
+    auto tap = [&](int x, int y) {
+      x = cube ? std::clamp(x, 0, w - 1) : ((x % w) + w) % w;
+      return texel(x, std::clamp(y, y_lo, y_hi));
+    };
+    return (1 - fy) * ((1 - fx) * tap(x0, y0) + fx * tap(x0 + 1, y0)) +
+           fy * ((1 - fx) * tap(x0, y0 + 1) + fx * tap(x0 + 1, y0 + 1));
+  }
+  Imath::Box2i window;
+  int w = 0, h = 0;
+  bool cube = false;
+  Imf::Array2D<Imf::Rgba> pixels;
+};
+
+// The ray through pixel (x, y) of a w x h image for a camera at `eye` looking at
+// `target` with up hint +Y and vertical field of view fov (deg): right-handed,
+// row 0 at the top.
+glm::dvec3 pixel_ray(glm::dvec3 eye, glm::dvec3 target, double fov_deg, int w, int h, int x, int y) {
+  const glm::dvec3 forward = glm::normalize(target - eye);
+  const glm::dvec3 right = glm::normalize(glm::cross(forward, glm::dvec3(0, 1, 0)));
+  const glm::dvec3 up = glm::cross(right, forward);
+  const double t = std::tan(fov_deg * M_PI / 360.0), aspect = double(w) / h;
+  const double sx = (2.0 * (x + 0.5) / w - 1.0) * t * aspect, sy = (1.0 - 2.0 * (y + 0.5) / h) * t;
+  return glm::normalize(forward + sx * right + sy * up);
+}
 
 class EnvironmentGpuTest : public VulkanTest {
 protected:
@@ -28,18 +96,15 @@ protected:
                                       "camera.position=[0,0,0]", "camera.target=" + target, "camera.fov_y_deg=70"});
     render::Renderer r(ctx(), sc);
     auto img = r.capture(0).radiance;
-    auto env = image::read_envmap(path);
-    auto cam = render::camera_matrices(sc.camera, 64.0 / 48.0);
-    auto inv = glm::inverse(cam.view_proj);
+    const ReferenceEnvmap env(path);
     std::vector<double> d;
-    for (uint32_t y = 0; y < 48; ++y)
-      for (uint32_t x = 0; x < 64; ++x) {
-        glm::dvec4 p = inv * glm::dvec4((x + 0.5) / 32.0 - 1.0, (y + 0.5) / 24.0 - 1.0, 0.0, 1.0);
-        glm::dvec3 dir = glm::normalize(glm::dvec3(p) / p.w - sc.camera.position);
+    for (int y = 0; y < 48; ++y)
+      for (int x = 0; x < 64; ++x) {
+        glm::dvec3 dir = pixel_ray(sc.camera.position, sc.camera.target, sc.camera.fov_y_deg, 64, 48, x, y);
         if (mirror) dir.x = -dir.x;
-        auto ref = render::sample_envmap_bilinear(env, dir);
+        const glm::dvec3 ref = env.lookup(dir);
         double e = 0;
-        for (int c = 0; c < 3; ++c) e += std::abs(img.at(x, y, c) - ref[c]) / 3.0;
+        for (int c = 0; c < 3; ++c) e += std::abs(img.at(uint32_t(x), uint32_t(y), c) - ref[c]) / 3.0;
         d.push_back(e);
       }
     std::sort(d.begin(), d.end());
