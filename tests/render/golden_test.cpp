@@ -1,15 +1,22 @@
-// Golden images of the default scene, stored per device under
+// Golden images (the default scene with sines and Gerstner waves, the FFT
+// ocean, an EXR lat-long environment), stored per device under
 // tests/golden/<device-key>/. Regenerate with `cmake --build build --target
 // update-golden` (runs this test with SNELL_UPDATE_GOLDEN=1).
-// Tolerances (linear radiance): max |diff| <= 0.05, at most 0.1% of the
-// channels differ by more than 0.01, RMSE <= 0.002.
+// Tolerances (linear radiance), same device: max |diff| <= 0.05, at most 0.1%
+// of the channels differ by more than 0.01, RMSE <= 0.002.
+// A device with no goldens of its own is compared with lavapipe's
+// (kReferenceDevice), looser: other rasterisers and math libraries move
+// edges by a pixel and sun glints by more, so at most 2% of the channels may
+// differ by more than 0.05 and RMSE <= 0.05; max |diff| is not bounded.
 #include "engine/image/exr_read.hpp"
 #include "engine/image/exr_write.hpp"
 #include "engine/render/renderer.hpp"
 #include "tests/render/render_test_util.hpp"
+#include "tests/support/assets_required.hpp"
 #include "tests/support/vulkan_fixture.hpp"
 
 #include <cctype>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 
@@ -26,8 +33,18 @@ std::string device_key(const std::string& name) {
 
 class GoldenTest : public VulkanTest {};
 
-void check_golden(vk::Context& ctx, const std::string& name, const std::vector<std::string>& overrides) {
-  render::Renderer r(ctx, default_scene(160, 90, overrides));
+constexpr const char* kReferenceDevice = "llvmpipe-LLVM-15-0-6-256-bits";
+
+struct Tolerance {
+  double max_diff, big_diff, big_fraction, rmse;
+};
+
+void check_golden(vk::Context& ctx, const std::string& name, const std::vector<std::string>& overrides,
+                  const char* scene_file = SNELL_SOURCE_DIR "/scenes/default.json") {
+  auto o = overrides;
+  o.push_back("render.width=160");
+  o.push_back("render.height=90");
+  render::Renderer r(ctx, scene::load_scene(scene_file, o));
   auto img = r.capture(0.5).radiance;
   const std::filesystem::path dir = std::filesystem::path(SNELL_SOURCE_DIR) / "tests/golden" / device_key(ctx.device_name());
   const auto file = dir / (name + ".exr");
@@ -36,10 +53,15 @@ void check_golden(vk::Context& ctx, const std::string& name, const std::vector<s
     image::write_exr_rgba(file, img);
     GTEST_SKIP() << "wrote " << file;
   }
-  if (!std::filesystem::exists(file))
-    GTEST_SKIP() << "no golden image for device '" << ctx.device_name() << "' (" << file
-                 << "); create it with: cmake --build build --target update-golden";
-  auto ref = image::read_exr_rgba(file);
+  auto ref_file = file;
+  Tolerance tol{0.05, 0.01, 0.001, 0.002};
+  if (!std::filesystem::exists(file)) {
+    ref_file = std::filesystem::path(SNELL_SOURCE_DIR) / "tests/golden" / kReferenceDevice / (name + ".exr");
+    tol = {1e30, 0.05, 0.02, 0.05};
+    std::printf("no golden image for device '%s' (%s): comparing with %s at the looser cross-device tolerance\n",
+                ctx.device_name().c_str(), file.c_str(), ref_file.c_str());
+  }
+  auto ref = image::read_exr_rgba(ref_file);
   ASSERT_EQ(ref.width, img.width);
   ASSERT_EQ(ref.height, img.height);
   double max_diff = 0, se = 0;
@@ -50,16 +72,26 @@ void check_golden(vk::Context& ctx, const std::string& name, const std::vector<s
         double d = std::abs(double(img.at(x, y, c)) - ref.at(x, y, c));
         max_diff = std::max(max_diff, d);
         se += d * d;
-        failing += d > 0.01;
+        failing += d > tol.big_diff;
         ++n;
       }
-  EXPECT_LE(max_diff, 0.05) << name;
-  EXPECT_LE(double(failing) / n, 0.001) << name;
-  EXPECT_LE(std::sqrt(se / n), 0.002) << name;
+  EXPECT_LE(max_diff, tol.max_diff) << name;
+  EXPECT_LE(double(failing) / n, tol.big_fraction) << name;
+  EXPECT_LE(std::sqrt(se / n), tol.rmse) << name;
+  std::printf("%s: max |diff| %.3g, %.4f%% of channels over %.3g, RMSE %.3g\n", name.c_str(), max_diff,
+              100.0 * double(failing) / n, tol.big_diff, std::sqrt(se / n));
 }
 
 TEST_F(GoldenTest, DefaultSines) { check_golden(ctx(), "default-sines-160x90", {}); }
 TEST_F(GoldenTest, DefaultGerstner) { check_golden(ctx(), "default-gerstner-160x90", {"water.model=gerstner"}); }
+TEST_F(GoldenTest, FftOcean) {
+  check_golden(ctx(), "fft-ocean-160x90", {"water.resolution=64", "water.cascades=2"},
+               SNELL_SOURCE_DIR "/scenes/fft-ocean.json");
+}
+TEST_F(GoldenTest, ExrLatLongEnvironment) {
+  if (assets_dir_or_empty().empty()) SNELL_ASSETS_MISSING("shared assets not found (set SNELL_ASSETS_DIR)");
+  check_golden(ctx(), "kerner-latlong-160x90", {}, SNELL_SOURCE_DIR "/scenes/kerner-latlong.json");
+}
 
 } // namespace
 } // namespace snell::test
