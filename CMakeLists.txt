@@ -12,6 +12,8 @@ endif()
 option(SNELL_BUILD_TESTS "Build the test suite" ON)
 option(SNELL_BUILD_BENCH "Build the benchmarks in bench/" ON)
 option(SNELL_BUILD_DEMO "Build the GLFW desktop demo" ON)
+option(SNELL_SANITIZE "AddressSanitizer + UndefinedBehaviorSanitizer build (scripts/run-sanitizers.sh)" OFF)
+option(SNELL_FUZZ "libFuzzer harnesses with ASan + UBSan; needs clang (scripts/run-fuzz.sh)" OFF)
 set(SNELL_ASSETS_DIR "${CMAKE_SOURCE_DIR}/../shared/assets" CACHE PATH
     "Shared assets (openexr-images/...). Overridden at run time by SNELL_ASSETS_DIR.")
 
@@ -24,6 +26,21 @@ find_path(STB_INCLUDE_DIR stb_image_write.h PATH_SUFFIXES stb REQUIRED)
 find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wno-missing-field-initializers)
+if(SNELL_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SNELL_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++-14")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(SNELL_SANITIZE)
+  # Any UBSan finding aborts (no recovery), so the test fails where it happened.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+  # Driver and layer stay loaded so LeakSanitizer can name them (tests/sanitizers/keep_modules.c).
+  add_library(snell_keep_modules OBJECT tests/sanitizers/keep_modules.c)
+  link_libraries(snell_keep_modules)
+endif()
 
 include(cmake/SnellShaders.cmake)
 
@@ -33,7 +50,9 @@ add_subdirectory(shaders)
 add_subdirectory(passes)
 add_subdirectory(apps)
 
-if(SNELL_BUILD_TESTS)
+if(SNELL_FUZZ)
+  add_subdirectory(tests/fuzz)
+elseif(SNELL_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   include(GoogleTest)

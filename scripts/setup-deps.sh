@@ -14,6 +14,7 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libvkfft-dev libfftw3-dev
   xvfb xauth
+  clang-14 libclang-rt-14-dev
 )
 
 missing=()

@@ -1,4 +1,7 @@
 #include "apps/demo/demo_app.hpp"
+#include "engine/core/process_stats.hpp"
+
+#include <fstream>
 #include "engine/core/error.hpp"
 #include "engine/vk/check.hpp"
 
@@ -218,6 +221,11 @@ void DemoApp::report(double now_s) {
 }
 
 int DemoApp::run() {
+  std::ofstream frame_log;
+  if (!opts_.frame_log.empty()) {
+    frame_log.open(opts_.frame_log);
+    if (!frame_log) bad_input("snell-demo: --frame-log {}: cannot open for writing", opts_.frame_log.string());
+  }
   start_ = std::chrono::steady_clock::now();
   last_report_s_ = 0;
   auto seconds = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); };
@@ -240,7 +248,13 @@ int DemoApp::run() {
       window_.wait_events();
       continue;
     }
-    if (draw_frame(now)) ++presented_;
+    if (draw_frame(now)) {
+      ++presented_;
+      if (frame_log.is_open())
+        frame_log << fmt::format("{{\"frame\": {}, \"rss_kib\": {}, \"vulkan_objects\": {}}}\n", presented_ - 1,
+                                 resident_kib(), vk::live_objects().load())
+                  << std::flush;
+    }
     report(now);
     if (opts_.frames > 0 && presented_ >= opts_.frames) break;
     if (opts_.frames > 0 && ++attempts > 100L * opts_.frames + 1000)

@@ -27,6 +27,7 @@ struct DemoOptions {
   bool validate = false;               // --validate
   int frames = 0;                      // --frames: 0 = until the window closes
   int width = 0, height = 0;           // --size: 0 = the scene's render.width/height
+  std::filesystem::path frame_log;     // --frame-log: one JSON line per presented frame ("" = none)
 };
 
 class DemoApp {

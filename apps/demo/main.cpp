@@ -49,6 +49,7 @@ int run(int argc, char** argv) {
       .flag("validate", "", "enable the Khronos validation layer with synchronization validation; exit 3 on any message")
       .flag("frames", "N", "present N frames, then exit (for tests); default: run until the window closes")
       .flag("size", "WxH", "window size (default: the scene's render.width x render.height)")
+      .flag("frame-log", "FILE", "write one JSON line per presented frame: frame, rss_kib, vulkan_objects (soak run)")
       .epilog(kControls);
   auto args = p.parse_or_exit(argc, argv);
   demo::DemoOptions o;
@@ -62,6 +63,7 @@ int run(int argc, char** argv) {
     o.width = size.width;
     o.height = size.height;
   }
+  if (auto f = args.value("frame-log")) o.frame_log = *f;
   demo::DemoApp app(o);
   return app.run();
 }

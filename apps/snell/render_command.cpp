@@ -2,6 +2,7 @@
 #include "apps/snell/commands.hpp"
 #include "engine/core/error.hpp"
 #include "engine/core/median.hpp"
+#include "engine/core/process_stats.hpp"
 #include "engine/image/atomic_write.hpp"
 #include "engine/image/exr_write.hpp"
 #include "engine/image/png_write.hpp"
@@ -12,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <map>
 
 namespace snell::app {
@@ -32,6 +34,8 @@ int render_command(int argc, const char* const* argv) {
       .flag("device", "NAME|INDEX", "Vulkan device to use (default: best GPU, else lavapipe)")
       .flag("validate", "", "enable the Khronos validation layer with synchronization validation; exit 3 on any message")
       .flag("dump-graph", "", "also write graph.dot and graph.json (the compiled render graph)")
+      .flag("frame-log", "FILE", "write one JSON line per frame: frame, frame_ms, rss_kib, vulkan_objects "
+                                 "(the soak run, scripts/soak.sh)")
       .flag("profile", "", "per-pass times that are true on this device: one submission per pass timed by the wall "
                            "clock on CPU drivers (lavapipe), timestamps on GPUs; passes.json says which");
   auto args = p.parse_or_exit(argc, argv);
@@ -59,6 +63,11 @@ int render_command(int argc, const char* const* argv) {
   for (auto& w : renderer.warnings()) fmt::print(stderr, "warning: {}\n", w);
 
   std::filesystem::create_directories(out_dir);
+  std::ofstream frame_log;
+  if (auto f = args.value("frame-log")) {
+    frame_log.open(*f);
+    if (!frame_log) bad_input("snell render: --frame-log {}: cannot open for writing", *f);
+  }
   std::map<std::string, std::vector<double>> gpu, cpu;
   std::vector<std::string> order;
   std::vector<double> frame_ms;
@@ -70,6 +79,11 @@ int render_command(int argc, const char* const* argv) {
     image::write_png_srgb8(stem.string() + ".png", last.radiance.width, last.radiance.height,
                            image::tonemap_to_srgb8(last.radiance, float(scene.render.exposure)));
     frame_ms.push_back(last.frame_ms);
+    if (frame_log.is_open())
+      frame_log << nlohmann::json{{"frame", i}, {"frame_ms", last.frame_ms}, {"rss_kib", resident_kib()},
+                                  {"vulkan_objects", vk::live_objects().load()}}
+                       .dump()
+                << "\n" << std::flush;
     for (auto& pt : last.passes) {
       if (!gpu.count(pt.name)) order.push_back(pt.name);
       gpu[pt.name].push_back(pt.gpu_ms);

@@ -89,6 +89,10 @@ struct Scene {
 // (BadInput) naming the file, field and value.
 Scene load_scene(const std::filesystem::path& file, const std::vector<std::string>& overrides = {});
 
+// Same from the file's text (what the fuzzer drives: tests/fuzz/).
+Scene load_scene_text(const std::string& text, const std::string& origin,
+                      const std::vector<std::string>& overrides = {}, const std::filesystem::path& base_dir = {});
+
 // Same from an already-parsed document. origin names it in messages; relative
 // environment.path values resolve against base_dir (empty = current directory).
 Scene load_scene_json(const nlohmann::json& j, const std::string& origin,

@@ -169,11 +169,13 @@ Scene load_scene_json(const json& j, const std::string& origin, const std::vecto
   return s;
 }
 
+Scene load_scene_text(const std::string& text, const std::string& origin, const std::vector<std::string>& overrides,
+                      const fs::path& base_dir) {
+  return load_scene_json(parse_text(text, origin), origin, overrides, base_dir);
+}
+
 Scene load_scene(const fs::path& file, const std::vector<std::string>& overrides) {
-  std::string origin = file.string();
-  json j = parse_text(read_file(file), origin);
-  fs::path base = fs::absolute(file).parent_path();
-  Scene s = load_scene_json(j, origin, overrides, base);
+  Scene s = load_scene_text(read_file(file), file.string(), overrides, fs::absolute(file).parent_path());
   s.source = fs::absolute(file).lexically_normal();
   return s;
 }

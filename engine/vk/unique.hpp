@@ -1,15 +1,26 @@
 #pragma once
 // Unique<T>: RAII owner of one device-child Vulkan handle. Move-only.
+// live_objects() counts the handles currently owned this way (the soak run
+// checks that it does not grow from frame to frame).
+#include <atomic>
+#include <cstdint>
 #include <utility>
 #include <vulkan/vulkan.h>
 
 namespace snell::vk {
 
+inline std::atomic<int64_t>& live_objects() {
+  static std::atomic<int64_t> n{0};
+  return n;
+}
+
 template <typename T, void (*Destroy)(VkDevice, T, const VkAllocationCallbacks*)>
 class Unique {
 public:
   Unique() = default;
-  Unique(VkDevice device, T handle) : device_(device), handle_(handle) {}
+  Unique(VkDevice device, T handle) : device_(device), handle_(handle) {
+    if (handle_ != VK_NULL_HANDLE) ++live_objects();
+  }
   Unique(Unique&& o) noexcept { *this = std::move(o); }
   Unique& operator=(Unique&& o) noexcept {
     if (this != &o) {
@@ -24,7 +35,10 @@ public:
   ~Unique() { reset(); }
 
   void reset() {
-    if (handle_ != VK_NULL_HANDLE) Destroy(device_, handle_, nullptr);
+    if (handle_ != VK_NULL_HANDLE) {
+      Destroy(device_, handle_, nullptr);
+      --live_objects();
+    }
     handle_ = VK_NULL_HANDLE;
   }
   T get() const { return handle_; }

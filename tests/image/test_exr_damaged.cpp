@@ -1,6 +1,8 @@
 // Every file in openexr-images/damaged/ (fuzzed / broken EXRs) is loaded with
 // read_envmap by the exr_probe helper in a child process limited to 2 GiB of
-// address space (RLIMIT_AS) and 10 s wall time. Each child must exit
+// address space (RLIMIT_AS) and 10 s wall time. Under AddressSanitizer, which
+// reserves terabytes of address space at start-up, the child's resident set
+// is polled against the same 2 GiB instead. Each child must exit
 // normally, printing "ok WxH ..." (exit 0) or "error: <message naming the
 // file>" (exit 2): a crash, hang, abort or stray exception fails the file.
 #include "engine/image/exr_write.hpp"
@@ -35,10 +37,22 @@ struct ProbeResult {
   int exit_code = -1;
   int signal = 0;
   bool timed_out = false;
+  bool over_memory = false;  // resident set over the cap (sanitized builds)
   std::string output;
   double seconds = 0;
   long max_rss_kb = 0;
 };
+
+#if defined(__SANITIZE_ADDRESS__)
+#define SNELL_SANITIZED 1
+// Resident set of a process from /proc/<pid>/statm (pages), in bytes; 0 if unreadable.
+double resident_bytes(pid_t pid) {
+  std::ifstream f("/proc/" + std::to_string(pid) + "/statm");
+  double size = 0, resident = 0;
+  if (!(f >> size >> resident)) return 0;
+  return resident * double(sysconf(_SC_PAGESIZE));
+}
+#endif
 
 ProbeResult run_probe(const fs::path& file, double timeout_s, rlim_t mem_bytes) {
   ProbeResult r;
@@ -51,8 +65,10 @@ ProbeResult run_probe(const fs::path& file, double timeout_s, rlim_t mem_bytes) 
   const auto t0 = std::chrono::steady_clock::now();
   const pid_t pid = fork();
   if (pid == 0) {
+#ifndef SNELL_SANITIZED
     const rlimit lim{mem_bytes, mem_bytes};
     setrlimit(RLIMIT_AS, &lim);
+#endif
     const rlimit core{0, 0};
     setrlimit(RLIMIT_CORE, &core);
     dup2(fds[1], STDOUT_FILENO);
@@ -73,6 +89,14 @@ ProbeResult run_probe(const fs::path& file, double timeout_s, rlim_t mem_bytes) 
     const pid_t w = wait4(pid, &status, WNOHANG, &ru);
     if (w == pid) break;
     const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+#ifdef SNELL_SANITIZED
+    if (resident_bytes(pid) > double(mem_bytes)) {
+      r.over_memory = true;
+      kill(pid, SIGKILL);
+      wait4(pid, &status, 0, &ru);
+      break;
+    }
+#endif
     if (el > timeout_s) {
       r.timed_out = true;
       kill(pid, SIGKILL);
@@ -100,6 +124,7 @@ ProbeResult run_probe(const fs::path& file, double timeout_s, rlim_t mem_bytes) 
 // Checks one probe result; returns "" when fine, else what is wrong.
 std::string judge(const fs::path& file, const ProbeResult& r) {
   if (r.timed_out) return "timed out";
+  if (r.over_memory) return "resident set over the memory cap";
   if (!r.exited) return "killed by signal " + std::to_string(r.signal) + " (" + strsignal(r.signal) + ")";
   if (r.exit_code == 0) return r.output.rfind("ok ", 0) == 0 ? "" : "exit 0 without 'ok': " + r.output;
   if (r.exit_code != 2) return "exit code " + std::to_string(r.exit_code) + ": " + r.output;
