@@ -153,7 +153,7 @@ int water_command(int argc, const char* const* argv) {
   j["min_jacobian"] = jmin;
   auto sidecar = out;
   sidecar.replace_extension(".json");
-  image::write_text_atomically(sidecar, j.dump(2) + "\n");
+  image::write_text_atomically(sidecar, j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
   fmt::print("{}: {} {}x{} patch {} m at t = {} s on {} -> {} (Hs measured {:.3f} m, theory {:.3f} m)\n",
              scene_path->c_str(), scene::to_string(scene.water.model), n, n, surface.patch_m, t, ctx.device_name(),
              out.string(), measured_hs, fft ? j["hs_band_m"].get<double>() : j["hs_waves_m"].get<double>());

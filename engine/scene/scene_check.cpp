@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "engine/core/error.hpp"
+#include "engine/scene/scene_detail.hpp"
 #include "engine/scene/scene_schema.hpp"
 
 namespace snell::scene {
@@ -13,7 +14,7 @@ namespace {
 using json = nlohmann::json;
 
 std::string short_dump(const json& v) {
-  std::string s = v.dump();
+  std::string s = detail::message_dump(v);
   if (s.size() > 80) s = s.substr(0, 77) + "...";
   return s;
 }

@@ -7,6 +7,13 @@
 
 namespace snell::scene::detail {
 
+// JSON text of a value for a message. Invalid UTF-8 (possible in a --set
+// value or a file) is replaced, not thrown as json::type_error (found by
+// fuzzing: tests/fuzz/regressions/scene/).
+inline std::string message_dump(const nlohmann::json& v) {
+  return v.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+}
+
 // Checks every key of a scene document against the schema (unknown keys,
 // types, ranges). ctx prefixes messages (the file name).
 void validate_document(const nlohmann::json& doc, const std::string& ctx);

@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 
+#include "engine/scene/scene_detail.hpp"
 #include "engine/scene/scene_schema.hpp"
 
 namespace snell::scene {
@@ -21,7 +22,7 @@ std::string compact(const json& v) {
     for (size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + compact(v[i]);
     return s + "]";
   }
-  return v.dump();
+  return detail::message_dump(v);
 }
 
 std::vector<Row> rows() {

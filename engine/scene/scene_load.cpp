@@ -94,6 +94,19 @@ json parse_text(const std::string& text, const std::string& origin) {
     size_t colon = p == std::string::npos ? std::string::npos : what.find(": ", p);
     std::string detail = colon == std::string::npos ? what : what.substr(colon + 2);
     bad_input("{}:{}:{}: invalid JSON: {}", origin, line, column, detail);
+  } catch (const json::out_of_range& e) {
+    // A number that does not fit a double (found by fuzzing: 8e308). The
+    // exception names the token but not its place: find it in the text.
+    const std::string what = e.what();
+    const size_t q0 = what.find('\''), q1 = q0 == std::string::npos ? q0 : what.find('\'', q0 + 1);
+    const std::string token = q1 == std::string::npos ? std::string() : what.substr(q0 + 1, q1 - q0 - 1);
+    const size_t at = token.empty() ? std::string::npos : text.find(token);
+    if (at == std::string::npos) bad_input("{}: invalid JSON: number out of range ({})", origin, what);
+    const size_t line = 1 + size_t(std::count(text.begin(), text.begin() + at, '\n'));
+    const size_t line_start = text.rfind('\n', at == 0 ? std::string::npos : at - 1);
+    const size_t column = at - (line_start == std::string::npos ? 0 : line_start + 1) + 1;
+    bad_input("{}:{}:{}: invalid JSON: number {} is out of the range of a double (about +-1.8e308)", origin, line,
+              column, token);
   }
 }
 

@@ -29,7 +29,7 @@ json& object_at(json& doc, const std::vector<std::string>& parts, size_t n, cons
     json& next = (*cur)[parts[i]];
     if (next.is_null()) next = json::object();
     if (!next.is_object())
-      bad_input("{}: {} must be an object (a section), got {}", origin, path, next.dump());
+      bad_input("{}: {} must be an object (a section), got {}", origin, path, detail::message_dump(next));
     cur = &next;
   }
   return *cur;
@@ -60,14 +60,14 @@ void apply_wave_override(json& doc, const std::vector<std::string>& parts, const
   json& water = object_at(doc, parts, 1, origin);
   if (!water.contains("waves")) water["waves"] = list->get(Scene{});  // the default set
   json& waves = water["waves"];
-  if (!waves.is_array()) bad_input("{}: water.waves must be an array, got {}", origin, waves.dump());
+  if (!waves.is_array()) bad_input("{}: water.waves must be an array, got {}", origin, detail::message_dump(waves));
   size_t idx = std::stoul(parts[2]);
   if (idx > waves.size() || idx >= static_cast<size_t>(*list->rule.hi))
     bad_input("{}: index {} out of range: water.waves has {} entries (index {} appends one)", ctx,
               idx, waves.size(), waves.size());
   if (idx == waves.size()) waves.push_back(json::object());
   if (!waves[idx].is_object())
-    bad_input("{}: water.waves.{} must be an object, got {}", origin, idx, waves[idx].dump());
+    bad_input("{}: water.waves.{} must be an object, got {}", origin, idx, detail::message_dump(waves[idx]));
   waves[idx][parts[3]] = value;
 }
 } // namespace

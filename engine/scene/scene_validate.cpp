@@ -18,7 +18,7 @@ void walk(const json& obj, const std::string& prefix, const std::string& ctx) {
       check_value(f->rule, v, path, ctx);
     } else if (is_section(path)) {
       if (!v.is_object())
-        bad_input("{}: {} must be an object (a section), got {}", ctx, path, v.dump());
+        bad_input("{}: {} must be an object (a section), got {}", ctx, path, detail::message_dump(v));
       walk(v, path, ctx);
     } else {
       unknown_field(ctx, path);

@@ -70,6 +70,9 @@ set_tests_properties(cli.deterministic_sines cli.deterministic_fft PROPERTIES LA
 # bad input: exit 2, message naming file / field / value
 snell_cli_test(missing_scene 2 "no-such-scene.json" ${SNELL_BIN} render ${TMP}/no-such-scene.json --out ${TMP}/o)
 snell_cli_test(invalid_json 2 "broken.json:3:" ${SNELL_BIN} render ${TMP}/broken.json --out ${TMP}/o)
+# Found by fuzzing (tests/fuzz/regressions/scene/): a number past double range was an internal error.
+snell_cli_test(number_overflow 2 "number-overflow-8e308.json:1:[0-9]+: invalid JSON: number 8e308 is out of the range"
+               ${SNELL_BIN} render ${CMAKE_SOURCE_DIR}/tests/fuzz/regressions/scene/number-overflow-8e308.json --out ${TMP}/o)
 snell_cli_test(unknown_key 2 "unknown_key.json.*camera.fovy" ${SNELL_BIN} render ${TMP}/unknown_key.json --out ${TMP}/o)
 snell_cli_test(unknown_set_path 2 "camera.fovv" ${SNELL_BIN} render ${SCENE} --out ${TMP}/o --set camera.fovv=3)
 snell_cli_test(set_out_of_range 2 "render.exposure.*-1" ${SNELL_BIN} render ${SCENE} --out ${TMP}/o --set render.exposure=-1)
