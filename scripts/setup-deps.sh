@@ -15,6 +15,7 @@ PACKAGES=(
   libvkfft-dev libfftw3-dev
   xvfb xauth
   clang-14 libclang-rt-14-dev
+  python3
 )
 
 missing=()
