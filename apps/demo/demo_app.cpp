@@ -40,6 +40,8 @@ DemoApp::DemoApp(const DemoOptions& options)
                  uint32_t(opts_.height > 0 ? opts_.height : initial_.render.height)),
       camera_(initial_.camera),
       model_(initial_.water.model) {
+  // Per-pass times only where the device's timestamps are real (not lavapipe's).
+  stats_.show_per_pass(render::profiling_mode_for(ctx_) == render::PassTimingMode::Timestamps);
   const VkDevice dev = ctx_.device();
   VkCommandPoolCreateInfo pi{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
   pi.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;

@@ -22,8 +22,9 @@ std::string PassStats::summary() const {
   for (const auto& e : entries_) {
     const double mean = e.count ? e.gpu_ms / e.count : 0;
     total += mean;
-    s += fmt::format("{} {:.2f} | ", e.name, mean);
+    if (per_pass_) s += fmt::format("{} {:.2f} | ", e.name, mean);
   }
+  if (!per_pass_) return fmt::format("gpu {:.2f} ms (per-pass split: snell-bench-frame)", total);
   return s + fmt::format("gpu {:.2f} ms", total);
 }
 

@@ -13,7 +13,10 @@ public:
   void add(const std::vector<render::PassTiming>& frame);
   int frames() const { return frames_; }
   // "background 0.41 | water_waves 0.20 | ... | gpu 1.73 ms", means over the interval.
+  // Without a per-pass split (CPU drivers, whose timestamps are clock reads at
+  // queue flush and land on the wrong pass) only the frame's total is shown.
   std::string summary() const;
+  void show_per_pass(bool on) { per_pass_ = on; }
   void clear();
 
 private:
@@ -24,6 +27,7 @@ private:
   };
   std::vector<Entry> entries_;  // first-seen order
   int frames_ = 0;
+  bool per_pass_ = true;
 };
 
 } // namespace snell::demo
