@@ -75,7 +75,7 @@ glm::dvec3 sun_radiance(const SkyParams& p) {
   // Rayleigh + turbidity-scaled aerosol optical depths at ~ 680, 550, 440 nm.
   const glm::dvec3 tau = glm::dvec3(0.045, 0.097, 0.236) + (t - 1.0) * glm::dvec3(0.025, 0.030, 0.037);
   const glm::dvec3 transmittance = glm::exp(-tau * air_mass);
-  return 8.0e4 * transmittance;
+  return kSunRadianceTop * transmittance;
 }
 
 } // namespace snell::render

@@ -9,6 +9,7 @@ namespace snell::render {
 
 constexpr double kSkyScale = 0.05;             // kcd/m^2 -> snell radiance units
 constexpr double kSunAngularRadius = 0.004654; // rad (0.2667 degrees)
+constexpr double kSunRadianceTop = 8.0e4;      // the disk's radiance before the atmosphere (snell units)
 
 struct SkyParams {
   glm::dvec3 sun_direction{0, 1, 0};  // unit, toward the sun
