@@ -27,7 +27,9 @@ else
   seeds+=(tests/golden)
   [ -d "$assets/openexr-images" ] && seeds+=("$assets/openexr-images")
 fi
-export ASAN_OPTIONS="halt_on_error=1:detect_leaks=1"
+# A small quarantine: freed memory held by ASan (OpenEXR's buffers too) must not
+# trip libFuzzer's -rss_limit_mb by itself.
+export ASAN_OPTIONS="halt_on_error=1:detect_leaks=1:quarantine_size_mb=64"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
 export LSAN_OPTIONS="suppressions=$(pwd)/tests/sanitizers/lsan.supp"
 "build-fuzz/tests/fuzz/fuzz_$loader" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=1048576 \

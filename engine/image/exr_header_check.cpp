@@ -31,6 +31,39 @@ std::string core_message(exr_result_t rv) {
   return fmt::format("{} ({})", exr_get_default_error_message(rv), exr_get_error_code_as_string(rv));
 }
 
+// Walks the header's attribute table (name\0 type\0 int32 size, value) on
+// its own, before OpenEXR reads it: every declared size must fit in what is
+// left of the file. OpenEXRCore accepted, and the C++ reader then allocated,
+// a string attribute declaring 1.9 GB in a 2.5 KB file (found by fuzzing:
+// tests/fuzz/regressions/exr/).
+void check_attribute_sizes(std::ifstream& in, const fs::path& file, uint64_t file_bytes, bool long_names) {
+  const size_t max_name = long_names ? 255 : 31;
+  auto read_cstr = [&](const char* what) {
+    std::string s;
+    for (char ch; s.size() <= max_name;) {
+      if (!in.get(ch)) bad_input("EXR file '{}' is damaged: the header ends inside an attribute {}", file.string(), what);
+      if (ch == '\0') return s;
+      s.push_back(ch);
+    }
+    bad_input("EXR file '{}' is damaged: an attribute {} is longer than {} characters", file.string(), what, max_name);
+  };
+  for (int count = 0;; ++count) {
+    if (count > 100000) bad_input("EXR file '{}' is damaged: more than 100000 header attributes", file.string());
+    const std::string name = read_cstr("name");
+    if (name.empty()) return;  // end of the header
+    read_cstr("type");
+    unsigned char b[4];
+    if (!in.read(reinterpret_cast<char*>(b), 4))
+      bad_input("EXR file '{}' is damaged: attribute '{}' has no size", file.string(), name);
+    const int32_t size = int32_t(uint32_t(b[0]) | uint32_t(b[1]) << 8 | uint32_t(b[2]) << 16 | uint32_t(b[3]) << 24);
+    const uint64_t at = uint64_t(in.tellg());
+    if (size < 0 || uint64_t(size) > file_bytes - std::min(file_bytes, at))
+      bad_input("EXR file '{}' is damaged: attribute '{}' declares {} bytes but only {} remain in the file",
+                file.string(), name, size, file_bytes - std::min(file_bytes, at));
+    in.seekg(size, std::ios::cur);
+  }
+}
+
 void check_file_and_magic(const fs::path& file, const ExrLimits& limits, ExrHeaderInfo& info) {
   std::error_code ec;
   const auto st = fs::status(file, ec);
@@ -55,6 +88,7 @@ void check_file_and_magic(const fs::path& file, const ExrLimits& limits, ExrHead
   if (flags & 0x800) bad_input("EXR file '{}' holds deep data, which is not supported", file.string());
   if (flags & ~uint32_t(0x200 | 0x400 | 0x1000))
     bad_input("EXR file '{}' is damaged: unknown version flags 0x{:08x}", file.string(), flags);
+  check_attribute_sizes(in, file, info.file_bytes, (flags & 0x400) != 0);
 }
 
 } // namespace

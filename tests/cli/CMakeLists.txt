@@ -70,6 +70,11 @@ set_tests_properties(cli.deterministic_sines cli.deterministic_fft PROPERTIES LA
 # bad input: exit 2, message naming file / field / value
 snell_cli_test(missing_scene 2 "no-such-scene.json" ${SNELL_BIN} render ${TMP}/no-such-scene.json --out ${TMP}/o)
 snell_cli_test(invalid_json 2 "broken.json:3:" ${SNELL_BIN} render ${TMP}/broken.json --out ${TMP}/o)
+# Found by fuzzing (tests/fuzz/regressions/exr/): a 2.5 KB EXR whose 'owner' attribute declares 1.9 GB
+# made the reader allocate it (1.65 s, 1.9 GB resident); refused from the header now, at once.
+snell_fast_test(exr_attribute_larger_than_file "attribute 'owner' declares 1933541415 bytes but only [0-9]+ remain"
+                ${SNELL_BIN} render ${SCENE} --out ${TMP}/o --size 32x16 --set environment.type=exr
+                "--set" "environment.path=${CMAKE_SOURCE_DIR}/tests/fuzz/regressions/exr/owner-attribute-1.9GB.exr")
 # Found by fuzzing (tests/fuzz/regressions/scene/): a number past double range was an internal error.
 snell_cli_test(number_overflow 2 "number-overflow-8e308.json:1:[0-9]+: invalid JSON: number 8e308 is out of the range"
                ${SNELL_BIN} render ${CMAKE_SOURCE_DIR}/tests/fuzz/regressions/scene/number-overflow-8e308.json --out ${TMP}/o)
