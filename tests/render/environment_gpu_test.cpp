@@ -74,17 +74,6 @@ struct ReferenceEnvmap {
   Imf::Array2D<Imf::Rgba> pixels;
 };
 
-// The ray through pixel (x, y) of a w x h image for a camera at `eye` looking at
-// `target` with up hint +Y and vertical field of view fov (deg): right-handed,
-// row 0 at the top.
-glm::dvec3 pixel_ray(glm::dvec3 eye, glm::dvec3 target, double fov_deg, int w, int h, int x, int y) {
-  const glm::dvec3 forward = glm::normalize(target - eye);
-  const glm::dvec3 right = glm::normalize(glm::cross(forward, glm::dvec3(0, 1, 0)));
-  const glm::dvec3 up = glm::cross(right, forward);
-  const double t = std::tan(fov_deg * M_PI / 360.0), aspect = double(w) / h;
-  const double sx = (2.0 * (x + 0.5) / w - 1.0) * t * aspect, sy = (1.0 - 2.0 * (y + 0.5) / h) * t;
-  return glm::normalize(forward + sx * right + sy * up);
-}
 
 class EnvironmentGpuTest : public VulkanTest {
 protected:
@@ -100,7 +89,7 @@ protected:
     std::vector<double> d;
     for (int y = 0; y < 48; ++y)
       for (int x = 0; x < 64; ++x) {
-        glm::dvec3 dir = pixel_ray(sc.camera.position, sc.camera.target, sc.camera.fov_y_deg, 64, 48, x, y);
+        glm::dvec3 dir = pixel_ray(sc.camera.position, sc.camera.target, sc.camera.up, sc.camera.fov_y_deg, 64, 48, x, y);
         if (mirror) dir.x = -dir.x;
         const glm::dvec3 ref = env.lookup(dir);
         double e = 0;

@@ -78,14 +78,9 @@ protected:
     return r.capture(0.0).radiance;
   }
 
-  // The ray through pixel (x, y) of a camera looking along +-Y with up hint +Z.
+  // The ray through pixel (x, y) of the camera render() sets up.
   static glm::dvec3 ray(double cam_y, double fov_deg, uint32_t x, uint32_t y) {
-    const glm::dvec3 forward(0, cam_y > 0 ? -1 : 1, 0), up_hint(0, 0, 1);
-    const glm::dvec3 right = glm::normalize(glm::cross(forward, up_hint));
-    const glm::dvec3 up = glm::cross(right, forward);
-    const double t = std::tan(fov_deg * M_PI / 360.0);
-    const double sx = (2.0 * (x + 0.5) / kSize - 1.0) * t, sy = (1.0 - 2.0 * (y + 0.5) / kSize) * t;  // row 0 on top
-    return glm::normalize(forward + sx * right + sy * up);
+    return pixel_ray({0, cam_y, 0}, {0, cam_y > 0 ? 0.0 : 1.0, 0}, {0, 0, 1}, fov_deg, kSize, kSize, int(x), int(y));
   }
 
   static constexpr uint32_t kSize = 64;

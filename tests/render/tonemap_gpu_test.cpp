@@ -4,7 +4,9 @@
 // out here in double. For an _UNORM display the shader encodes; for an _SRGB
 // one the attachment does (kEncodeSrgb = false). Tolerance: one 8-bit step
 // (rounding of a float result; measured at most 1).
+#include "engine/render/external_states.hpp"
 #include "engine/render/renderer.hpp"
+#include "passes/capture_pass.hpp"
 #include "tests/render/render_test_util.hpp"
 #include "tests/support/vulkan_fixture.hpp"
 
@@ -40,23 +42,18 @@ protected:
                                        {VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT,
                                         VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL}};
     r.display_frame(0.5, target, render::PassTimingMode::Timestamps);
+    // Read the display back through the graph (capture pass, host-read final state).
     vk::Buffer rb(ctx(), VkDeviceSize(w) * h * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::MemoryUse::Readback,
                   "test display readback");
-    ctx().submit_and_wait([&](VkCommandBuffer cmd) {
-      VkBufferImageCopy region{};
-      region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-      region.imageExtent = {w, h, 1};
-      vkCmdCopyImageToBuffer(cmd, display.get(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, rb.get(), 1, &region);
-      VkMemoryBarrier2 to_host{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
-      to_host.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
-      to_host.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
-      to_host.dstStageMask = VK_PIPELINE_STAGE_2_HOST_BIT;
-      to_host.dstAccessMask = VK_ACCESS_2_HOST_READ_BIT;
-      VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-      dep.memoryBarrierCount = 1;
-      dep.pMemoryBarriers = &to_host;
-      vkCmdPipelineBarrier2(cmd, &dep);
-    });
+    graph::Graph g;
+    auto img = g.import_image("display", {format, w, h}, target.final_state, target.final_state, false);
+    auto buf = g.import_buffer("display_readback", {rb.size()}, {}, render::kHostRead, true);
+    passes::add_capture_pass(g, img, buf, w, h);
+    const auto compiled = g.compile();
+    render::Executor ex(ctx());
+    ex.bind_image(img, display.get(), spec);
+    ex.bind_buffer(buf, rb.get());
+    ctx().submit_and_wait([&](VkCommandBuffer cmd) { ex.record(g, compiled, cmd); });
     rb.invalidate();
     std::vector<uint8_t> px(size_t(w) * h * 4);
     std::memcpy(px.data(), rb.mapped(), px.size());
