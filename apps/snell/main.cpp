@@ -1,6 +1,7 @@
 // snell: command-line front end. `snell --help` lists the subcommands.
 // Exit codes: 0 success, 1 internal error, 2 bad input or unsupported device
 // request, 3 validation messages under --validate.
+#include "engine/core/guarded_main.hpp"
 #include "apps/snell/commands.hpp"
 #include "engine/core/error.hpp"
 
@@ -31,18 +32,13 @@ int main(int argc, char** argv) {
     return argc < 2 ? 2 : 0;
   }
   const std::string_view cmd = argv[1];
-  try {
+  const std::string program = fmt::format("snell {}", cmd);
+  return snell::guarded_main(program.c_str(), [&] {
     if (cmd == "render") return snell::app::render_command(argc - 1, argv + 1);
     if (cmd == "devices") return snell::app::devices_command(argc - 1, argv + 1);
     if (cmd == "water") return snell::app::water_command(argc - 1, argv + 1);
     if (cmd == "scene-fields") return snell::app::scene_fields_command(argc - 1, argv + 1);
     fmt::print(stderr, "snell: unknown command '{}'\n\n{}", cmd, kUsage);
     return 2;
-  } catch (const snell::Error& e) {
-    fmt::print(stderr, "snell {}: error: {}\n", cmd, e.what());
-    return e.exit_code();
-  } catch (const std::exception& e) {
-    fmt::print(stderr, "snell {}: internal error: {}\n", cmd, e.what());
-    return 1;
-  }
+  });
 }

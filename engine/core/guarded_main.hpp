@@ -5,6 +5,7 @@
 #include "engine/core/error.hpp"
 
 #include <exception>
+#include <string_view>
 #include <fmt/format.h>
 
 namespace snell {
@@ -14,7 +15,10 @@ int guarded_main(const char* program, Run&& run) {
   try {
     return run();
   } catch (const Error& e) {
-    fmt::print(stderr, "{}: error: {}\n", program, e.what());
+    // A message that already names the program (the parser's do) is not prefixed twice.
+    std::string_view what = e.what(), name = program;
+    if (what.substr(0, name.size() + 2) == fmt::format("{}: ", name)) what.remove_prefix(name.size() + 2);
+    fmt::print(stderr, "{}: error: {}\n", program, what);
     return e.exit_code();
   } catch (const std::exception& e) {
     fmt::print(stderr, "{}: internal error: {}\n", program, e.what());

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
 #include "engine/core/error.hpp"
@@ -64,53 +65,118 @@ const FlagSpec* Parser::find(std::string_view name) const {
   return nullptr;
 }
 
+namespace {
+
+// The option named at the start of a CLI11 message ("--out: 1 required FILE missing").
+std::string option_in_message(std::string_view what) {
+  size_t colon = what.find(':');
+  if (colon == std::string_view::npos || what.substr(0, 2) != "--") return {};
+  return std::string(what.substr(2, colon - 2));
+}
+
+// A switch's value when given bare; anything else means "--switch=VALUE".
+constexpr const char* kBareSwitch = "(snell: bare switch)";
+
+} // namespace
+
+// Tokenizing, "--name=VALUE", "--" and option lookup are CLI11's; the checks
+// it leaves to us (repeats, switch values, required positionals) and every
+// message stay snell's, so each error names the program and the argument.
 Args Parser::parse(const std::vector<std::string>& argv) const {
-  Args out;
-  bool only_positionals = false;
-  for (size_t i = 0; i < argv.size(); ++i) {
-    const std::string& a = argv[i];
-    if (!only_positionals && (a == "--help" || a == "-h")) {
-      out.help = true;
-      return out;
+  CLI::App app{description_, program_};
+  app.allow_extras(true);  // unknown options and extra arguments are reported below, in order
+  app.set_help_flag("-h,--help", "show this help and exit");
+
+  std::vector<std::vector<std::string>> flag_values(flags_.size());
+  for (size_t i = 0; i < flags_.size(); ++i) {
+    const FlagSpec& f = flags_[i];
+    if (f.placeholder.empty()) {
+      app.add_flag("--" + f.name + "{" + kBareSwitch + "}", flag_values[i], f.help);
+    } else {
+      app.add_option("--" + f.name, flag_values[i], f.help)
+          ->type_name(f.placeholder)
+          ->expected(1)
+          ->allow_extra_args(false)
+          ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
     }
-    if (!only_positionals && a == "--") {
-      only_positionals = true;
-      continue;
-    }
-    if (!only_positionals && a.size() > 1 && a[0] == '-') {
-      if (a.size() < 3 || a[1] != '-')
-        bad_input("{}: unknown option '{}' (see {} --help)", program_, a, program_);
-      size_t eq = a.find('=');
-      std::string name = a.substr(2, eq == std::string::npos ? std::string::npos : eq - 2);
-      const FlagSpec* f = find(name);
-      if (!f) bad_input("{}: unknown option '--{}' (see {} --help)", program_, name, program_);
-      if (!f->repeatable && out.flags_.count(name))
-        bad_input("{}: option '--{}' given more than once", program_, name);
-      auto& vals = out.flags_[name];
-      if (f->placeholder.empty()) {
-        if (eq != std::string::npos)
-          bad_input("{}: option '--{}' takes no value, got '{}'", program_, name, a.substr(eq + 1));
-        continue;
-      }
-      if (eq != std::string::npos) {
-        vals.push_back(a.substr(eq + 1));
-      } else {
-        if (i + 1 >= argv.size())
-          bad_input("{}: option '--{}' needs a value {}", program_, name, f->placeholder);
-        vals.push_back(argv[++i]);
-      }
-      continue;
-    }
-    size_t k = out.positionals_.size();
-    if (k >= positionals_.size() && !positionals_.empty() && positionals_.back().repeats) k = positionals_.size() - 1;
-    else if (k >= positionals_.size())
-      bad_input("{}: unexpected argument '{}' (see {} --help)", program_, a, program_);
-    out.named_[positionals_[k].name] = a;
-    out.positionals_.push_back(a);
   }
-  for (size_t k = out.positionals_.size(); k < positionals_.size(); ++k)
-    if (positionals_[k].required)
-      bad_input("{}: missing argument <{}> (see {} --help)", program_, positionals_[k].name, program_);
+  std::vector<std::vector<std::string>> pos_values(positionals_.size());
+  for (size_t k = 0; k < positionals_.size(); ++k) {
+    CLI::Option* o = app.add_option(positionals_[k].name, pos_values[k], positionals_[k].help);
+    if (!positionals_[k].repeats) o->expected(1)->allow_extra_args(false);
+  }
+
+  // "--name=" with nothing after it: CLI11 would take the next word as the value.
+  for (const std::string& a : argv) {
+    if (a == "--") break;
+    if (a.size() < 4 || a.compare(0, 2, "--") != 0 || a.back() != '=' || a.find('=') != a.size() - 1) continue;
+    std::string name = a.substr(2, a.size() - 3);
+    if (const FlagSpec* f = find(name)) {
+      if (f->placeholder.empty()) bad_input("{}: option '--{}' takes no value, got ''", program_, name);
+      bad_input("{}: option '--{}' needs a value {}", program_, name, f->placeholder);
+    }
+  }
+
+  std::vector<std::string> reversed(argv.rbegin(), argv.rend());  // CLI11 consumes from the back
+  try {
+    app.parse(reversed);
+  } catch (const CLI::CallForHelp&) {
+    Args help;
+    help.help = true;
+    return help;
+  } catch (const CLI::ArgumentMismatch& e) {
+    std::string name = option_in_message(e.what());
+    if (const FlagSpec* f = find(name); f && !f->placeholder.empty())
+      bad_input("{}: option '--{}' needs a value {}", program_, name, f->placeholder);
+    bad_input("{}: {} (see {} --help)", program_, e.what(), program_);
+  } catch (const CLI::ParseError& e) {
+    bad_input("{}: {} (see {} --help)", program_, e.what(), program_);
+  }
+
+  // What CLI11 did not match, and dash words it took as arguments ("---x", "-5"):
+  // the first one on the command line is reported. After "--" everything is an argument.
+  auto dashdash = std::find(argv.begin(), argv.end(), "--");
+  auto first_bad = argv.end();
+  auto note = [&](const std::string& token, bool only_if_dashed) {
+    auto at = std::find(argv.begin(), argv.end(), token);
+    bool dashed = token.size() > 1 && token[0] == '-' && at < dashdash;
+    if ((dashed || !only_if_dashed) && at < first_bad) first_bad = at;
+  };
+  for (const std::string& extra : app.remaining())
+    if (extra != "--") note(extra, false);  // CLI11 hands the separator back with allow_extras
+  for (const auto& values : pos_values)
+    for (const std::string& v : values) note(v, true);
+  if (first_bad != argv.end()) {
+    const std::string& t = *first_bad;
+    if (t.size() < 2 || t[0] != '-' || first_bad > dashdash)
+      bad_input("{}: unexpected argument '{}' (see {} --help)", program_, t, program_);
+    if (t.size() < 3 || t[1] != '-' || t[2] == '-')
+      bad_input("{}: unknown option '{}' (see {} --help)", program_, t, program_);
+    bad_input("{}: unknown option '--{}' (see {} --help)", program_, t.substr(2, t.find('=') - 2), program_);
+  }
+
+  Args out;
+  for (size_t i = 0; i < flags_.size(); ++i) {
+    const FlagSpec& f = flags_[i];
+    std::vector<std::string>& vals = flag_values[i];
+    if (vals.empty()) continue;
+    if (!f.repeatable && vals.size() > 1) bad_input("{}: option '--{}' given more than once", program_, f.name);
+    if (f.placeholder.empty()) {
+      for (const std::string& v : vals)
+        if (v != kBareSwitch) bad_input("{}: option '--{}' takes no value, got '{}'", program_, f.name, v);
+      vals.clear();
+    }
+    out.flags_[f.name] = std::move(vals);
+  }
+  for (size_t k = 0; k < positionals_.size(); ++k) {
+    if (pos_values[k].empty()) {
+      if (positionals_[k].required)
+        bad_input("{}: missing argument <{}> (see {} --help)", program_, positionals_[k].name, program_);
+      continue;
+    }
+    out.named_[positionals_[k].name] = pos_values[k].back();
+    for (std::string& v : pos_values[k]) out.positionals_.push_back(std::move(v));
+  }
   return out;
 }
 

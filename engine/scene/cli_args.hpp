@@ -1,7 +1,7 @@
 #pragma once
-// A tiny command-line parser shared by every snell command. Flags and
-// positionals are declared once; usage() (--help / -h) is generated from
-// the declarations. Errors are snell::Error BadInput naming the flag.
+// The command-line parser shared by every snell command, on top of CLI11.
+// Flags and positionals are declared once; usage() (--help / -h) is generated
+// from the declarations. Errors are snell::Error BadInput naming the flag.
 #include <map>
 #include <optional>
 #include <string>

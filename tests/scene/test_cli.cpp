@@ -66,6 +66,15 @@ TEST(CliParser, ParsesFlagsAndPositionals) {
   EXPECT_EQ(a.positional("scene"), "s.json");
 }
 
+TEST(CliParser, RepeatedPositionalTakesTheRest) {
+  Parser p("snell-bench-frame", "");
+  p.flag("frames", "N", "frames").repeated_positional("scene", "scenes");
+  Args a = p.parse({"x.json", "--frames", "3", "y.json", "z.json"});
+  EXPECT_EQ(a.positionals(), (std::vector<std::string>{"x.json", "y.json", "z.json"}));
+  EXPECT_EQ(a.get("frames"), "3");
+  EXPECT_TRUE(p.parse({}).positionals().empty());  // zero is allowed
+}
+
 TEST(CliParser, HelpIsGeneratedFromDeclarations) {
   for (const char* h : {"--help", "-h"}) {
     Args a = make().parse({"s.json", h, "--bogus"});  // help wins over later errors
@@ -96,6 +105,21 @@ TEST(CliParser, ErrorsNameTheOffendingArgument) {
   m = error_of([] { make().parse({}); });
   expect_contains(m, {"missing argument <scene>"});
   m = error_of([] { make().parse({"a", "b", "c"}); });
+  expect_contains(m, {"unexpected argument 'c'"});
+  // Cases where CLI11 alone would differ: each keeps snell's reading and message.
+  m = error_of([] { make().parse({"---out", "x", "s.json"}); });
+  expect_contains(m, {"unknown option '---out'"});
+  m = error_of([] { make().parse({"-5", "s.json"}); });
+  expect_contains(m, {"unknown option '-5'"});
+  m = error_of([] { make().parse({"--bogus=3", "s.json"}); });
+  expect_contains(m, {"unknown option '--bogus'"});
+  m = error_of([] { make().parse({"--out=", "s.json"}); });  // must not swallow s.json
+  expect_contains(m, {"'--out'", "needs a value", "FILE"});
+  m = error_of([] { make().parse({"--verbose=", "s.json"}); });
+  expect_contains(m, {"'--verbose'", "no value"});
+  m = error_of([] { make().parse({"s.json", "--", "-d", "-e"}); });
+  expect_contains(m, {"unexpected argument '-e'"});
+  m = error_of([] { make().parse({"a", "b", "c", "-x"}); });  // the first problem on the line
   expect_contains(m, {"unexpected argument 'c'"});
 }
 
