@@ -8,6 +8,7 @@
 // barriers stay valid across submissions to the one queue.
 #include "engine/render/executor.hpp"
 
+#include <optional>
 #include <vector>
 
 namespace snell::render {
@@ -23,8 +24,12 @@ struct SubmittedFrame {
 };
 
 // Records and submits the frame (its imported resources already bound to the
-// executor) and waits for it.
+// executor) and waits for it. With PerPassSubmit and `alone`, only that pass
+// is timed, in a submission of its own between one for the passes before it
+// and one for the rest (the others' gpu_ms are 0): the check that splitting
+// every pass does not change what each costs.
 SubmittedFrame submit_frame(const vk::Context& ctx, Executor& executor, const graph::Graph& g,
-                            const graph::CompiledGraph& c, PassTimingMode mode);
+                            const graph::CompiledGraph& c, PassTimingMode mode,
+                            std::optional<uint32_t> alone = std::nullopt);
 
 } // namespace snell::render

@@ -240,10 +240,10 @@ SubmittedFrame Renderer::display_frame(double t, const DisplayTarget& display, P
   return submit_frame(ctx_, executor_, frame.graph, frame.compiled, timing);
 }
 
-FrameCapture Renderer::capture(double t, PassTimingMode timing) {
+FrameCapture Renderer::capture(double t, PassTimingMode timing, std::optional<uint32_t> alone) {
   auto frame = build_frame(t, true, std::nullopt);
   bind(frame);
-  auto submitted = submit_frame(ctx_, executor_, frame.graph, frame.compiled, timing);
+  auto submitted = submit_frame(ctx_, executor_, frame.graph, frame.compiled, timing, alone);
   FrameCapture out;
   out.timing = timing;
   out.passes = std::move(submitted.passes);

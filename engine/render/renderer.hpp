@@ -74,7 +74,9 @@ public:
   void record(FrameGraph& frame, VkCommandBuffer cmd);
   // Headless: build, record, submit, wait, read back. With PerPassSubmit each
   // pass is its own submission and its gpu_ms is that submission's wall clock.
-  FrameCapture capture(double t, PassTimingMode timing = PassTimingMode::Timestamps);
+  // With `alone` (PerPassSubmit only) just that pass is timed, on its own.
+  FrameCapture capture(double t, PassTimingMode timing = PassTimingMode::Timestamps,
+                       std::optional<uint32_t> alone = std::nullopt);
 
   // Build, record, submit and wait for a frame that ends in `display` (what the
   // demo presents, without the present): no capture, the tonemap pass kept.

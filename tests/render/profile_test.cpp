@@ -1,6 +1,7 @@
 // The per-pass-submit profiling mode (engine/render/frame_submit.hpp): its
 // per-pass times add up to the wall clock of the same frame submitted whole,
-// the rule that makes them honest on CPU drivers. Medians over frames, the two
+// and each matches its pass timed alone: the rules that make them honest on
+// CPU drivers. Medians over frames, the two
 // modes interleaved so that machine load hits both alike.
 //
 // At 1280x720 on lavapipe the sum is within 1-6% of the whole frame. At small
@@ -39,6 +40,39 @@ TEST_F(ProfileTest, PerPassTimesSumToTheFrameWallClock) {
     if (i >= 2) ratios.push_back(s / a.frame_ms);  // after warm-up
   }
   EXPECT_NEAR(median(ratios), 1.0, 0.10) << "median of (sum of per-pass times / whole-frame wall clock)";
+}
+
+// Splitting the frame at every pass must not change what a pass costs: each
+// pass's per-pass-submit time matches the same pass timed alone (the passes
+// before it in one submission, it in its own, the rest in a third) within 20%.
+// Medians of back-to-back pairs, as above.
+TEST_F(ProfileTest, EachPassMatchesItselfTimedAlone) {
+  render::Renderer r(ctx(), default_scene(1280, 720));
+  for (int i = 0; i < 2; ++i) r.capture(1.0, render::PassTimingMode::PerPassSubmit);  // warm-up
+  const size_t n = r.capture(1.0, render::PassTimingMode::PerPassSubmit).passes.size();
+  ASSERT_GT(n, 2u);
+  for (uint32_t k = 0; k < n; ++k) {
+    std::vector<double> split, alone, ratios;
+    std::string name;
+    for (int i = 0; i < 9; ++i) {
+      const double t = 1.0 + i / 60.0;
+      auto a = r.capture(t, render::PassTimingMode::PerPassSubmit);
+      auto b = r.capture(t, render::PassTimingMode::PerPassSubmit, k);
+      name = b.passes[k].name;
+      for (uint32_t j = 0; j < n; ++j)
+        if (j != k) {
+          EXPECT_EQ(b.passes[j].gpu_ms, 0.0) << b.passes[j].name << ": only the lone pass is timed";
+        }
+      ASSERT_GT(b.passes[k].gpu_ms, 0.0) << name;
+      split.push_back(a.passes[k].gpu_ms);
+      alone.push_back(b.passes[k].gpu_ms);
+      ratios.push_back(a.passes[k].gpu_ms / b.passes[k].gpu_ms);
+    }
+    const double m = median(ratios);
+    std::printf("  %-16s per-pass-submit %7.3f ms, alone %7.3f ms, ratio %.3f\n", name.c_str(), median(split),
+                median(alone), m);
+    EXPECT_NEAR(m, 1.0, 0.20) << name << ": median of (per-pass-submit time / time alone)";
+  }
 }
 
 TEST_F(ProfileTest, CpuDriversProfileByPerPassSubmission) {
