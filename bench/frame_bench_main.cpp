@@ -71,9 +71,9 @@ nlohmann::json bench_scene(const vk::Context& ctx, const fs::path& path, const c
   for (int i = 0; i < o.warmup + o.frames; ++i) {
     const double t = 1.0 + i / 60.0;
     fmt::print(stderr, "\r  {} {}x{} frame {}/{}   ", name, size.width, size.height, i + 1, o.warmup + o.frames);
-    auto whole = r.capture(t, render::PassTimingMode::Timestamps);
+    auto whole = r.capture(t, render::whole_frame_mode_for(ctx));
     auto prof = r.capture(t, o.mode);
-    auto shown = r.display_frame(t, target, render::PassTimingMode::Timestamps);
+    auto shown = r.display_frame(t, target, render::whole_frame_mode_for(ctx));
     auto shown_prof = r.display_frame(t, target, o.mode);
     if (i < o.warmup) continue;
     frame_ms.push_back(whole.frame_ms);

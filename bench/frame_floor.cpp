@@ -30,7 +30,7 @@ FloorTimes time_floor(const vk::Context& ctx, uint32_t width, uint32_t height, r
   std::vector<double> pass_ms, frame_ms;
   for (int i = 0; i < warmup + frames; ++i) {
     auto a = render::submit_frame(ctx, executor, one, one_c, mode);
-    auto b = render::submit_frame(ctx, executor, six, six_c, render::PassTimingMode::Timestamps);
+    auto b = render::submit_frame(ctx, executor, six, six_c, render::whole_frame_mode_for(ctx));
     if (i < warmup) continue;
     pass_ms.push_back(a.passes.at(0).gpu_ms);
     frame_ms.push_back(b.frame_ms);

@@ -59,7 +59,7 @@ int render_command(int argc, const char* const* argv) {
   opts.device = args.get("device");
   vk::Context ctx(opts);
   render::Renderer renderer(ctx, scene);
-  const auto timing = args.has("profile") ? render::profiling_mode_for(ctx) : render::PassTimingMode::Timestamps;
+  const auto timing = args.has("profile") ? render::profiling_mode_for(ctx) : render::whole_frame_mode_for(ctx);
   for (auto& w : renderer.warnings()) fmt::print(stderr, "warning: {}\n", w);
 
   std::filesystem::create_directories(out_dir);
@@ -98,7 +98,10 @@ int render_command(int argc, const char* const* argv) {
   pj["timing"] = render::to_string(timing);
   pj["passes"] = nlohmann::json::array();
   for (auto& pt : last.passes)
-    pj["passes"].push_back({{"name", pt.name}, {"queue", queue_name(pt.queue)}, {"gpu_ms", median(gpu[pt.name])},
+    pj["passes"].push_back({{"name", pt.name},
+                            {"queue", queue_name(pt.queue)},
+                            {"gpu_ms", timing == render::PassTimingMode::None ? nlohmann::json(nullptr)
+                                                                               : nlohmann::json(median(gpu[pt.name]))},
                             {"cpu_ms", median(cpu[pt.name])}});
   pj["culled"] = last.culled;
   if (scene.water.enabled)

@@ -190,8 +190,8 @@ void Executor::finish(VkCommandBuffer cmd) {
   compiled_ = nullptr;
 }
 
-void Executor::record(const graph::Graph& g, const graph::CompiledGraph& c, VkCommandBuffer cmd) {
-  begin(g, c, cmd);
+void Executor::record(const graph::Graph& g, const graph::CompiledGraph& c, VkCommandBuffer cmd, bool timestamps) {
+  begin(g, c, cmd, timestamps);
   for (uint32_t i = 0; i < c.passes.size(); ++i) record_pass(i, cmd);
   finish(cmd);
 }

@@ -18,7 +18,7 @@ namespace snell::render {
 struct PassTiming {
   std::string name;
   graph::QueueType queue;
-  double gpu_ms = 0;  // from vkCmdWriteTimestamp2 around the pass
+  double gpu_ms = 0;  // per the timing mode (frame_submit.hpp); 0 when the frame had none
   double cpu_ms = 0;  // time to record the pass's commands
 };
 
@@ -35,12 +35,13 @@ public:
   // begin(), record_pass(i) for every i, finish(). The three may go into
   // different command buffers submitted in order to the one queue (the
   // per-pass-submit profiling mode); the graph's barriers stay valid across
-  // submissions. timestamps = false records no queries (wall-clock timing).
-  void begin(const graph::Graph& g, const graph::CompiledGraph& c, VkCommandBuffer cmd, bool timestamps = true);
+  // submissions. timestamps = false records no queries: on a CPU driver they
+  // are not GPU times, and each costs a flush.
+  void begin(const graph::Graph& g, const graph::CompiledGraph& c, VkCommandBuffer cmd, bool timestamps);
   void record_pass(uint32_t i, VkCommandBuffer cmd);
   void finish(VkCommandBuffer cmd);
   // All of the above into one command buffer.
-  void record(const graph::Graph& g, const graph::CompiledGraph& c, VkCommandBuffer cmd);
+  void record(const graph::Graph& g, const graph::CompiledGraph& c, VkCommandBuffer cmd, bool timestamps = false);
   // Per-pass timings of the last recorded frame; call after its submission
   // completed. gpu_ms comes from the timestamps (0 if begin() had none).
   std::vector<PassTiming> timings() const;

@@ -2,10 +2,17 @@
 
 #include <chrono>
 
+#include "engine/vk/check.hpp"
+
 namespace snell::render {
 
 const char* to_string(PassTimingMode m) {
-  return m == PassTimingMode::PerPassSubmit ? "per-pass-submit" : "timestamps";
+  switch (m) {
+    case PassTimingMode::None: return "none";
+    case PassTimingMode::Timestamps: return "timestamps";
+    case PassTimingMode::PerPassSubmit: return "per-pass-submit";
+  }
+  return "?";
 }
 
 PassTimingMode profiling_mode_for(const vk::Context& ctx) {
@@ -13,16 +20,74 @@ PassTimingMode profiling_mode_for(const vk::Context& ctx) {
   return cpu || !ctx.features().timestamps ? PassTimingMode::PerPassSubmit : PassTimingMode::Timestamps;
 }
 
+PassTimingMode whole_frame_mode_for(const vk::Context& ctx) {
+  return profiling_mode_for(ctx) == PassTimingMode::Timestamps ? PassTimingMode::Timestamps : PassTimingMode::None;
+}
+
+namespace {
+
+// Command buffers recorded up front, then submitted one at a time, each timed
+// from vkQueueSubmit2 to its fence: recording, allocation and fence creation
+// stay out of the times.
+class TimedSubmissions {
+public:
+  TimedSubmissions(const vk::Context& ctx, uint32_t count) : ctx_(ctx), cmds_(count) {
+    VkCommandPoolCreateInfo pci{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
+    pci.flags = VK_COMMAND_POOL_CREATE_TRANSIENT_BIT;
+    pci.queueFamilyIndex = ctx.queue_family();
+    VkCommandPool pool;
+    SNELL_VK(vkCreateCommandPool(ctx.device(), &pci, nullptr, &pool));
+    pool_ = vk::UniqueCommandPool(ctx.device(), pool);
+    VkCommandBufferAllocateInfo ai{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
+    ai.commandPool = pool_;
+    ai.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+    ai.commandBufferCount = count;
+    SNELL_VK(vkAllocateCommandBuffers(ctx.device(), &ai, cmds_.data()));  // freed with the pool
+    VkFenceCreateInfo fci{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+    VkFence f;
+    SNELL_VK(vkCreateFence(ctx.device(), &fci, nullptr, &f));
+    fence_ = vk::UniqueFence(ctx.device(), f);
+  }
+  template <typename Record>
+  void record(uint32_t i, Record&& body) {
+    VkCommandBufferBeginInfo bi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+    bi.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
+    SNELL_VK(vkBeginCommandBuffer(cmds_[i], &bi));
+    body(cmds_[i]);
+    SNELL_VK(vkEndCommandBuffer(cmds_[i]));
+  }
+  // Submits command buffer i and waits; returns the ms from submit to fence.
+  double submit(uint32_t i) {
+    VkFence f = fence_;
+    SNELL_VK(vkResetFences(ctx_.device(), 1, &f));
+    VkCommandBufferSubmitInfo cbi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
+    cbi.commandBuffer = cmds_[i];
+    VkSubmitInfo2 si{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
+    si.commandBufferInfoCount = 1;
+    si.pCommandBufferInfos = &cbi;
+    const auto t0 = std::chrono::steady_clock::now();
+    SNELL_VK(vkQueueSubmit2(ctx_.queue(), 1, &si, f));
+    SNELL_VK(vkWaitForFences(ctx_.device(), 1, &f, VK_TRUE, UINT64_MAX));
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  }
+
+private:
+  const vk::Context& ctx_;
+  vk::UniqueCommandPool pool_;
+  std::vector<VkCommandBuffer> cmds_;
+  vk::UniqueFence fence_;
+};
+
+} // namespace
+
 SubmittedFrame submit_frame(const vk::Context& ctx, Executor& executor, const graph::Graph& g,
                             const graph::CompiledGraph& c, PassTimingMode mode, std::optional<uint32_t> alone) {
-  using clock = std::chrono::steady_clock;
-  auto ms_since = [](clock::time_point t) { return std::chrono::duration<double, std::milli>(clock::now() - t).count(); };
   SubmittedFrame out;
-  const auto t0 = clock::now();
   const uint32_t n = uint32_t(c.passes.size());
-  if (mode == PassTimingMode::Timestamps || n == 0) {
-    ctx.submit_and_wait([&](VkCommandBuffer cmd) { executor.record(g, c, cmd); });
-    out.frame_ms = ms_since(t0);
+  if (mode != PassTimingMode::PerPassSubmit || n == 0) {
+    TimedSubmissions one(ctx, 1);
+    one.record(0, [&](VkCommandBuffer cmd) { executor.record(g, c, cmd, mode == PassTimingMode::Timestamps); });
+    out.frame_ms = one.submit(0);
     out.passes = executor.timings();
     return out;
   }
@@ -36,19 +101,21 @@ SubmittedFrame submit_frame(const vk::Context& ctx, Executor& executor, const gr
   } else {
     for (uint32_t i = 1; i <= n; ++i) span_end.push_back(i);
   }
-  std::vector<double> wall(n, 0.0);
-  uint32_t first = 0;
-  for (uint32_t end : span_end) {
-    const auto p0 = clock::now();
-    ctx.submit_and_wait([&](VkCommandBuffer cmd) {
+  const uint32_t spans = uint32_t(span_end.size());
+  TimedSubmissions subs(ctx, spans);
+  for (uint32_t s = 0, first = 0; s < spans; first = span_end[s++]) {
+    subs.record(s, [&](VkCommandBuffer cmd) {
       if (first == 0) executor.begin(g, c, cmd, false);
-      for (uint32_t i = first; i < end; ++i) executor.record_pass(i, cmd);
-      if (end == n) executor.finish(cmd);
+      for (uint32_t i = first; i < span_end[s]; ++i) executor.record_pass(i, cmd);
+      if (span_end[s] == n) executor.finish(cmd);
     });
-    if (end - first == 1 && (!alone || first == *alone)) wall[first] = ms_since(p0);
-    first = end;
   }
-  out.frame_ms = ms_since(t0);
+  std::vector<double> wall(n, 0.0);
+  for (uint32_t s = 0, first = 0; s < spans; first = span_end[s++]) {
+    const double ms = subs.submit(s);
+    out.frame_ms += ms;
+    if (span_end[s] - first == 1 && (!alone || first == *alone)) wall[first] = ms;
+  }
   out.passes = executor.timings();
   for (uint32_t i = 0; i < n; ++i) out.passes[i].gpu_ms = wall[i];
   return out;

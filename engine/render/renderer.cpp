@@ -231,7 +231,8 @@ void Renderer::bind(const FrameGraph& f) {
 
 void Renderer::record(FrameGraph& f, VkCommandBuffer cmd) {
   bind(f);
-  executor_.record(f.graph, f.compiled, cmd);
+  // Per-pass timestamps only where they are GPU times (the demo shows them there).
+  executor_.record(f.graph, f.compiled, cmd, whole_frame_mode_for(ctx_) == PassTimingMode::Timestamps);
 }
 
 SubmittedFrame Renderer::display_frame(double t, const DisplayTarget& display, PassTimingMode timing) {

@@ -54,8 +54,8 @@ struct FrameCapture {
   image::FloatImage radiance;  // linear, RGBA float, top row first
   std::vector<PassTiming> passes;
   std::vector<std::string> culled;
-  PassTimingMode timing = PassTimingMode::Timestamps;
-  double frame_ms = 0;   // wall clock from the first submit to the last fence
+  PassTimingMode timing = PassTimingMode::None;
+  double frame_ms = 0;   // submit to fence, summed over the frame's submissions
   std::string dot;
   nlohmann::json graph_json;
   bool grid_visible = false;        // the projected grid met the water volume
@@ -75,7 +75,7 @@ public:
   // Headless: build, record, submit, wait, read back. With PerPassSubmit each
   // pass is its own submission and its gpu_ms is that submission's wall clock.
   // With `alone` (PerPassSubmit only) just that pass is timed, on its own.
-  FrameCapture capture(double t, PassTimingMode timing = PassTimingMode::Timestamps,
+  FrameCapture capture(double t, PassTimingMode timing = PassTimingMode::None,
                        std::optional<uint32_t> alone = std::nullopt);
 
   // Build, record, submit and wait for a frame that ends in `display` (what the

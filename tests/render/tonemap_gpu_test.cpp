@@ -41,7 +41,7 @@ protected:
                                        {VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, 0, VK_IMAGE_LAYOUT_UNDEFINED},
                                        {VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT,
                                         VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL}};
-    r.display_frame(0.5, target, render::PassTimingMode::Timestamps);
+    r.display_frame(0.5, target, render::PassTimingMode::None);
     // Read the display back through the graph (capture pass, host-read final state).
     vk::Buffer rb(ctx(), VkDeviceSize(w) * h * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::MemoryUse::Readback,
                   "test display readback");
