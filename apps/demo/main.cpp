@@ -23,7 +23,7 @@ constexpr const char* kControls = R"(controls:
   Shift                              5x speed
   1 / 2 / 3                          water.model sines / gerstner / fft
   Esc                                quit
-Per-pass GPU milliseconds are shown in the window title and printed once a second.
+The frame rate and, on a GPU, per-pass GPU milliseconds are shown in the window title and printed once a second.
 exit codes: 0 ok, 1 internal error, 2 bad input / unsupported device or display, 3 validation messages (--validate)
 )";
 

@@ -24,7 +24,8 @@ std::string PassStats::summary() const {
     total += mean;
     if (per_pass_) s += fmt::format("{} {:.2f} | ", e.name, mean);
   }
-  if (!per_pass_) return fmt::format("gpu {:.2f} ms (per-pass split: snell-bench-frame)", total);
+  // On a CPU driver the frame records no timestamps (they are not GPU times there).
+  if (!per_pass_) return "per-pass times: snell render --profile, snell-bench-frame";
   return s + fmt::format("gpu {:.2f} ms", total);
 }
 

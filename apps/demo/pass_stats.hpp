@@ -13,8 +13,8 @@ public:
   void add(const std::vector<render::PassTiming>& frame);
   int frames() const { return frames_; }
   // "background 0.41 | water_waves 0.20 | ... | gpu 1.73 ms", means over the interval.
-  // Without a per-pass split (CPU drivers, whose timestamps are clock reads at
-  // queue flush and land on the wrong pass) only the frame's total is shown.
+  // On CPU drivers, whose timestamps are clock reads at queue flush, a frame
+  // records none: the summary then points to the tools that time passes there.
   std::string summary() const;
   void show_per_pass(bool on) { per_pass_ = on; }
   void clear();
