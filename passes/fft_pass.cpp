@@ -1,6 +1,6 @@
 #include "passes/fft_pass.hpp"
 #include "engine/core/error.hpp"
-#include "engine/vk/check.hpp"
+#include "engine/vk/pipeline.hpp"
 
 #include <algorithm>
 #include <array>
@@ -80,58 +80,17 @@ uint32_t checked_n(const vk::Context& ctx, uint32_t n, uint32_t fields) {
 
 vk::Pipeline make_pipeline(const vk::Context& ctx, const std::string& name, std::span<const uint32_t> spirv,
                            uint32_t n, uint32_t lines) {
-  vk::Pipeline p;
-  p.bind_point = VK_PIPELINE_BIND_POINT_COMPUTE;
-  p.push_stages = VK_SHADER_STAGE_COMPUTE_BIT;
-  const VkDescriptorSetLayoutBinding b[3] = {
-      {0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr},
-      {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr},
-      {2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr}};
-  VkDescriptorSetLayoutCreateInfo dci{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-  dci.flags = VK_DESCRIPTOR_SET_LAYOUT_CREATE_PUSH_DESCRIPTOR_BIT_KHR;
-  dci.bindingCount = 3;
-  dci.pBindings = b;
-  VkDescriptorSetLayout dsl;
-  SNELL_VK(vkCreateDescriptorSetLayout(ctx.device(), &dci, nullptr, &dsl));
-  p.set_layout = vk::UniqueDescriptorSetLayout(ctx.device(), dsl);
-  ctx.name(dsl, VK_OBJECT_TYPE_DESCRIPTOR_SET_LAYOUT, name + " set layout");
-
-  VkPushConstantRange range{VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(float)};
-  VkPipelineLayoutCreateInfo lci{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
-  lci.setLayoutCount = 1;
-  lci.pSetLayouts = &dsl;
-  lci.pushConstantRangeCount = 1;
-  lci.pPushConstantRanges = &range;
-  VkPipelineLayout pl;
-  SNELL_VK(vkCreatePipelineLayout(ctx.device(), &lci, nullptr, &pl));
-  p.layout = vk::UniquePipelineLayout(ctx.device(), pl);
-  ctx.name(pl, VK_OBJECT_TYPE_PIPELINE_LAYOUT, name + " layout");
-
-  VkShaderModuleCreateInfo mci{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
-  mci.codeSize = spirv.size_bytes();
-  mci.pCode = spirv.data();
-  VkShaderModule m;
-  SNELL_VK(vkCreateShaderModule(ctx.device(), &mci, nullptr, &m));
-  vk::UniqueShaderModule module(ctx.device(), m);
-
   uint32_t log2n = 0;
   while ((1u << log2n) < n) ++log2n;
   // Specialisation: local size x, N, radix-16 stage count, remainder radix,
   // radix 32 x N/32, lines per workgroup (local size y), 256 as straight-line 16 x 16.
-  const std::array<uint32_t, 7> spec = {threads_per_line(n), n, log2n / 4, 1u << (log2n % 4),
-                                        uses_two_stages32(n) ? 1u : 0u, lines, n == 256 ? 1u : 0u};
-  std::array<VkSpecializationMapEntry, 7> entries{};
-  for (uint32_t i = 0; i < 7; ++i) entries[i] = {i, i * 4, 4};
-  VkSpecializationInfo si{7, entries.data(), sizeof(spec), spec.data()};
-  VkComputePipelineCreateInfo ci{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
-  ci.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_COMPUTE_BIT, module,
-              "main", &si};
-  ci.layout = p.layout;
-  VkPipeline pipe;
-  SNELL_VK(vkCreateComputePipelines(ctx.device(), VK_NULL_HANDLE, 1, &ci, nullptr, &pipe));
-  p.pipeline = vk::UniquePipeline(ctx.device(), pipe);
-  ctx.name(pipe, VK_OBJECT_TYPE_PIPELINE, name);
-  return p;
+  const std::vector<uint32_t> spec = {threads_per_line(n), n, log2n / 4, 1u << (log2n % 4),
+                                      uses_two_stages32(n) ? 1u : 0u, lines, n == 256 ? 1u : 0u};
+  // Data, intermediate, twiddles; the push constant is conj (+1 inverse, -1 forward).
+  const std::vector<vk::Binding> bindings = {{0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT},
+                                             {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT},
+                                             {2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT}};
+  return vk::make_compute_pipeline(ctx, name, spirv, bindings, sizeof(float), spec);
 }
 
 } // namespace
