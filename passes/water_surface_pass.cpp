@@ -3,6 +3,7 @@
 #include "passes/render_targets.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cstdint>
 #include "engine/core/error.hpp"
 #include "shaders/shared/frame.h"
@@ -13,7 +14,7 @@ namespace snell::passes {
 
 using graph::Access;
 
-WaterSurfacePass::WaterSurfacePass(const vk::Context& ctx, uint32_t cascades, bool tiles)
+WaterSurfacePass::WaterSurfacePass(const vk::Context& ctx, uint32_t cascades, bool tiles, const WaterFresnel& fresnel)
     : pipeline_([&] {
         vk::GraphicsPipelineDesc d;
         d.vertex_spirv = snell_spv_water_surface_vert;
@@ -27,7 +28,12 @@ WaterSurfacePass::WaterSurfacePass(const vk::Context& ctx, uint32_t cascades, bo
         d.depth_format = kDepthFormat;
         d.depth_test = true;
         d.depth_write = true;
-        d.specialization = {cascades, tiles ? 1u : 0u};
+        d.specialization = {cascades,
+                            tiles ? 1u : 0u,
+                            uint32_t(fresnel.model),
+                            std::bit_cast<uint32_t>(fresnel.cg_bias),
+                            std::bit_cast<uint32_t>(fresnel.cg_scale),
+                            std::bit_cast<uint32_t>(fresnel.cg_power)};
         return vk::make_graphics_pipeline(ctx, "water_surface", d);
       }()),
       ctx_(ctx), cascades_(cascades) {}

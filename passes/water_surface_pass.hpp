@@ -15,10 +15,17 @@
 
 namespace snell::passes {
 
+// The water's reflectance seen from above (scene techniques.fresnel), a
+// specialization constant of its pipeline.
+struct WaterFresnel {
+  enum class Model : uint32_t { Schlick = 0, Exact = 1, Cg = 2 } model = Model::Schlick;
+  float cg_bias = 0.02f, cg_scale = 0.98f, cg_power = 5.0f;
+};
+
 class WaterSurfacePass {
 public:
   // cascades: 1..SNELL_MAX_CASCADES; tiles: the images tile (FFT) rather than fade at their edge.
-  WaterSurfacePass(const vk::Context& ctx, uint32_t cascades, bool tiles);
+  WaterSurfacePass(const vk::Context& ctx, uint32_t cascades, bool tiles, const WaterFresnel& fresnel = {});
   struct Grid {
     graph::BufferHandle vertices;  // gpu::GridVertex per grid vertex (water_grid)
     graph::BufferHandle indices;   // uint32 triangle list (water::grid_triangle_indices)

@@ -1,8 +1,10 @@
 #version 460
-// Water shading: Schlick Fresnel between the light from the water body (a
-// constant stand-in until refraction targets exist) and the reflected
-// environment plus the sun's specular highlight:
+// Water shading: Fresnel between the light from the water body (a constant
+// stand-in until refraction targets exist) and the reflected environment plus
+// the sun's specular highlight:
 //   (1 - F) * refr + F * (env + sun)
+// F from above is the scene's techniques.fresnel (kFresnel); from below it is
+// exact, with total internal reflection.
 #extension GL_GOOGLE_include_directive : require
 #include "shared/frame.h"
 #include "common.glsl"
@@ -12,6 +14,19 @@ layout(binding = 3) uniform sampler2D normal_tex[SNELL_MAX_CASCADES];
 #define SNELL_SURFACE_NORMALS
 #include "environment.glsl"
 #include "water_surface.glsl"
+
+// techniques.fresnel: 0 Schlick, 1 exact, 2 Cg (clamp(bias + scale (1 - cos)^power)).
+layout(constant_id = 2) const int kFresnel = 0;
+layout(constant_id = 3) const float kCgBias = 0.02;
+layout(constant_id = 4) const float kCgScale = 0.98;
+layout(constant_id = 5) const float kCgPower = 5.0;
+const float kWaterIor = 1.333;  // n_water / n_air
+
+float fresnel_from_above(float cos_v) {
+  if (kFresnel == 1) return fresnel_exact(cos_v, 1.0 / kWaterIor);
+  if (kFresnel == 2) return clamp(kCgBias + kCgScale * pow(1.0 - cos_v, kCgPower), 0.0, 1.0);
+  return fresnel_schlick(cos_v, frame.water_color.w);
+}
 
 layout(location = 0) in vec3 world_pos;
 layout(location = 1) in vec2 base_xz;
@@ -37,7 +52,7 @@ void main() {
     // surface reflects the water body totally (total internal reflection).
     n = -n;
     float cos_i = max(dot(n, v), 0.0);
-    const float eta = 1.333;  // n_water / n_air
+    const float eta = kWaterIor;
     float k = 1.0 - eta * eta * (1.0 - cos_i * cos_i);
     bool window = k > 0.0;
     w = window ? 1.0 - fresnel_exact(cos_i, eta) : 0.0;
@@ -46,7 +61,7 @@ void main() {
     if (dot(n, v) < 0.0) n = normalize(n - 1.01 * dot(n, v) * v);  // back-facing normal at grazing view
     dir = reflect(-v, n);
     dir.y = abs(dir.y);  // light reflected downward would hit the water again: take the mirror direction
-    w = fresnel_schlick(clamp(dot(n, v), 0.0, 1.0), frame.water_color.w);
+    w = fresnel_from_above(clamp(dot(n, v), 0.0, 1.0));
   }
   vec3 env = environment_radiance(env_cube, dir);
   // Sun: a normalised Phong lobe around dir carrying the disk's irradiance.

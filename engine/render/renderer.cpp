@@ -67,7 +67,15 @@ Renderer::Renderer(const vk::Context& ctx, const scene::Scene& scene, VkFormat d
   else setup_waves();
   const uint32_t cascades = fft ? uint32_t(oceans_.size()) : 1u;
   grid_pass_ = std::make_unique<passes::WaterGridPass>(ctx, cascades, fft);
-  surface_pass_ = std::make_unique<passes::WaterSurfacePass>(ctx, cascades, fft);
+  const auto& tq = scene_.techniques;
+  passes::WaterFresnel fresnel;
+  fresnel.model = tq.fresnel == scene::Techniques::Fresnel::Exact ? passes::WaterFresnel::Model::Exact
+                  : tq.fresnel == scene::Techniques::Fresnel::Cg  ? passes::WaterFresnel::Model::Cg
+                                                                  : passes::WaterFresnel::Model::Schlick;
+  fresnel.cg_bias = float(tq.cg_bias);
+  fresnel.cg_scale = float(tq.cg_scale);
+  fresnel.cg_power = float(tq.cg_power);
+  surface_pass_ = std::make_unique<passes::WaterSurfacePass>(ctx, cascades, fft, fresnel);
   grid_dims_ = water::grid_dims_for_viewport(width_, height_, scene_.water.grid_spacing_px);
   const auto indices = water::grid_triangle_indices(grid_dims_);
   grid_index_count_ = uint32_t(indices.size());

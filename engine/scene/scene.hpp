@@ -69,6 +69,18 @@ struct Water {
   bool enabled = true;
 };
 
+// How the renderer approximates what it cannot afford exactly.
+struct Techniques {
+  // Fresnel reflectance of the water seen from above: Schlick's approximation,
+  // the exact unpolarised Fresnel equations, or the Cg Tutorial's empirical
+  // clamp(bias + scale (1 - cos)^power). Seen from below it is always exact:
+  // neither approximation has total internal reflection.
+  enum class Fresnel { Schlick, Exact, Cg } fresnel = Fresnel::Schlick;
+  double cg_bias = 0.02;  // the defaults make cg equal to Schlick for F0 = 0.02
+  double cg_scale = 0.98;
+  double cg_power = 5.0;
+};
+
 struct Render {
   int width = 1280;
   int height = 720;
@@ -80,6 +92,7 @@ struct Scene {
   Camera camera;
   Environment environment;
   Water water;
+  Techniques techniques;
   Render render;
   std::filesystem::path source;  // the scene file (empty for load_scene_json)
 };
@@ -116,5 +129,6 @@ std::string to_string(Environment::Type);
 std::string to_string(Water::Model);
 std::string to_string(Water::Spectrum);
 std::string to_string(Water::Spreading);
+std::string to_string(Techniques::Fresnel);
 
 } // namespace snell::scene

@@ -48,6 +48,10 @@ constexpr Names<Water::Spreading, 2> kSpreadings{
     {{Water::Spreading::Hasselmann, "hasselmann"},
      {Water::Spreading::DonelanBanner, "donelan-banner"}}};
 
+constexpr Names<Techniques::Fresnel, 3> kFresnels{{{Techniques::Fresnel::Schlick, "schlick"},
+                                                   {Techniques::Fresnel::Exact, "exact"},
+                                                   {Techniques::Fresnel::Cg, "cg"}}};
+
 template <class E, size_t N>
 std::string name_of(const Names<E, N>& names, E e) {
   for (auto& [v, n] : names)
@@ -151,6 +155,7 @@ std::vector<Field<Scene>> build_scene_fields() {
   using E = Environment;
   using W = Water;
   using R = Render;
+  using T = Techniques;
   return {
       {"name", string(), "free-form scene name (shown in logs and sidecars)",
        [](const S& s) { return json(s.name); }, [](S& s, const json& j) { s.name = j; }},
@@ -201,6 +206,13 @@ std::vector<Field<Scene>> build_scene_fields() {
       row("water.grid_spacing_px", &S::water, &W::grid_spacing_px, closed(1, 64),
           "projected grid: about this many pixels between neighbouring vertices on screen"),
       row("water.enabled", &S::water, &W::enabled, boolean(), "draw the water surface"),
+
+      enum_row("techniques.fresnel", &S::techniques, &T::fresnel, kFresnels,
+               "water reflectance from above: schlick, exact (Fresnel equations) or cg "
+               "(clamp(bias + scale (1 - cos)^power), The Cg Tutorial 7.4); from below always exact"),
+      row("techniques.cg.bias", &S::techniques, &T::cg_bias, closed(-1, 1), "cg Fresnel: bias"),
+      row("techniques.cg.scale", &S::techniques, &T::cg_scale, closed(0, 10), "cg Fresnel: scale"),
+      row("techniques.cg.power", &S::techniques, &T::cg_power, closed(0.1, 20), "cg Fresnel: power"),
 
       row("render.width", &S::render, &R::width, integer(1, 16384), "image width (px)"),
       row("render.height", &S::render, &R::height, integer(1, 16384), "image height (px)"),
@@ -256,5 +268,6 @@ std::string to_string(Environment::Type e) { return name_of(kEnvTypes, e); }
 std::string to_string(Water::Model e) { return name_of(kModels, e); }
 std::string to_string(Water::Spectrum e) { return name_of(kSpectra, e); }
 std::string to_string(Water::Spreading e) { return name_of(kSpreadings, e); }
+std::string to_string(Techniques::Fresnel e) { return name_of(kFresnels, e); }
 
 } // namespace snell::scene

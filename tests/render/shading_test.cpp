@@ -11,6 +11,7 @@
 //     it, total internal reflection: pixel = refr.
 // Tolerance: 1e-5 relative to L (float shading; measured 8e-9 above, 8e-7 below).
 #include "engine/image/exr_write.hpp"
+#include "engine/optics/fresnel.hpp"
 #include "engine/render/renderer.hpp"
 #include "tests/render/render_test_util.hpp"
 #include "tests/support/vulkan_fixture.hpp"
@@ -19,6 +20,7 @@
 #include <glm/geometric.hpp>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -67,15 +69,35 @@ protected:
   }
 
   // Flat water at y = 0, the camera at (0, y, 0) looking straight up or down.
-  image::FloatImage render(double cam_y, double fov_deg) {
+  image::FloatImage render(double cam_y, double fov_deg, const std::vector<std::string>& extra = {}) {
     const double target_y = cam_y > 0 ? 0.0 : 1.0;
-    render::Renderer r(ctx(), default_scene(kSize, kSize,
-                                            {"water.waves=[]", "environment.type=exr", "environment.path=" + env_,
-                                             "environment.intensity=1",
-                                             fmt::format("camera.position=[0,{},0]", cam_y),
-                                             fmt::format("camera.target=[0,{},0]", target_y), "camera.up=[0,0,1]",
-                                             fmt::format("camera.fov_y_deg={}", fov_deg)}));
+    std::vector<std::string> set = {"water.waves=[]", "environment.type=exr", "environment.path=" + env_,
+                                    "environment.intensity=1",
+                                    fmt::format("camera.position=[0,{},0]", cam_y),
+                                    fmt::format("camera.target=[0,{},0]", target_y), "camera.up=[0,0,1]",
+                                    fmt::format("camera.fov_y_deg={}", fov_deg)};
+    set.insert(set.end(), extra.begin(), extra.end());
+    render::Renderer r(ctx(), default_scene(kSize, kSize, set));
     return r.capture(0.0).radiance;
+  }
+
+  // Seen from above with the given techniques.fresnel overrides: every pixel
+  // against (1 - F) refr + F L with F = fresnel(cos of the view angle).
+  // Returns the worst error relative to L.
+  template <typename F>
+  double worst_from_above(const std::vector<std::string>& extra, F&& fresnel) {
+    const double cam_y = 10, fov = 90;
+    const auto img = render(cam_y, fov, extra);
+    double worst = 0;
+    for (uint32_t y = 0; y < kSize; ++y)
+      for (uint32_t x = 0; x < kSize; ++x) {
+        const double f = fresnel(-ray(cam_y, fov, x, y).y);  // n = +Y, v = -d
+        for (int c = 0; c < 3; ++c) {
+          const double expected = (1 - f) * kAlbedo[c] * kL[c] + f * kL[c];
+          worst = std::max(worst, std::abs(img.at(x, y, c) - expected) / kL[c]);
+        }
+      }
+    return worst;
   }
 
   // The ray through pixel (x, y) of the camera render() sets up.
@@ -107,6 +129,25 @@ TEST_F(ShadingTest, FromAboveSchlickFresnelOverTheView) {
   std::printf("from above: worst |pixel - expected| / L = %.2e; F at normal incidence %.6f\n", worst, centre_f);
   EXPECT_LE(worst, kTol);
   EXPECT_NEAR(centre_f, 0.0204, 1e-4) << "reflectance of water at normal incidence";
+}
+
+// techniques.fresnel picks the reflectance from above. The exact reference is
+// engine/optics (tested against published values in tests/optics); the Cg
+// form is written out here. With a 90-degree view the pixels run from normal
+// incidence to 54.7 degrees, over which exact and Schlick differ by up to
+// 9e-3 of L (measured): the comparison tells them apart at 1e-5.
+TEST_F(ShadingTest, FromAboveEachFresnelTechnique) {
+  const double exact = worst_from_above({"techniques.fresnel=exact"},
+                                        [](double c) { return optics::fresnel_exact(c, kN); });
+  const double cg = worst_from_above({"techniques.fresnel=cg", "techniques.cg.bias=0.1", "techniques.cg.scale=0.7",
+                                      "techniques.cg.power=3"},
+                                     [](double c) { return std::clamp(0.1 + 0.7 * std::pow(1 - c, 3), 0.0, 1.0); });
+  const double schlick_vs_exact = worst_from_above({"techniques.fresnel=schlick"},
+                                                   [](double c) { return optics::fresnel_exact(c, kN); });
+  std::printf("exact %.2e, cg %.2e; schlick against the exact reference %.2e\n", exact, cg, schlick_vs_exact);
+  EXPECT_LE(exact, kTol);
+  EXPECT_LE(cg, kTol);
+  EXPECT_GT(schlick_vs_exact, 10 * kTol) << "the test must be able to tell the techniques apart";
 }
 
 TEST_F(ShadingTest, FromBelowSnellsWindowAndTotalInternalReflection) {
