@@ -12,6 +12,8 @@ struct SceneInputs {
   VkSampler linear_clamp = VK_NULL_HANDLE;
   VkSampler linear_repeat = VK_NULL_HANDLE;
   uint32_t width = 0, height = 0;   // render target size
+  graph::ImageHandle env_map;       // environment.parameterization's 2D map (1x1 when it is the cube)
+  VkSampler env_map_sampler = VK_NULL_HANDLE;
 };
 
 } // namespace snell::passes

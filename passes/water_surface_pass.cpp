@@ -14,7 +14,8 @@ namespace snell::passes {
 
 using graph::Access;
 
-WaterSurfacePass::WaterSurfacePass(const vk::Context& ctx, uint32_t cascades, bool tiles, const WaterFresnel& fresnel)
+WaterSurfacePass::WaterSurfacePass(const vk::Context& ctx, uint32_t cascades, bool tiles, const WaterFresnel& fresnel,
+                                   uint32_t env_param)
     : pipeline_([&] {
         vk::GraphicsPipelineDesc d;
         d.vertex_spirv = snell_spv_water_surface_vert;
@@ -23,7 +24,8 @@ WaterSurfacePass::WaterSurfacePass(const vk::Context& ctx, uint32_t cascades, bo
         d.bindings = {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, vf},
                       {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
                       {2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_VERTEX_BIT},
-                      {3, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT, SNELL_MAX_CASCADES}};
+                      {3, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT, SNELL_MAX_CASCADES},
+                      {4, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT}};
         d.color_formats = {BackgroundPass::kHdrFormat};
         d.depth_format = kDepthFormat;
         d.depth_test = true;
@@ -33,7 +35,8 @@ WaterSurfacePass::WaterSurfacePass(const vk::Context& ctx, uint32_t cascades, bo
                             uint32_t(fresnel.model),
                             std::bit_cast<uint32_t>(fresnel.cg_bias),
                             std::bit_cast<uint32_t>(fresnel.cg_scale),
-                            std::bit_cast<uint32_t>(fresnel.cg_power)};
+                            std::bit_cast<uint32_t>(fresnel.cg_power),
+                            env_param};
         return vk::make_graphics_pipeline(ctx, "water_surface", d);
       }()),
       ctx_(ctx), cascades_(cascades) {}
@@ -47,6 +50,7 @@ WaterSurfacePass::Output WaterSurfacePass::add(graph::Graph& g, const SceneInput
   auto pass = g.add_pass("water_surface", graph::QueueType::Graphics);
   pass.read(in.uniforms, Access::UniformBufferRead);
   pass.read(in.environment, Access::SampledFragment);
+  pass.read(in.env_map, Access::SampledFragment);
   pass.read(grid.vertices, Access::StorageBufferReadVertex);
   pass.read(grid.indices, Access::IndexBuffer);
   for (const auto& s : surfaces) pass.read(s.normal, Access::SampledFragment);
@@ -60,6 +64,7 @@ WaterSurfacePass::Output WaterSurfacePass::add(graph::Graph& g, const SceneInput
     vk::PushDescriptors d;
     d.uniform_buffer(0, r.buffer(in.uniforms))
         .sampled(1, r.view(in.environment), in.linear_clamp)
+        .sampled(4, r.view(in.env_map), in.env_map_sampler)
         .storage_buffer(2, r.buffer(grid.vertices));
     // Elements past the scene's cascades repeat the last; the shader reads only kCascades of them.
     for (uint32_t i = 0; i < SNELL_MAX_CASCADES; ++i) {

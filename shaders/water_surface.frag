@@ -11,9 +11,11 @@
 layout(std140, binding = 0) uniform Frame { FrameUniforms frame; };
 layout(binding = 1) uniform samplerCube env_cube;
 layout(binding = 3) uniform sampler2D normal_tex[SNELL_MAX_CASCADES];
+layout(binding = 4) uniform sampler2D env_map;  // environment.parameterization's map (unread for the cube)
 #define SNELL_SURFACE_NORMALS
 #include "environment.glsl"
 #include "water_surface.glsl"
+#include "env_param.glsl"
 
 // techniques.fresnel: 0 Schlick, 1 exact, 2 Cg (clamp(bias + scale (1 - cos)^power)).
 layout(constant_id = 2) const int kFresnel = 0;
@@ -21,6 +23,13 @@ layout(constant_id = 3) const float kCgBias = 0.02;
 layout(constant_id = 4) const float kCgScale = 0.98;
 layout(constant_id = 5) const float kCgPower = 5.0;
 const float kWaterIor = 1.333;  // n_water / n_air
+// environment.parameterization for reflections: 0 cube, 1 sphere, 2 dual-paraboloid, 3 latlong.
+layout(constant_id = 6) const int kEnvParam = 0;
+
+vec3 reflected_environment(vec3 dir) {
+  if (kEnvParam == 0) return environment_radiance(env_cube, dir);
+  return textureLod(env_map, env_param_uv(kEnvParam, normalize(dir)), 0.0).rgb * frame.env.x;
+}
 
 float fresnel_from_above(float cos_v) {
   if (kFresnel == 1) return fresnel_exact(cos_v, 1.0 / kWaterIor);
@@ -63,7 +72,7 @@ void main() {
     dir.y = abs(dir.y);  // light reflected downward would hit the water again: take the mirror direction
     w = fresnel_from_above(clamp(dot(n, v), 0.0, 1.0));
   }
-  vec3 env = environment_radiance(env_cube, dir);
+  vec3 env = reflected_environment(dir);
   // Sun: a normalised Phong lobe around dir carrying the disk's irradiance.
   float lobe = pow(max(dot(dir, frame.sun_dir.xyz), 0.0), shininess) * (shininess + 2.0) / (2.0 * PI);
   vec3 sun = frame.sun_color.rgb * frame.sun_dir.w * solid_angle * lobe;

@@ -4,6 +4,8 @@
 #include "engine/image/exr_read.hpp"
 #include "engine/render/camera.hpp"
 #include "engine/render/env_cube.hpp"
+
+#include <functional>
 #include "engine/render/external_states.hpp"
 #include "engine/render/frame_uniforms.hpp"
 #include "engine/render/ocean_cascades.hpp"
@@ -75,7 +77,7 @@ Renderer::Renderer(const vk::Context& ctx, const scene::Scene& scene, VkFormat d
   fresnel.cg_bias = float(tq.cg_bias);
   fresnel.cg_scale = float(tq.cg_scale);
   fresnel.cg_power = float(tq.cg_power);
-  surface_pass_ = std::make_unique<passes::WaterSurfacePass>(ctx, cascades, fft, fresnel);
+  surface_pass_ = std::make_unique<passes::WaterSurfacePass>(ctx, cascades, fft, fresnel, uint32_t(env_param()));
   grid_dims_ = water::grid_dims_for_viewport(width_, height_, scene_.water.grid_spacing_px);
   const auto indices = water::grid_triangle_indices(grid_dims_);
   grid_index_count_ = uint32_t(indices.size());
@@ -132,18 +134,66 @@ Renderer::~Renderer() = default;
 void Renderer::upload_environment() {
   const auto& env = scene_.environment;
   CubeFaces cube;
+  std::function<glm::dvec3(const glm::dvec3&)> radiance;
+  image::EnvMap map;
+  const SkyParams sky{glm::normalize(env.sun_direction), env.turbidity};
   if (env.type == scene::Environment::Type::Exr) {
     if (env.path.empty()) bad_input("{}: environment.type is 'exr' but environment.path is empty", scene_.source.string());
-    auto map = image::read_envmap(env.path);
+    map = image::read_envmap(env.path);
     cube = cube_from_envmap(map, cube_size_for(map));
+    radiance = [&map](const glm::dvec3& d) { return glm::dvec3(sample_envmap_bilinear(map, d)); };
   } else {
-    cube = cube_from_sky({glm::normalize(env.sun_direction), env.turbidity}, kSkyCubeSize);
+    cube = cube_from_sky(sky, kSkyCubeSize);
+    radiance = [&sky](const glm::dvec3& d) { return sky_radiance(sky, d); };
   }
   env_mean_ = upper_hemisphere_mean(cube);
   vk::ImageSpec spec{VK_FORMAT_R32G32B32A32_SFLOAT, cube.size, cube.size, 6, 1, VK_SAMPLE_COUNT_1_BIT, true,
                      VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT};
   environment_ = vk::Image(ctx_, spec, "environment");
   upload_image(ctx_, executor_, environment_, cube.rgba.data(), cube.rgba.size() * sizeof(float), kSampledInFragment);
+
+  // The map reflections sample when it is not the cube; else a 1x1 stand-in
+  // the water pass binds and never reads.
+  const EnvParam param = env_param();
+  EnvParamMap pm;
+  if (param != EnvParam::Cube) {
+    uint64_t budget = env.map_kib > 0 ? uint64_t(env.map_kib) * 1024 : cube.rgba.size() * sizeof(float);
+    const uint32_t max_side = ctx_.properties().limits.maxImageDimension2D;
+    const glm::uvec2 e = env_param_extent(param, budget);
+    if (std::max(e.x, e.y) > max_side) {
+      if (env.map_kib > 0)
+        fail(ErrorKind::Unsupported,
+             "{}: environment.map_kib = {} makes a {} map of {} x {} texels, over '{}''s maxImageDimension2D = {}",
+             scene_.source.string(), env.map_kib, to_string(param), e.x, e.y, ctx_.device_name(), max_side);
+      // The cube's size by default: the largest map the device can hold instead.
+      const double scale = double(max_side) / double(std::max(e.x, e.y));
+      budget = uint64_t(double(budget) * scale * scale * 0.999);
+      warnings_.push_back(fmt::format("environment: the {} map is limited to {} texels a side by the device "
+                                      "(maxImageDimension2D), less than the cube's memory", to_string(param), max_side));
+    }
+    pm = build_env_param_map(param, budget, radiance);
+  } else {
+    pm.width = pm.height = 1;
+    pm.rgba = {0.0f, 0.0f, 0.0f, 1.0f};
+  }
+  vk::ImageSpec ms{VK_FORMAT_R32G32B32A32_SFLOAT, pm.width, pm.height, 1, 1, VK_SAMPLE_COUNT_1_BIT, false,
+                   VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT};
+  env_map_ = vk::Image(ctx_, ms, "environment_map");
+  upload_image(ctx_, executor_, env_map_, pm.rgba.data(), pm.bytes(), kSampledInFragment);
+  // The lat-long wraps in longitude; every map clamps at its other edges.
+  env_map_sampler_ = vk::make_sampler(ctx_, "environment_map", VK_FILTER_LINEAR, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE,
+                                      0.0f, param == EnvParam::LatLong ? VK_SAMPLER_ADDRESS_MODE_REPEAT
+                                                                       : VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE);
+}
+
+EnvParam Renderer::env_param() const {
+  switch (scene_.environment.parameterization) {
+    case scene::Environment::Parameterization::Sphere: return EnvParam::Sphere;
+    case scene::Environment::Parameterization::DualParaboloid: return EnvParam::DualParaboloid;
+    case scene::Environment::Parameterization::LatLong: return EnvParam::LatLong;
+    case scene::Environment::Parameterization::Cube: break;
+  }
+  return EnvParam::Cube;
 }
 
 void Renderer::update_waves(double t) {
@@ -168,8 +218,12 @@ FrameGraph Renderer::build_frame(double t, bool capture, const std::optional<Dis
   b.environment = g.import_image("environment",
                                  ImageDesc{es.format, es.width, es.height, 6, 1, VK_SAMPLE_COUNT_1_BIT, true},
                                  kSampledInFragment, kSampledInFragment, false);
+  const auto& ms = env_map_.spec();
+  b.env_map = g.import_image("environment_map", ImageDesc{ms.format, ms.width, ms.height}, kSampledInFragment,
+                             kSampledInFragment, false);
   b.uniforms = g.import_buffer("frame_uniforms", {sizeof(gpu::FrameUniforms)}, kHostWritten, {}, false);
-  passes::SceneInputs in{b.uniforms, b.environment, linear_clamp_, linear_repeat_, width_, height_};
+  passes::SceneInputs in{b.uniforms, b.environment, linear_clamp_, linear_repeat_, width_, height_,
+                         b.env_map, env_map_sampler_};
 
   FrameLayout layout{width_, height_, env_mean_};
   layout.has_water = scene_.water.enabled;
@@ -228,6 +282,7 @@ FrameGraph Renderer::build_frame(double t, bool capture, const std::optional<Dis
 void Renderer::bind(const FrameGraph& f) {
   const auto& b = f.bindings;
   executor_.bind_image(b.environment, environment_.get(), environment_.spec());
+  executor_.bind_image(b.env_map, env_map_.get(), env_map_.spec());
   executor_.bind_buffer(b.uniforms, uniforms_.get());
   if (b.waves.valid()) executor_.bind_buffer(b.waves, waves_.get());
   if (b.grid_indices.valid()) executor_.bind_buffer(b.grid_indices, grid_indices_.get());

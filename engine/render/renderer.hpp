@@ -4,6 +4,7 @@
 // built from the passes in passes/. Only what the scene needs is declared: a
 // scene without water declares no water passes.
 #include "engine/image/float_image.hpp"
+#include "engine/render/env_param.hpp"
 #include "engine/render/executor.hpp"
 #include "engine/render/frame_submit.hpp"
 #include "engine/render/ocean.hpp"
@@ -37,7 +38,7 @@ struct DisplayTarget {
 
 // This frame's imported resources, bound to their Vulkan objects at record().
 struct FrameBindings {
-  graph::ImageHandle environment, display;
+  graph::ImageHandle environment, env_map, display;
   graph::BufferHandle uniforms, waves, readback, grid_indices;
   std::optional<DisplayTarget> display_target;
   bool water_drawn = false;     // the projected grid met the water volume
@@ -90,6 +91,7 @@ public:
 
 private:
   void upload_environment();
+  EnvParam env_param() const;
   void setup_waves();   // sines / Gerstner
   void setup_ocean();   // FFT cascades
   void update_waves(double t);
@@ -101,6 +103,8 @@ private:
   Executor executor_;
   vk::UniqueSampler linear_clamp_, linear_repeat_;
   vk::Image environment_;
+  vk::Image env_map_;  // environment.parameterization's map (1x1 when it is the cube)
+  vk::UniqueSampler env_map_sampler_;
   glm::dvec3 env_mean_{0};
   vk::Buffer uniforms_, waves_, readback_;
   std::vector<water::WaveComponent> waves_cpu_;  // sines / Gerstner, steepness-limited, per scene

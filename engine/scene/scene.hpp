@@ -35,6 +35,10 @@ struct Environment {
   glm::dvec3 sun_direction{0.0, 0.3420201433256687, 0.9396926207859084};
   double sun_intensity = 1.0;  // scale on the sky model's sun radiance
   double turbidity = 3;        // sky model haze, 1 (clear) .. 10 (hazy)
+  // The map reflections sample (the sky seen directly always uses the cube),
+  // built from the same source at map_kib KiB (0: the cube's own size).
+  enum class Parameterization { Cube, Sphere, DualParaboloid, LatLong } parameterization = Parameterization::Cube;
+  int map_kib = 0;
 };
 
 struct Wave {
@@ -126,6 +130,7 @@ std::filesystem::path assets_dir();
 
 // Names for the enums, as used in JSON ("sines", "pierson-moskowitz", ...).
 std::string to_string(Environment::Type);
+std::string to_string(Environment::Parameterization);
 std::string to_string(Water::Model);
 std::string to_string(Water::Spectrum);
 std::string to_string(Water::Spreading);

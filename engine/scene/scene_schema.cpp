@@ -36,6 +36,11 @@ using Names = std::array<std::pair<E, const char*>, N>;
 
 constexpr Names<Environment::Type, 2> kEnvTypes{{{Environment::Type::Exr, "exr"},
                                                  {Environment::Type::Sky, "sky"}}};
+constexpr Names<Environment::Parameterization, 4> kParams{
+    {{Environment::Parameterization::Cube, "cube"},
+     {Environment::Parameterization::Sphere, "sphere"},
+     {Environment::Parameterization::DualParaboloid, "dual-paraboloid"},
+     {Environment::Parameterization::LatLong, "latlong"}}};
 constexpr Names<Water::Model, 3> kModels{{{Water::Model::Sines, "sines"},
                                           {Water::Model::Gerstner, "gerstner"},
                                           {Water::Model::Fft, "fft"}}};
@@ -180,6 +185,11 @@ std::vector<Field<Scene>> build_scene_fields() {
           "scale on the sun radiance (sky model)"),
       row("environment.turbidity", &S::environment, &E::turbidity, closed(1, 10),
           "sky haze: 1 clear .. 10 hazy"),
+      enum_row("environment.parameterization", &S::environment, &E::parameterization, kParams,
+               "the map reflections sample: cube, sphere (the seed's (x, y, z + 1) map, centred on +Z), "
+               "dual-paraboloid or latlong; the sky seen directly always uses the cube"),
+      row("environment.map_kib", &S::environment, &E::map_kib, integer(0, 262144),
+          "memory of a sphere, dual-paraboloid or latlong map (KiB, RGBA32F); 0 = the cube's"),
 
       enum_row("water.model", &S::water, &W::model, kModels, "surface model"),
       waves_row(),
@@ -265,6 +275,7 @@ const Field<Wave>* find_wave_field(const std::string& name) {
 }
 
 std::string to_string(Environment::Type e) { return name_of(kEnvTypes, e); }
+std::string to_string(Environment::Parameterization e) { return name_of(kParams, e); }
 std::string to_string(Water::Model e) { return name_of(kModels, e); }
 std::string to_string(Water::Spectrum e) { return name_of(kSpectra, e); }
 std::string to_string(Water::Spreading e) { return name_of(kSpreadings, e); }

@@ -194,12 +194,13 @@ void PushDescriptors::push(const Context& ctx, VkCommandBuffer cmd, const Pipeli
 }
 
 UniqueSampler make_sampler(const Context& ctx, const std::string& name, VkFilter filter,
-                           VkSamplerAddressMode address, float max_lod) {
+                           VkSamplerAddressMode address, float max_lod, std::optional<VkSamplerAddressMode> address_u) {
   VkSamplerCreateInfo ci{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
   ci.magFilter = filter;
   ci.minFilter = filter;
   ci.mipmapMode = filter == VK_FILTER_LINEAR ? VK_SAMPLER_MIPMAP_MODE_LINEAR : VK_SAMPLER_MIPMAP_MODE_NEAREST;
   ci.addressModeU = ci.addressModeV = ci.addressModeW = address;
+  if (address_u) ci.addressModeU = *address_u;
   ci.maxLod = max_lod;
   VkSampler s;
   SNELL_VK(vkCreateSampler(ctx.device(), &ci, nullptr, &s));

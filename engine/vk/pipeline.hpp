@@ -2,6 +2,7 @@
 // Pipelines with one push-descriptor set and a push-constant block: the only
 // shape snell's passes use, so each pass states its bindings and nothing else.
 #include "engine/vk/context.hpp"
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -73,7 +74,9 @@ void push_constants(VkCommandBuffer cmd, const Pipeline& p, const T& value) {
   vkCmdPushConstants(cmd, p.layout, p.push_stages, 0, sizeof(T), &value);
 }
 
+// address applies to v and w, and to u unless address_u is given.
 UniqueSampler make_sampler(const Context& ctx, const std::string& name, VkFilter filter,
-                           VkSamplerAddressMode address, float max_lod = VK_LOD_CLAMP_NONE);
+                           VkSamplerAddressMode address, float max_lod = VK_LOD_CLAMP_NONE,
+                           std::optional<VkSamplerAddressMode> address_u = std::nullopt);
 
 } // namespace snell::vk
