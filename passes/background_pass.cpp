@@ -21,7 +21,7 @@ vk::Pipeline make_pipeline(const vk::Context& ctx, bool behind) {
   d.color_formats = {BackgroundPass::kHdrFormat};
   if (behind) {
     // Reversed Z: depth cleared to 0 (far); the triangle at z = 0 passes only where nothing was drawn.
-    d.depth_format = WaterSurfacePass::kDepthFormat;
+    d.depth_format = kSceneDepthFormat;
     d.depth_test = true;
     d.depth_write = false;
     d.depth_compare = VK_COMPARE_OP_GREATER_OR_EQUAL;

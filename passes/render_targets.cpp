@@ -2,6 +2,10 @@
 
 namespace snell::passes {
 
+graph::ImageHandle create_scene_depth(graph::Graph& g, const SceneInputs& in) {
+  return g.create_image("scene_depth", {kSceneDepthFormat, in.width, in.height});
+}
+
 void begin_rendering(VkCommandBuffer cmd, uint32_t w, uint32_t h, const ColorTarget& color, const DepthTarget& depth) {
   VkRenderingAttachmentInfo ca{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
   ca.imageView = color.view;

@@ -1,8 +1,18 @@
 #pragma once
-// Dynamic-rendering begin with viewport and scissor: shared by the graphics passes.
+// The frame's shared targets, and the dynamic-rendering begin with viewport
+// and scissor that the graphics passes share.
 #include <vulkan/vulkan.h>
 
+#include "engine/graph/graph.hpp"
+#include "passes/scene_inputs.hpp"
+
 namespace snell::passes {
+
+// Scene depth: reversed Z (0 = far), one per frame, shared by every pass that
+// draws geometry (today the water) and tested by the background behind it.
+// The first pass to write it clears it: see graph::AttachmentUse.
+constexpr VkFormat kSceneDepthFormat = VK_FORMAT_D32_SFLOAT;
+graph::ImageHandle create_scene_depth(graph::Graph& g, const SceneInputs& in);
 
 struct ColorTarget { VkImageView view; VkAttachmentLoadOp load; VkClearColorValue clear; };
 struct DepthTarget {

@@ -27,7 +27,7 @@ WaterSurfacePass::WaterSurfacePass(const vk::Context& ctx, uint32_t cascades, bo
                       {3, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT, SNELL_MAX_CASCADES},
                       {4, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT}};
         d.color_formats = {BackgroundPass::kHdrFormat};
-        d.depth_format = kDepthFormat;
+        d.depth_format = kSceneDepthFormat;
         d.depth_test = true;
         d.depth_write = true;
         d.specialization = {cascades,
@@ -43,10 +43,9 @@ WaterSurfacePass::WaterSurfacePass(const vk::Context& ctx, uint32_t cascades, bo
 
 WaterSurfacePass::Output WaterSurfacePass::add(graph::Graph& g, const SceneInputs& in,
                                                const std::vector<SurfaceImages>& surfaces, const Grid& grid,
-                                               graph::ImageHandle hdr) const {
+                                               graph::ImageHandle hdr, graph::ImageHandle depth) const {
   if (surfaces.size() != cascades_)
     fail(ErrorKind::Internal, "water_surface: built for {} cascades, given {}", cascades_, surfaces.size());
-  auto depth = g.create_image("scene_depth", {kDepthFormat, in.width, in.height});
   auto pass = g.add_pass("water_surface", graph::QueueType::Graphics);
   pass.read(in.uniforms, Access::UniformBufferRead);
   pass.read(in.environment, Access::SampledFragment);
@@ -57,9 +56,11 @@ WaterSurfacePass::Output WaterSurfacePass::add(graph::Graph& g, const SceneInput
   hdr = pass.write(hdr, Access::ColorAttachmentWrite);
   depth = pass.write(depth, Access::DepthStencilWrite);
   pass.execute([this, in, surfaces, grid, hdr, depth](const graph::PassResources& r, VkCommandBuffer cmd) {
-    // Pixels without water are written by the background pass, behind this one.
-    begin_rendering(cmd, in.width, in.height, {r.view(hdr), VK_ATTACHMENT_LOAD_OP_DONT_CARE, {}},
-                    {r.view(depth), VK_ATTACHMENT_LOAD_OP_CLEAR, 0.0f, VK_ATTACHMENT_STORE_OP_STORE});
+    // Pixels without water are written by the background pass, behind this
+    // one: as the first to draw, it neither clears nor loads colour.
+    const auto c = r.attachment_use(hdr), z = r.attachment_use(depth);
+    begin_rendering(cmd, in.width, in.height, {r.view(hdr), c.load(VK_ATTACHMENT_LOAD_OP_DONT_CARE), {}},
+                    {r.view(depth), z.load(VK_ATTACHMENT_LOAD_OP_CLEAR), 0.0f, z.store()});
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.pipeline);
     vk::PushDescriptors d;
     d.uniform_buffer(0, r.buffer(in.uniforms))

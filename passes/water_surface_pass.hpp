@@ -35,13 +35,13 @@ public:
   };
   struct Output {
     graph::ImageHandle hdr;    // written where the water is; the rest is left for the background
-    graph::ImageHandle depth;  // reversed Z, cleared to 0 (far): the background is drawn where it stays 0
+    graph::ImageHandle depth;  // reversed Z, 0 = far: the background is drawn where it stays 0
   };
-  // The first pass to draw into hdr. `surfaces`: the cascades whose normals are summed.
+  // `surfaces`: the cascades whose normals are summed. depth: the frame's
+  // scene depth (render_targets.hpp); the pass clears it if it is the first
+  // to draw, and stores it if a later pass reads it.
   Output add(graph::Graph& g, const SceneInputs& in, const std::vector<SurfaceImages>& surfaces, const Grid& grid,
-             graph::ImageHandle hdr) const;
-
-  static constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
+             graph::ImageHandle hdr, graph::ImageHandle depth) const;
 
 private:
   vk::Pipeline pipeline_;

@@ -106,6 +106,20 @@ struct CompiledGraph {
   std::vector<BufferBarrier> final_buffer_barriers;
 };
 
+// How the pass at `position` (in CompiledGraph::passes) uses an image as an
+// attachment, from the compiled lifetimes: first = no earlier pass touches it
+// and it has no contents from outside the frame (not imported, not history),
+// so the pass may clear it or not load it; last = no later pass touches it and
+// nothing outside the frame reads it (not an output, import or history), so
+// the pass need not store it. Passes derive their load and store ops from
+// this instead of writing them by hand.
+struct AttachmentUse {
+  bool first = false, last = false;
+  VkAttachmentLoadOp load(VkAttachmentLoadOp when_first) const { return first ? when_first : VK_ATTACHMENT_LOAD_OP_LOAD; }
+  VkAttachmentStoreOp store() const { return last ? VK_ATTACHMENT_STORE_OP_DONT_CARE : VK_ATTACHMENT_STORE_OP_STORE; }
+};
+AttachmentUse attachment_use(const CompiledGraph& c, uint32_t position, uint32_t image);
+
 // Deterministic text: scheduled passes, culled passes (dashed grey, "(culled)"),
 // resources, access edges, barriers.
 std::string to_dot(const CompiledGraph&);

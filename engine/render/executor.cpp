@@ -26,6 +26,9 @@ public:
   VkImage image(graph::ImageHandle h) const override { return e_.images_.at(h.index).image; }
   VkImageView view(graph::ImageHandle h, graph::Subresource r) const override { return e_.view(h.index, r); }
   VkBuffer buffer(graph::BufferHandle h) const override { return e_.buffers_.at(h.index); }
+  graph::AttachmentUse attachment_use(graph::ImageHandle h) const override {
+    return graph::attachment_use(*e_.compiled_, e_.recording_, h.index);
+  }
 
 private:
   const Executor& e_;
@@ -170,6 +173,7 @@ void Executor::record_pass(uint32_t i, VkCommandBuffer cmd) {
     fail(ErrorKind::Internal, "executor: record_pass({}) outside begin()/finish() or past the {} scheduled passes", i,
          compiled_ ? compiled_->passes.size() : 0);
   const auto& p = compiled_->passes[i];
+  recording_ = i;
   Resources res(*this);
   auto t0 = std::chrono::steady_clock::now();
   record_barriers(cmd, p.image_barriers, p.buffer_barriers, frame_images_, frame_specs_, buffers_);

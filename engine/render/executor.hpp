@@ -71,6 +71,7 @@ private:
   std::vector<std::string> image_names_;
   std::vector<VkBuffer> buffers_;       // per graph buffer, this frame
   mutable std::map<ViewKey, vk::UniqueImageView> views_;
+  uint32_t recording_ = 0;  // position of the pass record_pass() is recording
   vk::GpuTimer timer_;
   std::vector<PassTiming> last_;
   // The frame being recorded (begin() .. finish()).

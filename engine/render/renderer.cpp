@@ -12,6 +12,7 @@
 #include "engine/render/upload.hpp"
 #include "passes/background_pass.hpp"
 #include "passes/capture_pass.hpp"
+#include "passes/render_targets.hpp"
 #include "passes/tonemap_pass.hpp"
 #include "passes/water_grid_pass.hpp"
 #include "passes/water_surface_pass.hpp"
@@ -253,7 +254,7 @@ FrameGraph Renderer::build_frame(double t, bool capture, const std::optional<Dis
       b.grid_indices = g.import_buffer("water_grid_indices", {grid_indices_.size()}, kHostWritten, {}, false);
       const passes::WaterSurfacePass::Grid mesh{grid_pass_->add(g, in, surfaces, grid_dims_), b.grid_indices,
                                                 grid_index_count_};
-      const auto water = surface_pass_->add(g, in, surfaces, mesh, hdr);
+      const auto water = surface_pass_->add(g, in, surfaces, mesh, hdr, passes::create_scene_depth(g, in));
       hdr = background_pass_->add_behind(g, in, water.hdr, water.depth);
       drawn = true;
     }
