@@ -59,9 +59,7 @@ nlohmann::json bench_size(const vk::Context& ctx, uint32_t n, int warmup, int ru
     auto compiled = g.compile();
     // The whole frame's ocean work in one submission (wall clock), then per
     // stage in the profiling mode that is true on this device.
-    ocean.bind(executor);
     const auto whole = render::submit_frame(ctx, executor, g, compiled, render::whole_frame_mode_for(ctx));
-    ocean.bind(executor);
     const auto staged = render::submit_frame(ctx, executor, g, compiled, mode);
     if (i < warmup) continue;
     wall.push_back(whole.frame_ms);

@@ -9,6 +9,7 @@
 #include "engine/image/exr_write.hpp"
 #include "engine/render/ocean.hpp"
 #include "engine/render/scene_limits.hpp"
+#include "engine/render/graph_import.hpp"
 #include "engine/scene/cli_args.hpp"
 #include "passes/water_waves_pass.hpp"
 #include "shaders/shared/waves.h"
@@ -58,10 +59,10 @@ render::OceanSurface waves_surface(const vk::Context& ctx, render::Executor& exe
   passes::WaterWavesPass pass(ctx, uint32_t(waves.size()), gerstner);
   graph::Graph g;
   const graph::ExternalState host{VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_WRITE_BIT, VK_IMAGE_LAYOUT_UNDEFINED};
-  auto wh = g.import_buffer("waves", {sizeof(set)}, host, {}, false);
+  auto wh = render::import_owned(g, "waves", buf, host, {});
   const auto n = uint32_t(w.resolution);
   auto surface = pass.add(g, wh, n, w.patch_m, glm::dvec2(0.0));
-  return render::read_surface_images(ctx, executor, g, surface, n, [&](render::Executor& e) { e.bind_buffer(wh, buf.get()); });
+  return render::read_surface_images(ctx, executor, g, surface, n);
 }
 
 } // namespace

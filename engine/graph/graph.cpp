@@ -118,8 +118,9 @@ BufferHandle Graph::create_buffer(std::string name, BufferDesc desc) {
 }
 
 ImageHandle Graph::import_image(std::string name, ImageDesc desc, ExternalState initial,
-                                ExternalState final_state, bool output) {
+                                ExternalState final_state, bool output, VkImage physical) {
   ResourceRecord r;
+  r.physical_image = physical;
   r.name = std::move(name);
   r.image = desc;
   r.imported = true;
@@ -130,8 +131,9 @@ ImageHandle Graph::import_image(std::string name, ImageDesc desc, ExternalState 
 }
 
 BufferHandle Graph::import_buffer(std::string name, BufferDesc desc, ExternalState initial,
-                                  ExternalState final_state, bool output) {
+                                  ExternalState final_state, bool output, VkBuffer physical) {
   ResourceRecord r;
+  r.physical_buffer = physical;
   r.name = std::move(name);
   r.is_image = false;
   r.buffer = desc;
@@ -143,8 +145,9 @@ BufferHandle Graph::import_buffer(std::string name, BufferDesc desc, ExternalSta
 }
 
 ImageHandle Graph::import_history(std::string name, ImageDesc desc, ExternalState initial,
-                                  ExternalState final_state) {
+                                  ExternalState final_state, VkImage physical) {
   ResourceRecord r;
+  r.physical_image = physical;
   r.name = std::move(name);
   r.image = desc;
   r.history = true;
@@ -194,6 +197,8 @@ const std::string& Graph::image_name(uint32_t i) const { return res_at(*d_, true
 const ImageDesc& Graph::image_desc(uint32_t i) const { return res_at(*d_, true, i).image; }
 bool Graph::image_imported(uint32_t i) const { return res_at(*d_, true, i).external_v0(); }
 bool Graph::image_history(uint32_t i) const { return res_at(*d_, true, i).history; }
+VkImage Graph::image_physical(uint32_t i) const { return res_at(*d_, true, i).physical_image; }
+VkBuffer Graph::buffer_physical(uint32_t i) const { return res_at(*d_, false, i).physical_buffer; }
 ExternalState Graph::image_initial(uint32_t i) const { return res_at(*d_, true, i).initial; }
 ExternalState Graph::image_final(uint32_t i) const { return res_at(*d_, true, i).final_state; }
 

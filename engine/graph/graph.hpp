@@ -51,17 +51,19 @@ public:
   ImageHandle create_image(std::string name, ImageDesc);  // transient: pooled by the executor
   BufferHandle create_buffer(std::string name, BufferDesc);
   // Imported: swapchain image, capture target, persistent texture. If `output`,
-  // the passes contributing to its final version are kept.
+  // the passes contributing to its final version are kept. `physical` binds
+  // the Vulkan object at import (Filament's import), so whoever owns a
+  // resource imports it whole; the executor may still bind one later.
   ImageHandle import_image(std::string name, ImageDesc, ExternalState initial, ExternalState final_state,
-                           bool output);
+                           bool output, VkImage physical = VK_NULL_HANDLE);
   BufferHandle import_buffer(std::string name, BufferDesc, ExternalState initial,
-                             ExternalState final_state, bool output);
+                             ExternalState final_state, bool output, VkBuffer physical = VK_NULL_HANDLE);
   // History: version 0 is last frame's content; the last version written this
   // frame is kept for the next frame. `final_state` (added): if its layout is
   // not UNDEFINED, every subresource is transitioned to it after the frame;
   // otherwise it is left as the last pass left it (see CompiledImage::final_state).
   ImageHandle import_history(std::string name, ImageDesc, ExternalState initial,
-                             ExternalState final_state = {});
+                             ExternalState final_state = {}, VkImage physical = VK_NULL_HANDLE);
   PassBuilder add_pass(std::string name, QueueType,
                        std::source_location = std::source_location::current());
   // A builder for an existing pass (same as the one add_pass returned).
@@ -86,6 +88,7 @@ public:
   bool image_history(uint32_t image) const;
   ExternalState image_initial(uint32_t image) const;
   ExternalState image_final(uint32_t image) const;
+  VkImage image_physical(uint32_t image) const;  // bound at import, or VK_NULL_HANDLE
 
   uint32_t buffer_count() const;
   const std::string& buffer_name(uint32_t buffer) const;
@@ -93,6 +96,7 @@ public:
   bool buffer_imported(uint32_t buffer) const;
   ExternalState buffer_initial(uint32_t buffer) const;
   ExternalState buffer_final(uint32_t buffer) const;
+  VkBuffer buffer_physical(uint32_t buffer) const;
 
 private:
   std::unique_ptr<detail::GraphData> d_;

@@ -21,6 +21,8 @@ struct ResourceRecord {
   BufferDesc buffer;
   bool imported = false, history = false, output = false;
   ExternalState initial, final_state;
+  VkImage physical_image = VK_NULL_HANDLE;    // imports: bound at import (may stay null: bound later)
+  VkBuffer physical_buffer = VK_NULL_HANDLE;
   std::vector<uint32_t> version_writers;  // version_writers[v-1] = access record producing v
   uint32_t latest() const { return static_cast<uint32_t>(version_writers.size()); }
   bool external_v0() const { return imported || history; }

@@ -51,12 +51,14 @@ void Executor::resolve(const graph::Graph& g, const graph::CompiledGraph& c) {
     image_names_[i] = ci.name;
     if (ci.imported || ci.history) {
       auto it = bound_images_.find(i);
-      if (it == bound_images_.end()) {
-        if (!ci.lifetime.used()) continue;
+      if (it != bound_images_.end()) {
+        images_[i] = it->second;
+      } else if (VkImage physical = g.image_physical(i)) {
+        images_[i] = {physical, spec_of(ci.desc, ci.usage)};  // bound at import
+      } else if (ci.lifetime.used()) {
         fail(ErrorKind::Internal, "render graph: imported image '{}' used by a pass but not bound to the executor",
              ci.name);
       }
-      images_[i] = it->second;
       continue;
     }
     if (ci.slot == graph::kNoSlot) continue;
@@ -75,11 +77,13 @@ void Executor::resolve(const graph::Graph& g, const graph::CompiledGraph& c) {
     const auto& cb = c.buffers[i];
     if (cb.imported) {
       auto it = bound_buffers_.find(i);
-      if (it == bound_buffers_.end()) {
-        if (!cb.lifetime.used()) continue;
+      if (it != bound_buffers_.end()) {
+        buffers_[i] = it->second;
+      } else if (VkBuffer physical = g.buffer_physical(i)) {
+        buffers_[i] = physical;  // bound at import
+      } else if (cb.lifetime.used()) {
         fail(ErrorKind::Internal, "render graph: imported buffer '{}' used by a pass but not bound", cb.name);
       }
-      buffers_[i] = it->second;
       continue;
     }
     if (cb.slot == graph::kNoSlot) continue;
@@ -91,7 +95,6 @@ void Executor::resolve(const graph::Graph& g, const graph::CompiledGraph& c) {
                .first;
     buffers_[i] = it->second.get();
   }
-  (void)g;
 }
 
 VkImageView Executor::view(uint32_t image, graph::Subresource r) const {

@@ -2,6 +2,7 @@
 
 #include "engine/core/error.hpp"
 #include "engine/render/external_states.hpp"
+#include "engine/render/graph_import.hpp"
 #include "engine/render/upload.hpp"
 #include "passes/capture_pass.hpp"
 #include "passes/fft_pass.hpp"
@@ -160,11 +161,9 @@ passes::SurfaceImages Ocean::add(graph::Graph& g, double t) const {
     cs[2 * m] = float(std::cos(phi));
     cs[2 * m + 1] = float(std::sin(phi));
   }
-  const auto& s = h0_.spec();
   const std::string& sfx = band_.suffix;
-  h0_h_ = g.import_image("ocean_h0" + sfx, graph::ImageDesc{s.format, s.width, s.height, s.layers}, kStorageReadInCompute,
-                         kStorageReadInCompute, false);
-  phases_h_ = g.import_buffer("ocean_phases" + sfx, {table.size()}, kHostWritten, {}, false);
+  h0_h_ = import_owned(g, "ocean_h0" + sfx, h0_, kStorageReadInCompute, kStorageReadInCompute);
+  phases_h_ = import_owned(g, "ocean_phases" + sfx, table, kHostWritten, {});
   auto spectrum = spectrum_pass_->add(g, h0_h_, phases_h_, n_, float(params_.choppiness), sfx);
   auto fields = fft_->add(g, spectrum, 2, true, "ocean_fft" + sfx);
   const double half_texel = params_.patch_m / (2.0 * n_);
@@ -173,31 +172,22 @@ passes::SurfaceImages Ocean::add(graph::Graph& g, double t) const {
   return surface;
 }
 
-void Ocean::bind(Executor& executor) const {
-  executor.bind_image(h0_h_, h0_.get(), h0_.spec());
-  executor.bind_buffer(phases_h_, phases_[phases_slot_].get());
-}
-
 OceanSurface read_ocean_surface(const vk::Context& ctx, Executor& executor, const Ocean& ocean, double t) {
   graph::Graph g;
   auto surface = ocean.add(g, t);
-  return read_surface_images(ctx, executor, g, surface, ocean.resolution(), [&](Executor& e) { ocean.bind(e); });
+  return read_surface_images(ctx, executor, g, surface, ocean.resolution());
 }
 
 OceanSurface read_surface_images(const vk::Context& ctx, Executor& executor, graph::Graph& g,
-                                 const passes::SurfaceImages& surface, uint32_t n,
-                                 const std::function<void(Executor&)>& bind) {
+                                 const passes::SurfaceImages& surface, uint32_t n) {
   const VkDeviceSize bytes = VkDeviceSize(n) * n * 4 * sizeof(float);
   vk::Buffer disp(ctx, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::MemoryUse::Readback, "ocean_displacement_readback");
   vk::Buffer nrm(ctx, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::MemoryUse::Readback, "ocean_normal_readback");
-  auto disp_h = g.import_buffer("ocean_displacement_readback", {bytes}, {}, kHostRead, true);
-  auto nrm_h = g.import_buffer("ocean_normal_readback", {bytes}, {}, kHostRead, true);
+  auto disp_h = import_owned(g, "ocean_displacement_readback", disp, {}, kHostRead, true);
+  auto nrm_h = import_owned(g, "ocean_normal_readback", nrm, {}, kHostRead, true);
   passes::add_capture_pass(g, surface.displacement, disp_h, n, n);
   passes::add_capture_pass(g, surface.normal, nrm_h, n, n);
   auto compiled = g.compile();
-  bind(executor);
-  executor.bind_buffer(disp_h, disp.get());
-  executor.bind_buffer(nrm_h, nrm.get());
   ctx.submit_and_wait([&](VkCommandBuffer cmd) { executor.record(g, compiled, cmd); });
   disp.invalidate();
   nrm.invalidate();

@@ -19,8 +19,8 @@
 // sampler mapping uv = (x - centre) / L + 1/2 with REPEAT lands texel centres
 // exactly on those points.
 //
-// One frame in flight per 3 add() calls (phase-table ring); bind() before
-// recording the graph that add() declared into.
+// One frame in flight per 3 add() calls (phase-table ring). add() imports
+// the ocean's own resources bound (graph_import.hpp): nothing to bind later.
 #include "engine/render/executor.hpp"
 #include "engine/scene/scene.hpp"
 #include "engine/vk/memory.hpp"
@@ -75,8 +75,6 @@ public:
 
   // Declares ocean_spectrum, fft and ocean_combine for time t [s].
   passes::SurfaceImages add(graph::Graph& g, double t) const;
-  // Binds this frame's imported resources (call after add(), before record()).
-  void bind(Executor& executor) const;
 
   uint32_t resolution() const { return n_; }
   double patch_m() const { return params_.patch_m; }
@@ -124,10 +122,8 @@ struct OceanSurface {
 OceanSurface read_ocean_surface(const vk::Context& ctx, Executor& executor, const Ocean& ocean, double t);
 
 // The same for any surface producer: adds the readback to g (whose passes
-// produced `surface`, n x n), calls bind(executor) for g's imported
-// resources, submits and waits.
+// produced `surface`, n x n, with its imports bound), submits and waits.
 OceanSurface read_surface_images(const vk::Context& ctx, Executor& executor, graph::Graph& g,
-                                 const passes::SurfaceImages& surface, uint32_t n,
-                                 const std::function<void(Executor&)>& bind);
+                                 const passes::SurfaceImages& surface, uint32_t n);
 
 } // namespace snell::render

@@ -4,6 +4,7 @@
 #include "engine/image/exr_read.hpp"
 #include "engine/render/camera.hpp"
 #include "engine/render/env_cube.hpp"
+#include "engine/render/graph_import.hpp"
 
 #include <functional>
 #include "engine/render/external_states.hpp"
@@ -215,14 +216,10 @@ FrameGraph Renderer::build_frame(double t, bool capture, const std::optional<Dis
   FrameGraph f;
   auto& g = f.graph;
   auto& b = f.bindings;
-  const auto& es = environment_.spec();
-  b.environment = g.import_image("environment",
-                                 ImageDesc{es.format, es.width, es.height, 6, 1, VK_SAMPLE_COUNT_1_BIT, true},
-                                 kSampledInFragment, kSampledInFragment, false);
-  const auto& ms = env_map_.spec();
-  b.env_map = g.import_image("environment_map", ImageDesc{ms.format, ms.width, ms.height}, kSampledInFragment,
-                             kSampledInFragment, false);
-  b.uniforms = g.import_buffer("frame_uniforms", {sizeof(gpu::FrameUniforms)}, kHostWritten, {}, false);
+  // Every imported resource is bound at import (graph_import.hpp).
+  b.environment = import_owned(g, "environment", environment_, kSampledInFragment, kSampledInFragment);
+  b.env_map = import_owned(g, "environment_map", env_map_, kSampledInFragment, kSampledInFragment);
+  b.uniforms = import_owned(g, "frame_uniforms", uniforms_, kHostWritten, {});
   passes::SceneInputs in{b.uniforms, b.environment, linear_clamp_, linear_repeat_, width_, height_,
                          b.env_map, env_map_sampler_};
 
@@ -247,11 +244,11 @@ FrameGraph Renderer::build_frame(double t, bool capture, const std::optional<Dis
         const double texel = surface_size_m_ / kSurfaceResolution;
         const glm::dvec2 centre{snap(cam_xz.x, texel), snap(cam_xz.y, texel)};
         update_waves(t);
-        b.waves = g.import_buffer("waves", {sizeof(gpu::WaveSet)}, kHostWritten, {}, false);
+        b.waves = import_owned(g, "waves", waves_, kHostWritten, {});
         surfaces.push_back(waves_pass_->add(g, b.waves, kSurfaceResolution, surface_size_m_, centre));
       }
       for (const auto& s : surfaces) layout.cascades.push_back({s.size_m, s.centre, s.tiles});
-      b.grid_indices = g.import_buffer("water_grid_indices", {grid_indices_.size()}, kHostWritten, {}, false);
+      b.grid_indices = import_owned(g, "water_grid_indices", grid_indices_, kHostWritten, {});
       const passes::WaterSurfacePass::Grid mesh{grid_pass_->add(g, in, surfaces, grid_dims_), b.grid_indices,
                                                 grid_index_count_};
       const auto water = surface_pass_->add(g, in, surfaces, mesh, hdr, passes::create_scene_depth(g, in));
@@ -264,14 +261,14 @@ FrameGraph Renderer::build_frame(double t, bool capture, const std::optional<Dis
   std::memcpy(uniforms_.mapped(), &uniforms, sizeof(uniforms));
 
   if (capture) {
-    b.readback = g.import_buffer("capture_readback", {readback_.size()}, {}, kHostRead, true);
+    b.readback = import_owned(g, "capture_readback", readback_, {}, kHostRead, true);
     passes::add_capture_pass(g, hdr, b.readback, width_, height_);
   }
   b.display_target = display;
   if (display) {
     const auto& s = display->spec;
     b.display = g.import_image("display", ImageDesc{s.format, s.width, s.height}, display->initial,
-                               display->final_state, true);
+                               display->final_state, true, display->image);
   } else {
     b.display = g.create_image("display", ImageDesc{VK_FORMAT_R8G8B8A8_UNORM, width_, height_});
   }
@@ -280,34 +277,18 @@ FrameGraph Renderer::build_frame(double t, bool capture, const std::optional<Dis
   return f;
 }
 
-void Renderer::bind(const FrameGraph& f) {
-  const auto& b = f.bindings;
-  executor_.bind_image(b.environment, environment_.get(), environment_.spec());
-  executor_.bind_image(b.env_map, env_map_.get(), env_map_.spec());
-  executor_.bind_buffer(b.uniforms, uniforms_.get());
-  if (b.waves.valid()) executor_.bind_buffer(b.waves, waves_.get());
-  if (b.grid_indices.valid()) executor_.bind_buffer(b.grid_indices, grid_indices_.get());
-  if (b.water_drawn)
-    for (const auto& o : oceans_) o->bind(executor_);
-  if (b.readback.valid()) executor_.bind_buffer(b.readback, readback_.get());
-  if (b.display_target) executor_.bind_image(b.display, b.display_target->image, b.display_target->spec);
-}
-
 void Renderer::record(FrameGraph& f, VkCommandBuffer cmd) {
-  bind(f);
   // Per-pass timestamps only where they are GPU times (the demo shows them there).
   executor_.record(f.graph, f.compiled, cmd, whole_frame_mode_for(ctx_) == PassTimingMode::Timestamps);
 }
 
 SubmittedFrame Renderer::display_frame(double t, const DisplayTarget& display, PassTimingMode timing) {
   auto frame = build_frame(t, false, display);
-  bind(frame);
   return submit_frame(ctx_, executor_, frame.graph, frame.compiled, timing);
 }
 
 FrameCapture Renderer::capture(double t, PassTimingMode timing, std::optional<uint32_t> alone) {
   auto frame = build_frame(t, true, std::nullopt);
-  bind(frame);
   auto submitted = submit_frame(ctx_, executor_, frame.graph, frame.compiled, timing, alone);
   FrameCapture out;
   out.timing = timing;

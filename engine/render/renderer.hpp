@@ -36,7 +36,8 @@ struct DisplayTarget {
   graph::ExternalState initial, final_state;
 };
 
-// This frame's imported resources, bound to their Vulkan objects at record().
+// This frame's imported resources (each bound to its Vulkan object at import)
+// and what the frame found about the water.
 struct FrameBindings {
   graph::ImageHandle environment, env_map, display;
   graph::BufferHandle uniforms, waves, readback, grid_indices;
@@ -95,7 +96,6 @@ private:
   void setup_waves();   // sines / Gerstner
   void setup_ocean();   // FFT cascades
   void update_waves(double t);
-  void bind(const FrameGraph& frame);  // the frame's imported resources -> executor
 
   const vk::Context& ctx_;
   scene::Scene scene_;

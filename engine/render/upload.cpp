@@ -1,5 +1,6 @@
 #include "engine/render/upload.hpp"
 #include "engine/render/external_states.hpp"
+#include "engine/render/graph_import.hpp"
 
 #include <cstring>
 
@@ -11,9 +12,8 @@ void upload_image(const vk::Context& ctx, Executor& executor, const vk::Image& i
   std::memcpy(staging.mapped(), data, bytes);
   const auto& s = image.spec();
   graph::Graph g;
-  auto img = g.import_image("upload_target", {s.format, s.width, s.height, s.layers, s.mips, s.samples, s.cube}, {},
-                            final_state, true);
-  auto buf = g.import_buffer("upload_staging", {bytes}, kHostWritten, {}, false);
+  auto img = import_owned(g, "upload_target", image, {}, final_state, true);
+  auto buf = import_owned(g, "upload_staging", staging, kHostWritten, {});
   auto pass = g.add_pass("upload", graph::QueueType::Transfer);
   pass.read(buf, graph::Access::TransferSrc);
   img = pass.write(img, graph::Access::TransferDst, {0, 1, 0, graph::kAll});
@@ -25,8 +25,6 @@ void upload_image(const vk::Context& ctx, Executor& executor, const vk::Image& i
     vkCmdCopyBufferToImage(cmd, r.buffer(buf), r.image(img), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
   });
   auto compiled = g.compile();
-  executor.bind_image(img, image.get(), s);
-  executor.bind_buffer(buf, staging.get());
   ctx.submit_and_wait([&](VkCommandBuffer cmd) { executor.record(g, compiled, cmd); });
 }
 

@@ -124,3 +124,27 @@ TEST(GraphImport, PersistentSampledTextureWithStagesNeedsNoFinalBarrier) {
 
 } // namespace
 } // namespace snell::graph::test
+
+namespace snell::graph::test {
+namespace {
+
+// Bind at import: the Vulkan object given to import_* comes back from the
+// graph for the executor; a transient or an import without one has none.
+TEST(GraphImport, PhysicalObjectsBoundAtImport) {
+  Graph g;
+  const auto img = reinterpret_cast<VkImage>(uintptr_t(0x1234));
+  const auto buf = reinterpret_cast<VkBuffer>(uintptr_t(0x5678));
+  auto a = g.import_image("a", kImg, {}, {}, true, img);
+  auto b = g.import_buffer("b", {64}, {}, {}, true, buf);
+  auto c = g.import_image("c", kImg, {}, {}, true);
+  auto h = g.import_history("h", kImg, {}, {}, img);
+  auto t = g.create_image("t", kImg);
+  EXPECT_EQ(g.image_physical(a.index), img);
+  EXPECT_EQ(g.buffer_physical(b.index), buf);
+  EXPECT_EQ(g.image_physical(c.index), VkImage(VK_NULL_HANDLE));
+  EXPECT_EQ(g.image_physical(h.index), img);
+  EXPECT_EQ(g.image_physical(t.index), VkImage(VK_NULL_HANDLE));
+}
+
+} // namespace
+} // namespace snell::graph::test
