@@ -1,4 +1,5 @@
 #include "passes/background_pass.hpp"
+#include "shaders/shared/view.h"
 #include "passes/render_targets.hpp"
 #include "passes/water_surface_pass.hpp"
 
@@ -17,7 +18,8 @@ vk::Pipeline make_pipeline(const vk::Context& ctx, bool behind) {
   d.vertex_spirv = snell_spv_fullscreen_vert;
   d.fragment_spirv = snell_spv_background_frag;
   d.bindings = {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_FRAGMENT_BIT},
-                {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT}};
+                {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
+                {SNELL_VIEW_BINDING, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_FRAGMENT_BIT}};
   d.color_formats = {BackgroundPass::kHdrFormat};
   if (behind) {
     // Reversed Z: depth cleared to 0 (far); the triangle at z = 0 passes only where nothing was drawn.
@@ -34,46 +36,50 @@ vk::Pipeline make_pipeline(const vk::Context& ctx, bool behind) {
 BackgroundPass::BackgroundPass(const vk::Context& ctx)
     : pipeline_(make_pipeline(ctx, false)), behind_pipeline_(make_pipeline(ctx, true)), ctx_(ctx) {}
 
-graph::ImageHandle BackgroundPass::create_target(graph::Graph& g, const SceneInputs& in) {
-  return g.create_image("hdr_radiance", {kHdrFormat, in.width, in.height});
+graph::ImageHandle BackgroundPass::create_target(graph::Graph& g, const ViewInputs& view) {
+  return g.create_image("hdr_radiance", {kHdrFormat, view.width, view.height});
 }
 
 void BackgroundPass::draw(VkCommandBuffer cmd, const vk::Pipeline& p, const graph::PassResources& r,
-                          const SceneInputs& in) const {
+                          const SceneInputs& in, const ViewInputs& view) const {
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.pipeline);
   vk::PushDescriptors()
       .uniform_buffer(0, r.buffer(in.uniforms))
+      .uniform_buffer(SNELL_VIEW_BINDING, r.buffer(view.uniforms))
       .sampled(1, r.view(in.environment), in.linear_clamp)
       .push(ctx_, cmd, p);
   vkCmdDraw(cmd, 3, 1, 0, 0);
   vkCmdEndRendering(cmd);
 }
 
-graph::ImageHandle BackgroundPass::add(graph::Graph& g, const SceneInputs& in, graph::ImageHandle hdr) const {
+graph::ImageHandle BackgroundPass::add(graph::Graph& g, const SceneInputs& in, const ViewInputs& view,
+                                       graph::ImageHandle hdr) const {
   auto pass = g.add_pass("background", graph::QueueType::Graphics);
   pass.read(in.uniforms, Access::UniformBufferRead);
+  pass.read(view.uniforms, Access::UniformBufferRead);
   pass.read(in.environment, Access::SampledFragment);
   hdr = pass.write(hdr, Access::ColorAttachmentWrite);
-  pass.execute([this, in, hdr](const graph::PassResources& r, VkCommandBuffer cmd) {
+  pass.execute([this, in, view, hdr](const graph::PassResources& r, VkCommandBuffer cmd) {
     // The fullscreen triangle writes every pixel: nothing to clear or load.
-    begin_rendering(cmd, in.width, in.height, {r.view(hdr), VK_ATTACHMENT_LOAD_OP_DONT_CARE, {}});
-    draw(cmd, pipeline_, r, in);
+    begin_rendering(cmd, view.width, view.height, {r.view(hdr), VK_ATTACHMENT_LOAD_OP_DONT_CARE, {}});
+    draw(cmd, pipeline_, r, in, view);
   });
   return hdr;
 }
 
-graph::ImageHandle BackgroundPass::add_behind(graph::Graph& g, const SceneInputs& in, graph::ImageHandle hdr,
-                                              graph::ImageHandle depth) const {
+graph::ImageHandle BackgroundPass::add_behind(graph::Graph& g, const SceneInputs& in, const ViewInputs& view,
+                                              graph::ImageHandle hdr, graph::ImageHandle depth) const {
   auto pass = g.add_pass("background", graph::QueueType::Graphics);
   pass.read(in.uniforms, Access::UniformBufferRead);
+  pass.read(view.uniforms, Access::UniformBufferRead);
   pass.read(in.environment, Access::SampledFragment);
   pass.read(depth, Access::DepthStencilRead);
   hdr = pass.write(hdr, Access::ColorAttachmentReadWrite);
-  pass.execute([this, in, hdr, depth](const graph::PassResources& r, VkCommandBuffer cmd) {
-    begin_rendering(cmd, in.width, in.height, {r.view(hdr), VK_ATTACHMENT_LOAD_OP_LOAD, {}},
+  pass.execute([this, in, view, hdr, depth](const graph::PassResources& r, VkCommandBuffer cmd) {
+    begin_rendering(cmd, view.width, view.height, {r.view(hdr), VK_ATTACHMENT_LOAD_OP_LOAD, {}},
                     {r.view(depth), VK_ATTACHMENT_LOAD_OP_LOAD, 0.0f, VK_ATTACHMENT_STORE_OP_NONE,
                      VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL});
-    draw(cmd, behind_pipeline_, r, in);
+    draw(cmd, behind_pipeline_, r, in, view);
   });
   return hdr;
 }

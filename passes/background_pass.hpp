@@ -16,17 +16,18 @@ class BackgroundPass {
 public:
   explicit BackgroundPass(const vk::Context& ctx);
   // The HDR target this frame's passes draw into (transient).
-  static graph::ImageHandle create_target(graph::Graph& g, const SceneInputs& in);
+  static graph::ImageHandle create_target(graph::Graph& g, const ViewInputs& view);
   // Nothing drawn yet: writes every pixel of hdr.
-  graph::ImageHandle add(graph::Graph& g, const SceneInputs& in, graph::ImageHandle hdr) const;
+  graph::ImageHandle add(graph::Graph& g, const SceneInputs& in, const ViewInputs& view, graph::ImageHandle hdr) const;
   // Over what was drawn: only where `depth` is still at the far plane.
-  graph::ImageHandle add_behind(graph::Graph& g, const SceneInputs& in, graph::ImageHandle hdr,
+  graph::ImageHandle add_behind(graph::Graph& g, const SceneInputs& in, const ViewInputs& view, graph::ImageHandle hdr,
                                 graph::ImageHandle depth) const;
 
   static constexpr VkFormat kHdrFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
 
 private:
-  void draw(VkCommandBuffer cmd, const vk::Pipeline& p, const graph::PassResources& r, const SceneInputs& in) const;
+  void draw(VkCommandBuffer cmd, const vk::Pipeline& p, const graph::PassResources& r, const SceneInputs& in,
+            const ViewInputs& view) const;
   vk::Pipeline pipeline_, behind_pipeline_;
   const vk::Context& ctx_;
 };

@@ -2,8 +2,8 @@
 
 namespace snell::passes {
 
-graph::ImageHandle create_scene_depth(graph::Graph& g, const SceneInputs& in) {
-  return g.create_image("scene_depth", {kSceneDepthFormat, in.width, in.height});
+graph::ImageHandle create_scene_depth(graph::Graph& g, const ViewInputs& view) {
+  return g.create_image("scene_depth", {kSceneDepthFormat, view.width, view.height});
 }
 
 void begin_rendering(VkCommandBuffer cmd, uint32_t w, uint32_t h, const ColorTarget& color, const DepthTarget& depth) {

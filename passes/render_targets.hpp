@@ -12,7 +12,7 @@ namespace snell::passes {
 // draws geometry (today the water) and tested by the background behind it.
 // The first pass to write it clears it: see graph::AttachmentUse.
 constexpr VkFormat kSceneDepthFormat = VK_FORMAT_D32_SFLOAT;
-graph::ImageHandle create_scene_depth(graph::Graph& g, const SceneInputs& in);
+graph::ImageHandle create_scene_depth(graph::Graph& g, const ViewInputs& view);
 
 struct ColorTarget { VkImageView view; VkAttachmentLoadOp load; VkClearColorValue clear; };
 struct DepthTarget {

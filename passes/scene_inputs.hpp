@@ -1,6 +1,7 @@
 #pragma once
 // What most scene passes read: the frame constants, the environment cube and
-// the shared samplers. Built once per frame by engine/render/frame_graph.cpp.
+// the shared samplers (SceneInputs, the same for every view), and the view
+// they draw for (ViewInputs). Built each frame by engine/render/renderer.cpp.
 #include "engine/graph/graph.hpp"
 #include "engine/vk/context.hpp"
 
@@ -11,9 +12,15 @@ struct SceneInputs {
   graph::ImageHandle environment;   // cube map
   VkSampler linear_clamp = VK_NULL_HANDLE;
   VkSampler linear_repeat = VK_NULL_HANDLE;
-  uint32_t width = 0, height = 0;   // render target size
   graph::ImageHandle env_map;       // environment.parameterization's 2D map (1x1 when it is the cube)
   VkSampler env_map_sampler = VK_NULL_HANDLE;
+};
+
+// One view of the scene: its ViewUniforms (shaders/shared/view.h) and the
+// size of the targets drawn for it.
+struct ViewInputs {
+  graph::BufferHandle uniforms;
+  uint32_t width = 0, height = 0;
 };
 
 } // namespace snell::passes

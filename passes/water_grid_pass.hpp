@@ -16,8 +16,9 @@ class WaterGridPass {
 public:
   // cascades: 1..SNELL_MAX_CASCADES; tiles: the images tile (FFT) rather than fade at their edge.
   WaterGridPass(const vk::Context& ctx, uint32_t cascades, bool tiles);
-  graph::BufferHandle add(graph::Graph& g, const SceneInputs& in, const std::vector<SurfaceImages>& surfaces,
-                          glm::ivec2 grid_vertices) const;
+  // The grid of `view` (ViewUniforms::grid).
+  graph::BufferHandle add(graph::Graph& g, const SceneInputs& in, const ViewInputs& view,
+                          const std::vector<SurfaceImages>& surfaces, glm::ivec2 grid_vertices) const;
 
 private:
   vk::Pipeline pipeline_;

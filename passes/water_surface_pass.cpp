@@ -7,6 +7,7 @@
 #include <cstdint>
 #include "engine/core/error.hpp"
 #include "shaders/shared/frame.h"
+#include "shaders/shared/view.h"
 #include "shaders/water_surface.frag.spv.h"
 #include "shaders/water_surface.vert.spv.h"
 
@@ -25,7 +26,8 @@ WaterSurfacePass::WaterSurfacePass(const vk::Context& ctx, uint32_t cascades, bo
                       {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
                       {2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_VERTEX_BIT},
                       {3, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT, SNELL_MAX_CASCADES},
-                      {4, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT}};
+                      {4, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
+                      {SNELL_VIEW_BINDING, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, vf}};
         d.color_formats = {BackgroundPass::kHdrFormat};
         d.depth_format = kSceneDepthFormat;
         d.depth_test = true;
@@ -41,13 +43,14 @@ WaterSurfacePass::WaterSurfacePass(const vk::Context& ctx, uint32_t cascades, bo
       }()),
       ctx_(ctx), cascades_(cascades) {}
 
-WaterSurfacePass::Output WaterSurfacePass::add(graph::Graph& g, const SceneInputs& in,
+WaterSurfacePass::Output WaterSurfacePass::add(graph::Graph& g, const SceneInputs& in, const ViewInputs& view,
                                                const std::vector<SurfaceImages>& surfaces, const Grid& grid,
                                                graph::ImageHandle hdr, graph::ImageHandle depth) const {
   if (surfaces.size() != cascades_)
     fail(ErrorKind::Internal, "water_surface: built for {} cascades, given {}", cascades_, surfaces.size());
   auto pass = g.add_pass("water_surface", graph::QueueType::Graphics);
   pass.read(in.uniforms, Access::UniformBufferRead);
+  pass.read(view.uniforms, Access::UniformBufferRead);
   pass.read(in.environment, Access::SampledFragment);
   pass.read(in.env_map, Access::SampledFragment);
   pass.read(grid.vertices, Access::StorageBufferReadVertex);
@@ -55,15 +58,16 @@ WaterSurfacePass::Output WaterSurfacePass::add(graph::Graph& g, const SceneInput
   for (const auto& s : surfaces) pass.read(s.normal, Access::SampledFragment);
   hdr = pass.write(hdr, Access::ColorAttachmentWrite);
   depth = pass.write(depth, Access::DepthStencilWrite);
-  pass.execute([this, in, surfaces, grid, hdr, depth](const graph::PassResources& r, VkCommandBuffer cmd) {
+  pass.execute([this, in, view, surfaces, grid, hdr, depth](const graph::PassResources& r, VkCommandBuffer cmd) {
     // Pixels without water are written by the background pass, behind this
     // one: as the first to draw, it neither clears nor loads colour.
     const auto c = r.attachment_use(hdr), z = r.attachment_use(depth);
-    begin_rendering(cmd, in.width, in.height, {r.view(hdr), c.load(VK_ATTACHMENT_LOAD_OP_DONT_CARE), {}},
+    begin_rendering(cmd, view.width, view.height, {r.view(hdr), c.load(VK_ATTACHMENT_LOAD_OP_DONT_CARE), {}},
                     {r.view(depth), z.load(VK_ATTACHMENT_LOAD_OP_CLEAR), 0.0f, z.store()});
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.pipeline);
     vk::PushDescriptors d;
     d.uniform_buffer(0, r.buffer(in.uniforms))
+        .uniform_buffer(SNELL_VIEW_BINDING, r.buffer(view.uniforms))
         .sampled(1, r.view(in.environment), in.linear_clamp)
         .sampled(4, r.view(in.env_map), in.env_map_sampler)
         .storage_buffer(2, r.buffer(grid.vertices));

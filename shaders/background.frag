@@ -3,7 +3,9 @@
 // inverse view-projection), with the sun disk for the analytic sky.
 #extension GL_GOOGLE_include_directive : require
 #include "shared/frame.h"
+#include "shared/view.h"
 layout(std140, binding = 0) uniform Frame { FrameUniforms frame; };
+layout(std140, binding = SNELL_VIEW_BINDING) uniform View { ViewUniforms view; };
 layout(binding = 1) uniform samplerCube env_cube;
 #include "environment.glsl"
 
@@ -11,9 +13,9 @@ layout(location = 0) in vec2 uv;
 layout(location = 0) out vec4 radiance;
 
 void main() {
-  vec4 far_p = frame.inv_view_proj * vec4(uv * 2.0 - 1.0, 0.0, 1.0);   // reversed-Z: far plane at 0
-  vec3 dir = normalize(far_p.xyz / far_p.w - frame.camera_pos.xyz);
-  if (frame.camera_pos.y < frame.water.x && frame.water.z > 0.5) {
+  vec4 far_p = view.inv_view_proj * vec4(uv * 2.0 - 1.0, 0.0, 1.0);   // reversed-Z: far plane at 0
+  vec3 dir = normalize(far_p.xyz / far_p.w - view.camera_pos.xyz);
+  if (view.flags.x > 0.5) {
     radiance = vec4(frame.water_color.rgb, 1.0);  // under water: the water body (until volumetric scattering)
     return;
   }

@@ -7,8 +7,10 @@
 // exact, with total internal reflection.
 #extension GL_GOOGLE_include_directive : require
 #include "shared/frame.h"
+#include "shared/view.h"
 #include "common.glsl"
 layout(std140, binding = 0) uniform Frame { FrameUniforms frame; };
+layout(std140, binding = SNELL_VIEW_BINDING) uniform View { ViewUniforms view; };
 layout(binding = 1) uniform samplerCube env_cube;
 layout(binding = 3) uniform sampler2D normal_tex[SNELL_MAX_CASCADES];
 layout(binding = 4) uniform sampler2D env_map;  // environment.parameterization's map (unread for the cube)
@@ -49,14 +51,14 @@ layout(location = 0) out vec4 radiance;
 // from paying for two of each.
 void main() {
   vec3 n = surface_normal(base_xz);
-  vec3 v = normalize(frame.camera_pos.xyz - world_pos);
+  vec3 v = normalize(view.camera_pos.xyz - world_pos);
   vec3 refr = frame.water_color.rgb;
   const float shininess = 1200.0;
   float solid_angle = 2.0 * PI * (1.0 - frame.sun_color.w);
   vec3 dir;
   float w;  // weight of the light arriving along dir
-  // frame.water.w is uniform: above every crest the driver skips this side whole.
-  if (frame.water.w > 0.5 && frame.camera_pos.y < world_pos.y) {
+  // view.camera_pos.w is uniform: above every crest the driver skips this side whole.
+  if (view.camera_pos.w > 0.5 && view.camera_pos.y < world_pos.y) {
     // Seen from below: light comes down through Snell's window; outside it the
     // surface reflects the water body totally (total internal reflection).
     n = -n;

@@ -9,10 +9,6 @@ namespace snell::render {
 
 gpu::FrameUniforms make_frame_uniforms(const scene::Scene& s, const FrameLayout& l) {
   gpu::FrameUniforms u{};
-  const auto cam = camera_matrices(s.camera, double(l.width) / double(l.height));
-  u.view_proj = glm::mat4(cam.view_proj);
-  u.inv_view_proj = glm::mat4(glm::inverse(cam.view_proj));
-  u.camera_pos = glm::vec4(glm::vec3(cam.position), 0.0f);
 
   const auto& env = s.environment;
   const bool sky = env.type == scene::Environment::Type::Sky;
@@ -22,8 +18,7 @@ gpu::FrameUniforms make_frame_uniforms(const scene::Scene& s, const FrameLayout&
   u.sun_color = glm::vec4(glm::vec3(sun), float(std::cos(kSunAngularRadius)));
   u.env = glm::vec4(float(env.intensity), 0.0f, float(sky ? SNELL_ENV_SKY : SNELL_ENV_EXR), 0.0f);
 
-  u.water = glm::vec4(float(s.water.height_m), float(l.cascades.size()), l.has_water ? 1.0f : 0.0f,
-                       l.may_see_underside ? 1.0f : 0.0f);
+  u.water = glm::vec4(float(s.water.height_m), float(l.cascades.size()), l.has_water ? 1.0f : 0.0f, 0.0f);
   for (size_t i = 0; i < l.cascades.size() && i < SNELL_MAX_CASCADES; ++i) {
     const auto& c = l.cascades[i];
     u.cascades[i] = glm::vec4(float(c.size_m), float(c.centre.x), float(c.centre.y), c.tiles ? 1.0f : 0.0f);
@@ -34,8 +29,6 @@ gpu::FrameUniforms make_frame_uniforms(const scene::Scene& s, const FrameLayout&
   // F0 of water at normal incidence, ((n - 1) / (n + 1))^2 for n = 1.333: 0.020373.
   const double n_water = 1.333, f0 = std::pow((n_water - 1.0) / (n_water + 1.0), 2.0);
   u.water_color = glm::vec4(glm::vec3(albedo * l.env_mean * env.intensity), float(f0));
-  u.grid = l.grid;
-  u.viewport = glm::vec4(float(l.width), float(l.height), 1.0f / float(l.width), 1.0f / float(l.height));
   return u;
 }
 

@@ -5,6 +5,7 @@
 #include "engine/render/camera.hpp"
 #include "engine/render/env_cube.hpp"
 #include "engine/render/graph_import.hpp"
+#include "engine/render/view.hpp"
 
 #include <functional>
 #include "engine/render/external_states.hpp"
@@ -61,6 +62,8 @@ Renderer::Renderer(const vk::Context& ctx, const scene::Scene& scene, VkFormat d
 
   uniforms_ = vk::Buffer(ctx, sizeof(gpu::FrameUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, vk::MemoryUse::Upload,
                          "frame_uniforms");
+  view_uniforms_ = vk::Buffer(ctx, sizeof(gpu::ViewUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
+                              vk::MemoryUse::Upload, "view_uniforms");
   readback_ = vk::Buffer(ctx, VkDeviceSize(width_) * height_ * 16, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                          vk::MemoryUse::Readback, "capture_readback");
   background_pass_ = std::make_unique<passes::BackgroundPass>(ctx);
@@ -220,18 +223,25 @@ FrameGraph Renderer::build_frame(double t, bool capture, const std::optional<Dis
   b.environment = import_owned(g, "environment", environment_, kSampledInFragment, kSampledInFragment);
   b.env_map = import_owned(g, "environment_map", env_map_, kSampledInFragment, kSampledInFragment);
   b.uniforms = import_owned(g, "frame_uniforms", uniforms_, kHostWritten, {});
-  passes::SceneInputs in{b.uniforms, b.environment, linear_clamp_, linear_repeat_, width_, height_,
-                         b.env_map, env_map_sampler_};
+  b.view_uniforms = import_owned(g, "view_uniforms", view_uniforms_, kHostWritten, {});
+  passes::SceneInputs in{b.uniforms, b.environment, linear_clamp_, linear_repeat_, b.env_map, env_map_sampler_};
+  // The main camera's view; reflection techniques will add views of their own.
+  View view;
+  view.camera = camera_matrices(scene_.camera, double(width_) / double(height_));
+  view.width = width_;
+  view.height = height_;
+  view.may_see_underside = scene_.water.enabled && scene_.camera.position.y <= volume_.height_m + volume_.up_m;
+  view.under_water = scene_.water.enabled && scene_.camera.position.y < scene_.water.height_m;
+  const passes::ViewInputs vin{b.view_uniforms, width_, height_};
 
-  FrameLayout layout{width_, height_, env_mean_};
+  FrameLayout layout{env_mean_};
   layout.has_water = scene_.water.enabled;
-  layout.may_see_underside = scene_.water.enabled && scene_.camera.position.y <= volume_.height_m + volume_.up_m;
-  auto hdr = passes::BackgroundPass::create_target(g, in);
+  auto hdr = passes::BackgroundPass::create_target(g, vin);
   bool drawn = false;  // something is in hdr: the background goes behind it
   if (scene_.water.enabled) {
-    const auto cam = camera_matrices(scene_.camera, double(width_) / double(height_));
+    const auto& cam = view.camera;
     const auto grid = water::build_projected_grid(cam.view_proj, cam.position, volume_);
-    layout.grid = water::to_gpu(grid, volume_, cam.position, grid_dims_);
+    view.grid = water::to_gpu(grid, volume_, cam.position, grid_dims_);
     b.water_drawn = grid.visible;
     b.grid_on_screen = grid.visible ? water::on_screen_fraction(grid, cam.view_proj, volume_.height_m, 64) : 0.0;
     // Nothing is declared when the frustum misses the water volume.
@@ -249,16 +259,19 @@ FrameGraph Renderer::build_frame(double t, bool capture, const std::optional<Dis
       }
       for (const auto& s : surfaces) layout.cascades.push_back({s.size_m, s.centre, s.tiles});
       b.grid_indices = import_owned(g, "water_grid_indices", grid_indices_, kHostWritten, {});
-      const passes::WaterSurfacePass::Grid mesh{grid_pass_->add(g, in, surfaces, grid_dims_), b.grid_indices,
+      const passes::WaterSurfacePass::Grid mesh{grid_pass_->add(g, in, vin, surfaces, grid_dims_), b.grid_indices,
                                                 grid_index_count_};
-      const auto water = surface_pass_->add(g, in, surfaces, mesh, hdr, passes::create_scene_depth(g, in));
-      hdr = background_pass_->add_behind(g, in, water.hdr, water.depth);
+      const auto water =
+          surface_pass_->add(g, in, vin, surfaces, mesh, hdr, passes::create_scene_depth(g, vin));
+      hdr = background_pass_->add_behind(g, in, vin, water.hdr, water.depth);
       drawn = true;
     }
   }
-  if (!drawn) hdr = background_pass_->add(g, in, hdr);
-  auto uniforms = make_frame_uniforms(scene_, layout);
+  if (!drawn) hdr = background_pass_->add(g, in, vin, hdr);
+  const auto uniforms = make_frame_uniforms(scene_, layout);
   std::memcpy(uniforms_.mapped(), &uniforms, sizeof(uniforms));
+  const auto view_uniforms = make_view_uniforms(view);
+  std::memcpy(view_uniforms_.mapped(), &view_uniforms, sizeof(view_uniforms));
 
   if (capture) {
     b.readback = import_owned(g, "capture_readback", readback_, {}, kHostRead, true);
@@ -272,7 +285,7 @@ FrameGraph Renderer::build_frame(double t, bool capture, const std::optional<Dis
   } else {
     b.display = g.create_image("display", ImageDesc{VK_FORMAT_R8G8B8A8_UNORM, width_, height_});
   }
-  tonemap_pass_->add(g, in, hdr, b.display, float(scene_.render.exposure));
+  tonemap_pass_->add(g, in, vin, hdr, b.display, float(scene_.render.exposure));
   f.compiled = g.compile();
   return f;
 }

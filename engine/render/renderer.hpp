@@ -40,7 +40,7 @@ struct DisplayTarget {
 // and what the frame found about the water.
 struct FrameBindings {
   graph::ImageHandle environment, env_map, display;
-  graph::BufferHandle uniforms, waves, readback, grid_indices;
+  graph::BufferHandle uniforms, view_uniforms, waves, readback, grid_indices;
   std::optional<DisplayTarget> display_target;
   bool water_drawn = false;     // the projected grid met the water volume
   double grid_on_screen = 0;    // fraction of its vertices that land on screen (64x64 sample)
@@ -106,7 +106,7 @@ private:
   vk::Image env_map_;  // environment.parameterization's map (1x1 when it is the cube)
   vk::UniqueSampler env_map_sampler_;
   glm::dvec3 env_mean_{0};
-  vk::Buffer uniforms_, waves_, readback_;
+  vk::Buffer uniforms_, view_uniforms_, waves_, readback_;
   std::vector<water::WaveComponent> waves_cpu_;  // sines / Gerstner, steepness-limited, per scene
   std::unique_ptr<passes::WaterWavesPass> waves_pass_;
   std::vector<std::unique_ptr<Ocean>> oceans_;  // FFT: one per cascade

@@ -11,6 +11,7 @@
 #include "engine/render/upload.hpp"
 #include "passes/water_grid_pass.hpp"
 #include "shaders/shared/frame.h"
+#include "shaders/shared/view.h"
 #include "shaders/shared/water_grid.h"
 #include "tests/support/vulkan_fixture.hpp"
 #include "water/projected_grid.hpp"
@@ -29,10 +30,13 @@ protected:
   std::vector<gpu::GridVertex> run(const water::ProjectedGrid& g, const water::WaterVolume& vol, glm::dvec3 eye,
                                    glm::ivec2 dims) {
     gpu::FrameUniforms u{};
-    u.grid = water::to_gpu(g, vol, eye, dims);
     u.cascades[0] = glm::vec4(64.0f, float(eye.x), float(eye.z), 0.0f);  // a flat 64 m image around the eye
     vk::Buffer uniforms(ctx(), sizeof(u), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, vk::MemoryUse::Upload, "test frame");
     std::memcpy(uniforms.mapped(), &u, sizeof(u));
+    gpu::ViewUniforms v{};
+    v.grid = water::to_gpu(g, vol, eye, dims);
+    vk::Buffer view_uniforms(ctx(), sizeof(v), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, vk::MemoryUse::Upload, "test view");
+    std::memcpy(view_uniforms.mapped(), &v, sizeof(v));
     const uint32_t n = 16;
     const vk::ImageSpec spec{VK_FORMAT_R32G32B32A32_SFLOAT, n, n, 1, 1, VK_SAMPLE_COUNT_1_BIT, false,
                              VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT};
@@ -48,12 +52,13 @@ protected:
     vk::Buffer readback(ctx(), bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::MemoryUse::Readback, "test grid readback");
     graph::Graph gr;
     auto ub = gr.import_buffer("frame", {sizeof(u)}, render::kHostWritten, {}, false);
+    auto vb = gr.import_buffer("view", {sizeof(v)}, render::kHostWritten, {}, false, view_uniforms.get());
     auto disp = gr.import_image("flat", {spec.format, n, n}, sampled, sampled, false);
     auto rb = gr.import_buffer("readback", {bytes}, {}, render::kHostRead, true);
     passes::SurfaceImages surface{disp, disp, 64.0, glm::dvec2(eye.x, eye.z), false};
-    passes::SceneInputs in{ub, {}, linear.get(), linear.get(), 1, 1};
+    passes::SceneInputs in{ub, {}, linear.get(), linear.get()};
     passes::WaterGridPass pass(ctx(), 1, false);
-    auto verts = pass.add(gr, in, {surface}, dims);
+    auto verts = pass.add(gr, in, passes::ViewInputs{vb, 1, 1}, {surface}, dims);
     auto copy = gr.add_pass("readback", graph::QueueType::Transfer);
     copy.read(verts, graph::Access::TransferSrc);
     rb = copy.write(rb, graph::Access::TransferDst);
