@@ -13,7 +13,7 @@ using graph::Access;
 
 namespace {
 
-vk::Pipeline make_pipeline(const vk::Context& ctx, bool behind) {
+vk::Pipeline make_pipeline(const vk::Context& ctx, bool behind, VkSampleCountFlagBits samples) {
   vk::GraphicsPipelineDesc d;
   d.vertex_spirv = snell_spv_fullscreen_vert;
   d.fragment_spirv = snell_spv_background_frag;
@@ -27,17 +27,25 @@ vk::Pipeline make_pipeline(const vk::Context& ctx, bool behind) {
     d.depth_test = true;
     d.depth_write = false;
     d.depth_compare = VK_COMPARE_OP_GREATER_OR_EQUAL;
+    d.samples = samples;  // behind the scene's (multisampled) geometry
   }
   return vk::make_graphics_pipeline(ctx, behind ? "background (behind)" : "background", d);
 }
 
 } // namespace
 
-BackgroundPass::BackgroundPass(const vk::Context& ctx)
-    : pipeline_(make_pipeline(ctx, false)), behind_pipeline_(make_pipeline(ctx, true)), ctx_(ctx) {}
+BackgroundPass::BackgroundPass(const vk::Context& ctx, VkSampleCountFlagBits samples)
+    : pipeline_(make_pipeline(ctx, false, VK_SAMPLE_COUNT_1_BIT)),
+      behind_pipeline_(make_pipeline(ctx, true, samples)),
+      ctx_(ctx) {}
 
 graph::ImageHandle BackgroundPass::create_target(graph::Graph& g, const ViewInputs& view) {
   return g.create_image("hdr_radiance", {kHdrFormat, view.width, view.height});
+}
+
+graph::ImageHandle BackgroundPass::create_msaa_target(graph::Graph& g, const ViewInputs& view,
+                                                      VkSampleCountFlagBits samples) {
+  return g.create_image("hdr_radiance_msaa", {kHdrFormat, view.width, view.height, 1, 1, samples});
 }
 
 void BackgroundPass::draw(VkCommandBuffer cmd, const vk::Pipeline& p, const graph::PassResources& r,
@@ -68,20 +76,27 @@ graph::ImageHandle BackgroundPass::add(graph::Graph& g, const SceneInputs& in, c
 }
 
 graph::ImageHandle BackgroundPass::add_behind(graph::Graph& g, const SceneInputs& in, const ViewInputs& view,
-                                              graph::ImageHandle hdr, graph::ImageHandle depth) const {
+                                              graph::ImageHandle hdr, graph::ImageHandle depth,
+                                              std::optional<graph::ImageHandle> resolve_into) const {
   auto pass = g.add_pass("background", graph::QueueType::Graphics);
   pass.read(in.uniforms, Access::UniformBufferRead);
   pass.read(view.uniforms, Access::UniformBufferRead);
   pass.read(in.environment, Access::SampledFragment);
   pass.read(depth, Access::DepthStencilRead);
   hdr = pass.write(hdr, Access::ColorAttachmentReadWrite);
-  pass.execute([this, in, view, hdr, depth](const graph::PassResources& r, VkCommandBuffer cmd) {
-    begin_rendering(cmd, view.width, view.height, {r.view(hdr), VK_ATTACHMENT_LOAD_OP_LOAD, {}},
+  std::optional<graph::ImageHandle> resolved;
+  if (resolve_into) resolved = pass.write(*resolve_into, Access::ResolveWrite);
+  pass.execute([this, in, view, hdr, depth, resolved](const graph::PassResources& r, VkCommandBuffer cmd) {
+    // Resolving: the samples need not be stored when nothing reads them later.
+    const ColorTarget color{r.view(hdr), VK_ATTACHMENT_LOAD_OP_LOAD, {},
+                            resolved ? r.view(*resolved) : VK_NULL_HANDLE,
+                            resolved ? r.attachment_use(hdr).store() : VK_ATTACHMENT_STORE_OP_STORE};
+    begin_rendering(cmd, view.width, view.height, color,
                     {r.view(depth), VK_ATTACHMENT_LOAD_OP_LOAD, 0.0f, VK_ATTACHMENT_STORE_OP_NONE,
                      VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL});
     draw(cmd, behind_pipeline_, r, in, view);
   });
-  return hdr;
+  return resolved ? *resolved : hdr;
 }
 
 } // namespace snell::passes

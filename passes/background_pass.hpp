@@ -14,14 +14,19 @@ namespace snell::passes {
 
 class BackgroundPass {
 public:
-  explicit BackgroundPass(const vk::Context& ctx);
+  // samples: the scene's MSAA, for drawing behind multisampled geometry.
+  explicit BackgroundPass(const vk::Context& ctx, VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT);
+  // The multisampled target geometry draws into when render.msaa > 1 (transient).
+  static graph::ImageHandle create_msaa_target(graph::Graph& g, const ViewInputs& view, VkSampleCountFlagBits samples);
   // The HDR target this frame's passes draw into (transient).
   static graph::ImageHandle create_target(graph::Graph& g, const ViewInputs& view);
   // Nothing drawn yet: writes every pixel of hdr.
   graph::ImageHandle add(graph::Graph& g, const SceneInputs& in, const ViewInputs& view, graph::ImageHandle hdr) const;
-  // Over what was drawn: only where `depth` is still at the far plane.
+  // Over what was drawn: only where `depth` is still at the far plane. With a
+  // multisampled hdr, resolve_into (single-sample) receives the mean of the
+  // samples and is returned; else hdr is.
   graph::ImageHandle add_behind(graph::Graph& g, const SceneInputs& in, const ViewInputs& view, graph::ImageHandle hdr,
-                                graph::ImageHandle depth) const;
+                                graph::ImageHandle depth, std::optional<graph::ImageHandle> resolve_into = {}) const;
 
   static constexpr VkFormat kHdrFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
 

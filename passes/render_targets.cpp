@@ -2,8 +2,8 @@
 
 namespace snell::passes {
 
-graph::ImageHandle create_scene_depth(graph::Graph& g, const ViewInputs& view) {
-  return g.create_image("scene_depth", {kSceneDepthFormat, view.width, view.height});
+graph::ImageHandle create_scene_depth(graph::Graph& g, const ViewInputs& view, VkSampleCountFlagBits samples) {
+  return g.create_image("scene_depth", {kSceneDepthFormat, view.width, view.height, 1, 1, samples});
 }
 
 void begin_rendering(VkCommandBuffer cmd, uint32_t w, uint32_t h, const ColorTarget& color, const DepthTarget& depth) {
@@ -11,7 +11,12 @@ void begin_rendering(VkCommandBuffer cmd, uint32_t w, uint32_t h, const ColorTar
   ca.imageView = color.view;
   ca.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
   ca.loadOp = color.load;
-  ca.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+  ca.storeOp = color.store;
+  if (color.resolve) {
+    ca.resolveMode = VK_RESOLVE_MODE_AVERAGE_BIT;  // float colour: the mean of the samples
+    ca.resolveImageView = color.resolve;
+    ca.resolveImageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+  }
   ca.clearValue.color = color.clear;
   VkRenderingAttachmentInfo da{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
   da.imageView = depth.view;

@@ -11,10 +11,20 @@ namespace snell::passes {
 // Scene depth: reversed Z (0 = far), one per frame, shared by every pass that
 // draws geometry (today the water) and tested by the background behind it.
 // The first pass to write it clears it: see graph::AttachmentUse.
+// With samples > 1 (render.msaa) the depth and the geometry's colour target
+// are multisampled, and the last pass to draw resolves colour into the
+// single-sample HDR target.
 constexpr VkFormat kSceneDepthFormat = VK_FORMAT_D32_SFLOAT;
-graph::ImageHandle create_scene_depth(graph::Graph& g, const ViewInputs& view);
+graph::ImageHandle create_scene_depth(graph::Graph& g, const ViewInputs& view,
+                                      VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT);
 
-struct ColorTarget { VkImageView view; VkAttachmentLoadOp load; VkClearColorValue clear; };
+struct ColorTarget {
+  VkImageView view;
+  VkAttachmentLoadOp load;
+  VkClearColorValue clear;
+  VkImageView resolve = VK_NULL_HANDLE;  // a single-sample target the samples are averaged into at the end
+  VkAttachmentStoreOp store = VK_ATTACHMENT_STORE_OP_STORE;
+};
 struct DepthTarget {
   VkImageView view = VK_NULL_HANDLE;
   VkAttachmentLoadOp load = VK_ATTACHMENT_LOAD_OP_CLEAR;

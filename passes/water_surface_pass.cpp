@@ -16,7 +16,7 @@ namespace snell::passes {
 using graph::Access;
 
 WaterSurfacePass::WaterSurfacePass(const vk::Context& ctx, uint32_t cascades, bool tiles, const WaterFresnel& fresnel,
-                                   uint32_t env_param)
+                                   uint32_t env_param, VkSampleCountFlagBits samples)
     : pipeline_([&] {
         vk::GraphicsPipelineDesc d;
         d.vertex_spirv = snell_spv_water_surface_vert;
@@ -30,6 +30,7 @@ WaterSurfacePass::WaterSurfacePass(const vk::Context& ctx, uint32_t cascades, bo
                       {SNELL_VIEW_BINDING, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, vf}};
         d.color_formats = {BackgroundPass::kHdrFormat};
         d.depth_format = kSceneDepthFormat;
+        d.samples = samples;
         d.depth_test = true;
         d.depth_write = true;
         d.specialization = {cascades,

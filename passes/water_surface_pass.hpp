@@ -27,7 +27,7 @@ public:
   // cascades: 1..SNELL_MAX_CASCADES; tiles: the images tile (FFT) rather than fade at their edge.
   // env_param: the map reflections sample (0 the cube, 1 sphere, 2 dual-paraboloid, 3 latlong; SceneInputs::env_map).
   WaterSurfacePass(const vk::Context& ctx, uint32_t cascades, bool tiles, const WaterFresnel& fresnel = {},
-                   uint32_t env_param = 0);
+                   uint32_t env_param = 0, VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT);
   struct Grid {
     graph::BufferHandle vertices;  // gpu::GridVertex per grid vertex (water_grid)
     graph::BufferHandle indices;   // uint32 triangle list (water::grid_triangle_indices)

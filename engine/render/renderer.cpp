@@ -66,7 +66,7 @@ Renderer::Renderer(const vk::Context& ctx, const scene::Scene& scene, VkFormat d
                               vk::MemoryUse::Upload, "view_uniforms");
   readback_ = vk::Buffer(ctx, VkDeviceSize(width_) * height_ * 16, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                          vk::MemoryUse::Readback, "capture_readback");
-  background_pass_ = std::make_unique<passes::BackgroundPass>(ctx);
+  background_pass_ = std::make_unique<passes::BackgroundPass>(ctx, samples());
   tonemap_pass_ = std::make_unique<passes::TonemapPass>(ctx, display_format);
   if (!scene_.water.enabled) return;
   const bool fft = scene_.water.model == scene::Water::Model::Fft;
@@ -82,7 +82,8 @@ Renderer::Renderer(const vk::Context& ctx, const scene::Scene& scene, VkFormat d
   fresnel.cg_bias = float(tq.cg_bias);
   fresnel.cg_scale = float(tq.cg_scale);
   fresnel.cg_power = float(tq.cg_power);
-  surface_pass_ = std::make_unique<passes::WaterSurfacePass>(ctx, cascades, fft, fresnel, uint32_t(env_param()));
+  surface_pass_ =
+      std::make_unique<passes::WaterSurfacePass>(ctx, cascades, fft, fresnel, uint32_t(env_param()), samples());
   grid_dims_ = water::grid_dims_for_viewport(width_, height_, scene_.water.grid_spacing_px);
   const auto indices = water::grid_triangle_indices(grid_dims_);
   grid_index_count_ = uint32_t(indices.size());
@@ -191,6 +192,8 @@ void Renderer::upload_environment() {
                                                                        : VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE);
 }
 
+VkSampleCountFlagBits Renderer::samples() const { return VkSampleCountFlagBits(scene_.render.msaa); }
+
 EnvParam Renderer::env_param() const {
   switch (scene_.environment.parameterization) {
     case scene::Environment::Parameterization::Sphere: return EnvParam::Sphere;
@@ -261,9 +264,14 @@ FrameGraph Renderer::build_frame(double t, bool capture, const std::optional<Dis
       b.grid_indices = import_owned(g, "water_grid_indices", grid_indices_, kHostWritten, {});
       const passes::WaterSurfacePass::Grid mesh{grid_pass_->add(g, in, vin, surfaces, grid_dims_), b.grid_indices,
                                                 grid_index_count_};
+      // With render.msaa > 1 the geometry draws into a multisampled target
+      // that the background, drawn last, resolves into hdr.
+      const bool msaa = samples() != VK_SAMPLE_COUNT_1_BIT;
+      const auto target = msaa ? passes::BackgroundPass::create_msaa_target(g, vin, samples()) : hdr;
       const auto water =
-          surface_pass_->add(g, in, vin, surfaces, mesh, hdr, passes::create_scene_depth(g, vin));
-      hdr = background_pass_->add_behind(g, in, vin, water.hdr, water.depth);
+          surface_pass_->add(g, in, vin, surfaces, mesh, target, passes::create_scene_depth(g, vin, samples()));
+      hdr = msaa ? background_pass_->add_behind(g, in, vin, water.hdr, water.depth, hdr)
+                 : background_pass_->add_behind(g, in, vin, water.hdr, water.depth);
       drawn = true;
     }
   }

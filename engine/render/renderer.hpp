@@ -93,6 +93,7 @@ public:
 private:
   void upload_environment();
   EnvParam env_param() const;
+  VkSampleCountFlagBits samples() const;  // render.msaa
   void setup_waves();   // sines / Gerstner
   void setup_ocean();   // FFT cascades
   void update_waves(double t);

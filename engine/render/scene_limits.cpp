@@ -59,6 +59,20 @@ void check_render_size(const vk::Context& ctx, const scene::Scene& s, const std:
          origin, w, h, gib(frame), ctx.device_name(), gib(a.largest_heap));
 }
 
+void check_samples(const vk::Context& ctx, const scene::Scene& s, const std::string& origin) {
+  const auto& lim = ctx.properties().limits;
+  const VkSampleCountFlags both = lim.framebufferColorSampleCounts & lim.framebufferDepthSampleCounts;
+  if (!(both & VkSampleCountFlags(s.render.msaa))) {
+    std::string have;
+    for (uint32_t n = 1; n <= 64; n *= 2)
+      if (both & n) have += (have.empty() ? "" : ", ") + std::to_string(n);
+    fail(ErrorKind::Unsupported,
+         "{}: render.msaa = {}: '{}' renders colour and depth with {} samples per pixel only "
+         "(framebufferColorSampleCounts & framebufferDepthSampleCounts)",
+         origin, s.render.msaa, ctx.device_name(), have);
+  }
+}
+
 void check_ocean(const vk::Context& ctx, const scene::Scene& s, const std::string& origin) {
   if (!s.water.enabled || s.water.model != scene::Water::Model::Fft) return;
   const uint32_t n = uint32_t(s.water.resolution);
@@ -76,7 +90,10 @@ void check_ocean(const vk::Context& ctx, const scene::Scene& s, const std::strin
 } // namespace
 
 std::string origin_of(const scene::Scene& s) { return s.source.empty() ? std::string("scene") : s.source.string(); }
-void check_render_limits(const vk::Context& ctx, const scene::Scene& s) { check_render_size(ctx, s, origin_of(s)); }
+void check_render_limits(const vk::Context& ctx, const scene::Scene& s) {
+  check_render_size(ctx, s, origin_of(s));
+  check_samples(ctx, s, origin_of(s));
+}
 void check_ocean_limits(const vk::Context& ctx, const scene::Scene& s) { check_ocean(ctx, s, origin_of(s)); }
 void check_scene_limits(const vk::Context& ctx, const scene::Scene& s) {
   check_render_limits(ctx, s);
@@ -95,6 +112,13 @@ std::vector<DeviceLimitRow> device_limit_rows(const vk::Context& ctx) {
   return {
       {"render.width, render.height",
        fmt::format("each <= {} (render target side); width x height x 16 B <= {} (one allocation)", side, gib(single))},
+      {"render.msaa", [&] {
+         std::string have;
+         for (uint32_t n = 1; n <= 64; n *= 2)
+           if (lim.framebufferColorSampleCounts & lim.framebufferDepthSampleCounts & n)
+             have += (have.empty() ? "" : " | ") + std::to_string(n);
+         return have + " (framebufferColorSampleCounts & framebufferDepthSampleCounts)";
+       }()},
       {"water.resolution (fft)",
        fmt::format("<= {} (FFT: maxComputeSharedMemorySize {} B)", max_n, lim.maxComputeSharedMemorySize)},
       {"water.resolution x water.cascades (fft)",

@@ -89,6 +89,7 @@ struct Render {
   int width = 1280;
   int height = 720;
   double exposure = 1.0;
+  int msaa = 1;  // samples per pixel for the scene's geometry (water): 1 or 4, resolved before capture
 };
 
 struct Scene {

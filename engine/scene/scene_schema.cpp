@@ -227,6 +227,8 @@ std::vector<Field<Scene>> build_scene_fields() {
       row("render.width", &S::render, &R::width, integer(1, 16384), "image width (px)"),
       row("render.height", &S::render, &R::height, integer(1, 16384), "image height (px)"),
       row("render.exposure", &S::render, &R::exposure, gt(0), "linear exposure multiplier"),
+      row("render.msaa", &S::render, &R::msaa, integer(1, 4, true),
+          "samples per pixel for the scene's geometry, resolved before capture; 1 or 4 (2 where the device has it)"),
   };
 }
 

@@ -55,6 +55,10 @@ snell_fast_test(fail_fast_render_size "render.width x render.height = 16384 x 16
                 ${SNELL_BIN} render ${SCENE} --out ${TMP}/o --device llvmpipe --size 16384x16384)
 snell_fast_test(fail_fast_camera_overflow "camera.target - camera.position = .* overflows double precision.*camera.position = \\[1e\\+308"
                 ${SNELL_BIN} render ${SCENE} --out ${TMP}/o --set "camera.position=[1e308,1e308,1e308]")
+snell_fast_test(fail_fast_msaa_samples "render.msaa = 2: 'llvmpipe.*' renders colour and depth with 1, 4 samples"
+                ${SNELL_BIN} render ${SCENE} --out ${TMP}/o --device llvmpipe --set render.msaa=2)
+snell_cli_test(scene_fields_device_msaa 0 "render.msaa +1 \\| 4"
+               ${SNELL_BIN} scene-fields --device llvmpipe)
 snell_cli_test(scene_fields_device_limits 0 "water.resolution \\(fft\\) +<= 2048"
                ${SNELL_BIN} scene-fields --device llvmpipe)
 
