@@ -1,4 +1,6 @@
 #include "apps/demo/demo_app.hpp"
+
+#include <algorithm>
 #include "engine/core/process_stats.hpp"
 
 #include <fstream>
@@ -39,7 +41,10 @@ DemoApp::DemoApp(const DemoOptions& options)
       swapchain_(ctx_, surface_.get(), uint32_t(opts_.width > 0 ? opts_.width : initial_.render.width),
                  uint32_t(opts_.height > 0 ? opts_.height : initial_.render.height)),
       camera_(initial_.camera),
-      model_(initial_.water.model) {
+      live_{{"water.model", scene::to_string(initial_.water.model)},
+            {"techniques.fresnel", scene::to_string(initial_.techniques.fresnel)},
+            {"render.msaa", std::to_string(initial_.render.msaa)},
+            {"environment.parameterization", scene::to_string(initial_.environment.parameterization)}} {
   // Per-pass times only where the device's timestamps are real (not lavapipe's).
   stats_.show_per_pass(render::profiling_mode_for(ctx_) == render::PassTimingMode::Timestamps);
   const VkDevice dev = ctx_.device();
@@ -68,10 +73,9 @@ DemoApp::DemoApp(const DemoOptions& options)
   in_flight_ = vk::UniqueFence(dev, fence);
   ctx_.name(fence, VK_OBJECT_TYPE_FENCE, "frame in flight");
 
-  fmt::print("snell-demo: {} on {} ({}x{} {}), water.model {}\n", opts_.scene.string(), ctx_.device_name(),
+  fmt::print("snell-demo: {} on {} ({}x{} {}), {}\n", opts_.scene.string(), ctx_.device_name(),
              swapchain_.extent().width, swapchain_.extent().height,
-             swapchain_.format() == VK_FORMAT_B8G8R8A8_UNORM ? "B8G8R8A8_UNORM" : "R8G8B8A8_UNORM",
-             scene::to_string(model_));
+             swapchain_.format() == VK_FORMAT_B8G8R8A8_UNORM ? "B8G8R8A8_UNORM" : "R8G8B8A8_UNORM", settings_line());
   if (swapchain_.valid()) rebuild_renderer();
 }
 
@@ -80,11 +84,11 @@ DemoApp::~DemoApp() {
   if (ctx_.device() != VK_NULL_HANDLE) vkDeviceWaitIdle(ctx_.device());
 }
 
-scene::Scene DemoApp::make_scene(scene::Water::Model model) const {
+scene::Scene DemoApp::make_scene() const {
   auto overrides = opts_.overrides;
   overrides.push_back(fmt::format("render.width={}", swapchain_.extent().width));
   overrides.push_back(fmt::format("render.height={}", swapchain_.extent().height));
-  overrides.push_back(fmt::format("water.model={}", scene::to_string(model)));
+  for (const auto& [field, value] : live_) overrides.push_back(field + "=" + value);
   auto s = scene::load_scene(opts_.scene, overrides);
   s.camera = camera_.camera();
   return s;
@@ -92,7 +96,7 @@ scene::Scene DemoApp::make_scene(scene::Water::Model model) const {
 
 void DemoApp::rebuild_renderer() {
   // Build the new one first: if it throws, the old renderer stays usable.
-  auto fresh = std::make_unique<render::Renderer>(ctx_, make_scene(model_), swapchain_.format());
+  auto fresh = std::make_unique<render::Renderer>(ctx_, make_scene(), swapchain_.format());
   SNELL_VK(vkDeviceWaitIdle(ctx_.device()));
   collect_timings();
   renderer_ = std::move(fresh);
@@ -100,18 +104,45 @@ void DemoApp::rebuild_renderer() {
   camera_dirty_ = false;
 }
 
-void DemoApp::switch_model(scene::Water::Model model) {
-  if (model == model_) return;
-  const auto previous = model_;
-  model_ = model;
+void DemoApp::switch_setting(const std::string& field, const std::string& value) {
+  const std::string previous = live_.at(field);
+  if (value == previous) return;
+  live_[field] = value;
   try {
     rebuild_renderer();
-    fmt::print("snell-demo: water.model {}\n", scene::to_string(model_));
+    fmt::print("snell-demo: {} {}\n", field, value);
   } catch (const Error& e) {
-    model_ = previous;
-    fmt::print(stderr, "snell-demo: cannot switch to water.model {}: {} (staying on {})\n", scene::to_string(model),
-               e.what(), scene::to_string(previous));
+    live_[field] = previous;
+    fmt::print(stderr, "snell-demo: cannot switch to {} {}: {} (staying on {})\n", field, value, e.what(), previous);
   }
+}
+
+void DemoApp::cycle_setting(const std::string& field, const std::vector<std::string>& values) {
+  const auto it = std::find(values.begin(), values.end(), live_.at(field));
+  const size_t next = it == values.end() ? 0 : (size_t(it - values.begin()) + 1) % values.size();
+  switch_setting(field, values[next]);
+}
+
+std::vector<int> parse_press(const std::string& text) {
+  std::vector<int> keys;
+  for (char c : text) {
+    switch (c) {
+      case '1': keys.push_back(GLFW_KEY_1); break;
+      case '2': keys.push_back(GLFW_KEY_2); break;
+      case '3': keys.push_back(GLFW_KEY_3); break;
+      case 'f': case 'F': keys.push_back(GLFW_KEY_F); break;
+      case 'm': case 'M': keys.push_back(GLFW_KEY_M); break;
+      case 'p': case 'P': keys.push_back(GLFW_KEY_P); break;
+      default: bad_input("--press '{}': '{}' is not a key the demo takes (1, 2, 3, F, M, P)", text, std::string(1, c));
+    }
+  }
+  return keys;
+}
+
+std::string DemoApp::settings_line() const {
+  return fmt::format("{}, fresnel {}, msaa {}, reflections {}", live_.at("water.model"),
+                     live_.at("techniques.fresnel"), live_.at("render.msaa"),
+                     live_.at("environment.parameterization"));
 }
 
 void DemoApp::recreate_swapchain() {
@@ -212,7 +243,7 @@ void DemoApp::report(double now_s) {
   const double fps = (presented_ - presented_at_report_) / (now_s - last_report_s_);
   const auto& p = camera_.camera().position;
   const auto line = fmt::format("{} | {:.1f} fps | {} | camera ({:.1f}, {:.1f}, {:.1f}) yaw {:.0f} pitch {:.0f}",
-                                scene::to_string(model_), fps, stats_.summary(), p.x, p.y, p.z, camera_.yaw_deg(),
+                                settings_line(), fps, stats_.summary(), p.x, p.y, p.z, camera_.yaw_deg(),
                                 camera_.pitch_deg());
   window_.set_title(fmt::format("{} | {}", kWindowTitle, line));
   fmt::print("{}\n", line);
@@ -233,13 +264,19 @@ int DemoApp::run() {
   auto seconds = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); };
   double previous = 0;
   long attempts = 0;
+  size_t pressed = 0;  // --press keys injected so far, one per presented frame
   while (!window_.should_close()) {
     auto events = window_.take_events();
+    if (pressed < opts_.press.size() && presented_ > long(pressed)) events.pressed.push_back(opts_.press[pressed++]);
     for (int key : events.pressed) {
       if (key == GLFW_KEY_ESCAPE) window_.request_close();
-      if (key == GLFW_KEY_1) switch_model(scene::Water::Model::Sines);
-      if (key == GLFW_KEY_2) switch_model(scene::Water::Model::Gerstner);
-      if (key == GLFW_KEY_3) switch_model(scene::Water::Model::Fft);
+      if (key == GLFW_KEY_1) switch_setting("water.model", "sines");
+      if (key == GLFW_KEY_2) switch_setting("water.model", "gerstner");
+      if (key == GLFW_KEY_3) switch_setting("water.model", "fft");
+      if (key == GLFW_KEY_F) cycle_setting("techniques.fresnel", {"schlick", "exact", "cg"});
+      if (key == GLFW_KEY_M) cycle_setting("render.msaa", {"1", "4"});
+      if (key == GLFW_KEY_P)
+        cycle_setting("environment.parameterization", {"cube", "sphere", "dual-paraboloid", "latlong"});
     }
     if (events.resized) need_recreate_ = true;
     const double now = seconds();
@@ -266,7 +303,7 @@ int DemoApp::run() {
   SNELL_VK(vkDeviceWaitIdle(ctx_.device()));
   collect_timings();
   if (stats_.frames() > 0)
-    fmt::print("{} | {} frame(s) presented | last interval: {}\n", scene::to_string(model_), presented_,
+    fmt::print("{} | {} frame(s) presented | last interval: {}\n", settings_line(), presented_,
                stats_.summary());
   if (opts_.validate && ctx_.validation_message_count() > 0) {
     fmt::print(stderr, "snell-demo: {} validation message(s)\n", ctx_.validation_message_count());

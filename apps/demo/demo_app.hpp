@@ -14,6 +14,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -28,7 +29,11 @@ struct DemoOptions {
   int frames = 0;                      // --frames: 0 = until the window closes
   int width = 0, height = 0;           // --size: 0 = the scene's render.width/height
   std::filesystem::path frame_log;     // --frame-log: one JSON line per presented frame ("" = none)
+  std::vector<int> press;              // --press: GLFW keys pressed one per presented frame (for tests)
 };
+
+// --press text -> GLFW keys: the digits 1-3 and the letters F, M, P (either case).
+std::vector<int> parse_press(const std::string& text);
 
 class DemoApp {
 public:
@@ -42,9 +47,14 @@ public:
   int run();
 
 private:
-  scene::Scene make_scene(scene::Water::Model model) const;
+  scene::Scene make_scene() const;
   void rebuild_renderer();
-  void switch_model(scene::Water::Model model);
+  // Sets a scene field the keys toggle (water.model, techniques.fresnel,
+  // render.msaa, environment.parameterization) and rebuilds the renderer; on
+  // failure the previous value stays.
+  void switch_setting(const std::string& field, const std::string& value);
+  void cycle_setting(const std::string& field, const std::vector<std::string>& values);
+  std::string settings_line() const;  // "sines, schlick, msaa 1, cube"
   void recreate_swapchain();
   void handle_input(const InputEvents& events, double dt);
   bool draw_frame(double t);  // false if no image was presented
@@ -63,7 +73,8 @@ private:
   vk::UniqueSemaphore image_available_;
   vk::UniqueFence in_flight_;
   FlyCamera camera_;
-  scene::Water::Model model_;
+  // The live values of the toggled fields, applied over the scene file and --set.
+  std::map<std::string, std::string> live_;
   std::unique_ptr<render::Renderer> renderer_;
 
   bool need_recreate_ = false;

@@ -22,6 +22,9 @@ constexpr const char* kControls = R"(controls:
   Q / E                              fly up / down
   Shift                              5x speed
   1 / 2 / 3                          water.model sines / gerstner / fft
+  F                                  techniques.fresnel: schlick -> exact -> cg
+  M                                  render.msaa: 1 <-> 4
+  P                                  environment.parameterization: cube -> sphere -> dual-paraboloid -> latlong
   Esc                                quit
 The frame rate and, on a GPU, per-pass GPU milliseconds are shown in the window title and printed once a second.
 exit codes: 0 ok, 1 internal error, 2 bad input / unsupported device or display, 3 validation messages (--validate)
@@ -50,6 +53,7 @@ int run(int argc, char** argv) {
       .flag("frames", "N", "present N frames, then exit (for tests); default: run until the window closes")
       .flag("size", "WxH", "window size (default: the scene's render.width x render.height)")
       .flag("frame-log", "FILE", "write one JSON line per presented frame: frame, rss_kib, vulkan_objects (soak run)")
+      .flag("press", "KEYS", "press these keys one per presented frame, e.g. FMP3 (for tests; keys as below)")
       .epilog(kControls);
   auto args = p.parse_or_exit(argc, argv);
   demo::DemoOptions o;
@@ -64,6 +68,7 @@ int run(int argc, char** argv) {
     o.height = size.height;
   }
   if (auto f = args.value("frame-log")) o.frame_log = *f;
+  if (auto k = args.value("press")) o.press = demo::parse_press(*k);
   demo::DemoApp app(o);
   return app.run();
 }

@@ -1,12 +1,22 @@
-# snell-demo smoke test: 5 frames under a virtual X server (Xvfb) on lavapipe,
-# with validation on (the demo exits 3 on any validation message).
+# snell-demo smoke tests under a virtual X server (Xvfb) on lavapipe, with
+# validation on (the demo exits 3 on any validation message).
 if(TARGET snell-demo)
   find_program(XVFB_RUN xvfb-run)
   if(XVFB_RUN)
     add_test(NAME demo_runs_under_xvfb
       COMMAND ${XVFB_RUN} -a $<TARGET_FILE:snell-demo> --frames 5 --validate --size 320x180)
     set_tests_properties(demo_runs_under_xvfb PROPERTIES ENVIRONMENT XDG_RUNTIME_DIR=/tmp TIMEOUT 120)
+    # The run-time toggles, through the key handler: F (techniques.fresnel),
+    # M (render.msaa), P (environment.parameterization), 3 (water.model fft),
+    # one per frame; each rebuilds the renderer validation-clean.
+    add_test(NAME demo_toggles_under_xvfb
+      COMMAND ${XVFB_RUN} -a $<TARGET_FILE:snell-demo> --frames 10 --validate --size 160x90 --press FMP3)
+    set_tests_properties(demo_toggles_under_xvfb PROPERTIES ENVIRONMENT XDG_RUNTIME_DIR=/tmp TIMEOUT 120
+      PASS_REGULAR_EXPRESSION "fft, fresnel exact, msaa 4, reflections sphere \\| 10 frame")
   else()
     message(STATUS "tests/demo: xvfb-run not found, demo_runs_under_xvfb not registered")
   endif()
+  # Bad input before any window: exit 2 naming the flag and the key.
+  add_test(NAME demo_press_bad_key COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/expect.sh 2 "--press 'FX': 'X' is not a key"
+           -- $<TARGET_FILE:snell-demo> --press FX)
 endif()
