@@ -11,6 +11,7 @@
 #include "engine/scene/cli_args.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -31,6 +32,7 @@ constexpr VkFormat kDisplayFormat = VK_FORMAT_B8G8R8A8_SRGB;
 struct Options {
   int warmup = 2, frames = 8;
   render::PassTimingMode mode{};
+  std::vector<std::string> overrides;  // --set, applied to every scene
 };
 
 std::vector<fs::path> bundled_scenes() {
@@ -51,10 +53,14 @@ nlohmann::json row(const std::string& scene, const cli::Size& s, const std::stri
 // profiling mode) and the frame (median wall clock of a normal submission).
 nlohmann::json bench_scene(const vk::Context& ctx, const fs::path& path, const cli::Size& size,
                            const bench::FloorTimes& floor, const Options& o) {
-  auto scene = scene::load_scene(path, {fmt::format("render.width={}", size.width),
-                                        fmt::format("render.height={}", size.height)});
+  std::vector<std::string> set = o.overrides;
+  set.push_back(fmt::format("render.width={}", size.width));
+  set.push_back(fmt::format("render.height={}", size.height));
+  auto scene = scene::load_scene(path, set);
   render::Renderer r(ctx, scene, kDisplayFormat);
-  const std::string name = path.stem().string();
+  // A variant (--set) is named with its overrides, so --compare never matches it with the plain scene.
+  const std::string name =
+      path.stem().string() + (o.overrides.empty() ? "" : fmt::format("[{}]", fmt::join(o.overrides, ",")));
   // The demo's frame: tonemapped into an 8-bit sRGB display image (the format
   // the demo's swapchain prefers) instead of captured.
   vk::ImageSpec display_spec{kDisplayFormat, uint32_t(size.width), uint32_t(size.height)};
@@ -135,11 +141,15 @@ int run(int argc, char** argv) {
       .flag("json", "FILE", "also write the rows as JSON")
       .flag("compare", "OLD.json", "print the rows whose floor ratio grew by more than --threshold; exit 1 if any")
       .flag("threshold", "PERCENT", "regression threshold for --compare (default 10)")
-      .flag("device", "NAME|INDEX", "Vulkan device (default: best)");
+      .flag("device", "NAME|INDEX", "Vulkan device (default: best)")
+      .flag("set", "KEY=VALUE", "override a field of every scene (a variant, named scene[KEY=VALUE,...] in the rows)",
+            true);
   auto args = p.parse_or_exit(argc, argv);
   Options o;
   if (auto v = args.value("frames")) o.frames = cli::parse_int(*v, "--frames", 1, 100000);
   if (auto v = args.value("warmup")) o.warmup = cli::parse_int(*v, "--warmup", 0, 100000);
+  o.overrides = args.all("set");
+  scene::load_scene_text("{}", "(every scene)", o.overrides);  // a bad --set fails here, not per scene
   const double threshold = args.value("threshold") ? cli::parse_double(*args.value("threshold"), "--threshold", 0, 1e6) / 100 : 0.1;
   std::vector<cli::Size> sizes;
   std::stringstream ss(args.get("sizes", "320x180,640x360,1280x720,1920x1080"));

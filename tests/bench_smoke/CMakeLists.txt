@@ -12,6 +12,12 @@ if(SNELL_BUILD_BENCH)
   add_test(NAME bench.frame_smoke COMMAND ${EXPECT} 0 "water_surface" -- $<TARGET_FILE:snell-bench-frame>
            ${CMAKE_SOURCE_DIR}/scenes/default.json --sizes 64x36,128x72 --frames 1 --warmup 0
            --json ${CMAKE_CURRENT_BINARY_DIR}/frame.json)
+  # A variant: its rows carry the overrides in the scene name; a bad override fails at once.
+  add_test(NAME bench.frame_variant COMMAND ${EXPECT} 0 "default\\[render.msaa=4\\] +64x36 water_surface"
+           -- $<TARGET_FILE:snell-bench-frame> ${CMAKE_SOURCE_DIR}/scenes/default.json --sizes 64x36 --frames 1
+           --warmup 0 --set render.msaa=4)
+  add_test(NAME bench.frame_variant_bad COMMAND ${EXPECT} 2 "render.msaa = 3 is out of range"
+           -- $<TARGET_FILE:snell-bench-frame> --set render.msaa=3)
   # A stored run that was a million times slower: nothing regressed, exit 0.
   add_test(NAME bench.frame_compare_faster COMMAND ${EXPECT} 0 "0 row.s. slower" -- $<TARGET_FILE:snell-bench-frame>
            ${CMAKE_SOURCE_DIR}/scenes/default.json --sizes 64x36 --frames 1 --warmup 0
@@ -27,7 +33,7 @@ if(SNELL_BUILD_BENCH)
   target_link_libraries(snell_frame_compare_tests PRIVATE nlohmann_json::nlohmann_json fmt::fmt GTest::gtest_main)
   gtest_discover_tests(snell_frame_compare_tests PROPERTIES LABELS "bench")
   set_tests_properties(bench.ocean_help bench.ocean_smoke bench.fft_help bench.fft_smoke bench.frame_help
-                       bench.frame_smoke bench.frame_compare_faster bench.frame_compare_regression bench.frame_compare_missing
+                       bench.frame_smoke bench.frame_variant bench.frame_variant_bad bench.frame_compare_faster bench.frame_compare_regression bench.frame_compare_missing
                        PROPERTIES
                        LABELS "bench" ENVIRONMENT "XDG_RUNTIME_DIR=/tmp")
 endif()
