@@ -7,49 +7,27 @@
 // Single-sampled, every pixel is either sky or water. With 4 samples the
 // pixels on the water's edge are mixes (1 - f) refr + f L with f a multiple of
 // 1/4: the count of covered samples over 4 (tolerance 1e-4 on f).
-#include "engine/image/exr_write.hpp"
 #include "engine/render/renderer.hpp"
+#include "tests/render/constant_env.hpp"
 #include "tests/render/render_test_util.hpp"
 #include "tests/support/vulkan_fixture.hpp"
 
-#include <unistd.h>
-
 #include <cmath>
-#include <filesystem>
 
 namespace snell::test {
 namespace {
 
 class MsaaTest : public VulkanTest {
 protected:
-  void SetUp() override {
-    VulkanTest::SetUp();
-    dir_ = std::filesystem::temp_directory_path() / ("snell_msaa_" + std::to_string(::getpid()));
-    std::filesystem::create_directories(dir_);
-    image::FloatImage env(64, 32, 4);
-    for (uint32_t y = 0; y < 32; ++y)
-      for (uint32_t x = 0; x < 64; ++x) {
-        for (int c = 0; c < 3; ++c) env.at(x, y, c) = 1.0f;
-        env.at(x, y, 3) = 1.0f;
-      }
-    env_ = (dir_ / "constant.exr").string();
-    image::write_exr_rgba(env_, env);
-  }
-  void TearDown() override {
-    std::error_code ec;
-    std::filesystem::remove_all(dir_, ec);
-    VulkanTest::TearDown();
-  }
   image::FloatImage render(int msaa) {
     render::Renderer r(ctx(), default_scene(96, 64, {"water.waves=[]", "environment.type=exr",
-                                                    "environment.path=" + env_, "techniques.fresnel=cg",
+                                                    "environment.path=" + env_.path(), "techniques.fresnel=cg",
                                                     "techniques.cg.bias=0", "techniques.cg.scale=0",
                                                     "camera.position=[0,2,0]", "camera.target=[0,1.2,10]",
                                                     "camera.up=[0.35,1,0]", "render.msaa=" + std::to_string(msaa)}));
     return r.capture(0.0).radiance;
   }
-  std::filesystem::path dir_;
-  std::string env_;
+  ConstantEnv env_{"msaa", glm::dvec3(1.0)};
 };
 
 TEST_F(MsaaTest, EdgePixelsAreTheMeanOfFourSamples) {

@@ -10,8 +10,8 @@
 //     48.61 deg) pixel = f refr + (1 - f) L with exact dielectric f; outside
 //     it, total internal reflection: pixel = refr.
 // Tolerance: 1e-5 relative to L (float shading; measured 8e-9 above, 8e-7 below).
-#include "engine/image/exr_write.hpp"
 #include "engine/optics/fresnel.hpp"
+#include "tests/render/constant_env.hpp"
 #include "engine/render/renderer.hpp"
 #include "tests/render/render_test_util.hpp"
 #include "tests/support/vulkan_fixture.hpp"
@@ -49,29 +49,11 @@ double fresnel_from_below(double cos_i) {
 
 class ShadingTest : public VulkanTest {
 protected:
-  void SetUp() override {
-    VulkanTest::SetUp();
-    dir_ = std::filesystem::temp_directory_path() / ("snell_shading_" + std::to_string(::getpid()));
-    std::filesystem::create_directories(dir_);
-    image::FloatImage env(64, 32, 4);  // lat-long (width = 2 height), constant
-    for (uint32_t y = 0; y < 32; ++y)
-      for (uint32_t x = 0; x < 64; ++x)
-        for (int c = 0; c < 3; ++c) env.at(x, y, c) = float(kL[c]);
-    for (uint32_t y = 0; y < 32; ++y)
-      for (uint32_t x = 0; x < 64; ++x) env.at(x, y, 3) = 1.0f;
-    env_ = (dir_ / "constant.exr").string();
-    image::write_exr_rgba(env_, env);
-  }
-  void TearDown() override {
-    std::error_code ec;
-    std::filesystem::remove_all(dir_, ec);
-    VulkanTest::TearDown();
-  }
 
   // Flat water at y = 0, the camera at (0, y, 0) looking straight up or down.
   image::FloatImage render(double cam_y, double fov_deg, const std::vector<std::string>& extra = {}) {
     const double target_y = cam_y > 0 ? 0.0 : 1.0;
-    std::vector<std::string> set = {"water.waves=[]", "environment.type=exr", "environment.path=" + env_,
+    std::vector<std::string> set = {"water.waves=[]", "environment.type=exr", "environment.path=" + env_.path(),
                                     "environment.intensity=1",
                                     fmt::format("camera.position=[0,{},0]", cam_y),
                                     fmt::format("camera.target=[0,{},0]", target_y), "camera.up=[0,0,1]",
@@ -106,8 +88,7 @@ protected:
   }
 
   static constexpr uint32_t kSize = 64;
-  std::filesystem::path dir_;
-  std::string env_;
+  ConstantEnv env_{"shading", kL};
 };
 
 TEST_F(ShadingTest, FromAboveSchlickFresnelOverTheView) {
