@@ -30,19 +30,6 @@ The frame rate and, on a GPU, per-pass GPU milliseconds are shown in the window 
 exit codes: 0 ok, 1 internal error, 2 bad input / unsupported device or display, 3 validation messages (--validate)
 )";
 
-int parse_frames(const std::string& text) {
-  int frames = 0;
-  try {
-    size_t used = 0;
-    frames = std::stoi(text, &used);
-    if (used != text.size()) throw 1;
-  } catch (...) {
-    snell::bad_input("--frames: '{}' is not an integer", text);
-  }
-  if (frames < 1 || frames > 1000000) snell::bad_input("--frames: {} is out of range 1..1000000", frames);
-  return frames;
-}
-
 int run(int argc, char** argv) {
   using namespace snell;
   cli::Parser p("snell-demo", "Show a snell scene live in a window (Vulkan swapchain, one frame in flight).");
@@ -61,7 +48,7 @@ int run(int argc, char** argv) {
   o.overrides = args.all("set");
   o.device = args.get("device");
   o.validate = args.has("validate");
-  if (auto f = args.value("frames")) o.frames = parse_frames(*f);
+  if (auto f = args.value("frames")) o.frames = cli::parse_int(*f, "--frames", 1, 1000000);
   if (auto s = args.value("size")) {
     auto size = cli::parse_size(*s);
     o.width = size.width;

@@ -1,4 +1,6 @@
 #include "engine/graph/graph.hpp"
+#include <algorithm>
+#include <cmath>
 
 #include "engine/core/error.hpp"
 #include "engine/graph/graph_data.hpp"
@@ -107,6 +109,25 @@ ImageHandle Graph::create_image(std::string name, ImageDesc desc) {
   r.name = std::move(name);
   r.image = desc;
   return ImageHandle{add_resource(*d_, std::move(r)), 0};
+}
+
+void Graph::set_output_extent(uint32_t width, uint32_t height) {
+  d_->output_width = width;
+  d_->output_height = height;
+}
+
+ImageDesc Graph::output_relative(VkFormat format, double scale, VkSampleCountFlagBits samples) const {
+  if (d_->output_width == 0 || d_->output_height == 0)
+    fail(ErrorKind::Internal, "render graph: output_relative({}) before set_output_extent()", scale);
+  if (!(scale > 0) || !std::isfinite(scale))
+    fail(ErrorKind::Internal, "render graph: output_relative scale {} is not a positive number", scale);
+  auto side = [&](uint32_t n) { return uint32_t(std::max(1.0, std::round(n * scale))); };
+  ImageDesc d;
+  d.format = format;
+  d.width = side(d_->output_width);
+  d.height = side(d_->output_height);
+  d.samples = samples;
+  return d;
 }
 
 BufferHandle Graph::create_buffer(std::string name, BufferDesc desc) {

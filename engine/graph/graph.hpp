@@ -49,6 +49,13 @@ public:
   Graph& operator=(const Graph&) = delete;
 
   ImageHandle create_image(std::string name, ImageDesc);  // transient: pooled by the executor
+  // Sizes relative to the output (Granite's SizeClass): the frame's output
+  // extent, and a description `scale` times it (each side rounded, at least 1),
+  // so a pass declares a half-resolution target without knowing the size.
+  // Throws snell::Error (Internal) when the extent was never set.
+  void set_output_extent(uint32_t width, uint32_t height);
+  ImageDesc output_relative(VkFormat format, double scale = 1.0,
+                            VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT) const;
   BufferHandle create_buffer(std::string name, BufferDesc);
   // Imported: swapchain image, capture target, persistent texture. If `output`,
   // the passes contributing to its final version are kept. `physical` binds

@@ -58,6 +58,7 @@ struct GraphData {
   std::vector<uint32_t> buffers;  // handle index -> resource
   std::vector<PassRecord> passes;
   std::vector<AccessRecord> accesses;
+  uint32_t output_width = 0, output_height = 0;  // set_output_extent(); 0 = not set
 };
 
 // "file.cpp:42" for messages.

@@ -222,6 +222,7 @@ FrameGraph Renderer::build_frame(double t, bool capture, const std::optional<Dis
   FrameGraph f;
   auto& g = f.graph;
   auto& b = f.bindings;
+  g.set_output_extent(width_, height_);  // for targets sized relative to the output
   // Every imported resource is bound at import (graph_import.hpp).
   b.environment = import_owned(g, "environment", environment_, kSampledInFragment, kSampledInFragment);
   b.env_map = import_owned(g, "environment_map", env_map_, kSampledInFragment, kSampledInFragment);
@@ -291,7 +292,7 @@ FrameGraph Renderer::build_frame(double t, bool capture, const std::optional<Dis
     b.display = g.import_image("display", ImageDesc{s.format, s.width, s.height}, display->initial,
                                display->final_state, true, display->image);
   } else {
-    b.display = g.create_image("display", ImageDesc{VK_FORMAT_R8G8B8A8_UNORM, width_, height_});
+    b.display = g.create_image("display", g.output_relative(VK_FORMAT_R8G8B8A8_UNORM));
   }
   tonemap_pass_->add(g, in, vin, hdr, b.display, float(scene_.render.exposure));
   f.compiled = g.compile();

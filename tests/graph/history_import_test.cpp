@@ -148,3 +148,26 @@ TEST(GraphImport, PhysicalObjectsBoundAtImport) {
 
 } // namespace
 } // namespace snell::graph::test
+
+namespace snell::graph::test {
+namespace {
+
+TEST(GraphSizes, RelativeToTheOutputExtent) {
+  Graph g;
+  EXPECT_THROW(g.output_relative(VK_FORMAT_R16G16B16A16_SFLOAT), snell::Error);  // no extent yet
+  g.set_output_extent(1280, 721);
+  const ImageDesc full = g.output_relative(VK_FORMAT_R16G16B16A16_SFLOAT);
+  EXPECT_EQ(full.width, 1280u);
+  EXPECT_EQ(full.height, 721u);
+  const ImageDesc half = g.output_relative(VK_FORMAT_D32_SFLOAT, 0.5, VK_SAMPLE_COUNT_4_BIT);
+  EXPECT_EQ(half.width, 640u);
+  EXPECT_EQ(half.height, 361u);  // 360.5 rounds up
+  EXPECT_EQ(half.samples, VK_SAMPLE_COUNT_4_BIT);
+  EXPECT_EQ(g.output_relative(VK_FORMAT_R8_UNORM, 1e-6).width, 1u);  // never 0
+  EXPECT_THROW(g.output_relative(VK_FORMAT_R8_UNORM, 0.0), snell::Error);
+  // A relative description is an ordinary one: it pools with an absolute twin.
+  EXPECT_EQ(half, (ImageDesc{VK_FORMAT_D32_SFLOAT, 640, 361, 1, 1, VK_SAMPLE_COUNT_4_BIT}));
+}
+
+} // namespace
+} // namespace snell::graph::test
