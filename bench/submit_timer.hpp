@@ -5,6 +5,7 @@
 // On CPU drivers (lavapipe) no timestamps are recorded: they are clock reads at
 // queue flush, not GPU times, and writing them cost ~0.2 ms per submission,
 // which would inflate every small transform's wall clock.
+#include "engine/render/timed_submissions.hpp"
 #include "engine/vk/context.hpp"
 
 #include <functional>
@@ -19,20 +20,15 @@ struct RunTime {
 class SubmitTimer {
 public:
   explicit SubmitTimer(const vk::Context& ctx);
-  ~SubmitTimer();
-  SubmitTimer(const SubmitTimer&) = delete;
-  SubmitTimer& operator=(const SubmitTimer&) = delete;
   void record(const std::function<void(VkCommandBuffer)>& work);
   RunTime run();
-  VkCommandPool pool() const { return pool_; }
-  VkFence fence() const { return fence_; }
+  VkCommandPool pool() const { return subs_.pool(); }
+  VkFence fence() const { return subs_.fence(); }
 
 private:
   const vk::Context& ctx_;
-  VkCommandPool pool_ = VK_NULL_HANDLE;
-  VkCommandBuffer cmd_ = VK_NULL_HANDLE;
-  VkFence fence_ = VK_NULL_HANDLE;
-  VkQueryPool queries_ = VK_NULL_HANDLE;
+  render::TimedSubmissions subs_;  // one command buffer, resubmitted
+  vk::UniqueQueryPool queries_;    // a timestamp pair where timestamps are real
 };
 
 // Median of `runs` run()s after `warmup` unmeasured ones (wall and GPU medians taken separately).

@@ -49,10 +49,7 @@ uint32_t cube_size_for(const image::EnvMap& env) {
   return std::clamp<uint32_t>(s, 16, 2048);
 }
 
-namespace {
-
-template <typename F>
-CubeFaces build(uint32_t size, F&& radiance) {
+CubeFaces cube_from_radiance(uint32_t size, const std::function<glm::dvec3(const glm::dvec3&)>& radiance) {
   CubeFaces c;
   c.size = size;
   c.rgba.resize(size_t(6) * size * size * 4);
@@ -68,16 +65,6 @@ CubeFaces build(uint32_t size, F&& radiance) {
         out[3] = 1.0f;
       }
   return c;
-}
-
-} // namespace
-
-CubeFaces cube_from_envmap(const image::EnvMap& env, uint32_t size) {
-  return build(size, [&](const glm::dvec3& d) { return glm::dvec3(sample_envmap_bilinear(env, d)); });
-}
-
-CubeFaces cube_from_sky(const SkyParams& sky, uint32_t size) {
-  return build(size, [&](const glm::dvec3& d) { return sky_radiance(sky, d); });
 }
 
 glm::dvec3 upper_hemisphere_mean(const CubeFaces& c) {

@@ -8,6 +8,7 @@
 #include "engine/render/sky_model.hpp"
 
 #include <cstdint>
+#include <functional>
 #include <glm/vec4.hpp>
 #include <vector>
 
@@ -32,8 +33,9 @@ glm::dvec4 sample_envmap_bilinear(const image::EnvMap& env, const glm::dvec3& di
 // Face size used for an env map of this size (keeps the texel density).
 uint32_t cube_size_for(const image::EnvMap& env);
 
-CubeFaces cube_from_envmap(const image::EnvMap& env, uint32_t size);
-CubeFaces cube_from_sky(const SkyParams& sky, uint32_t size);
+// Each texel holds radiance(direction at its centre): an EXR environment
+// through sample_envmap_bilinear, or the sky through sky_radiance.
+CubeFaces cube_from_radiance(uint32_t size, const std::function<glm::dvec3(const glm::dvec3&)>& radiance);
 
 // Mean radiance over the upper hemisphere (solid-angle weighted).
 glm::dvec3 upper_hemisphere_mean(const CubeFaces& cube);

@@ -28,16 +28,6 @@ glm::dvec2 into_disk(glm::dvec2 p) {
 
 } // namespace
 
-std::string to_string(EnvParam p) {
-  switch (p) {
-    case EnvParam::Cube: return "cube";
-    case EnvParam::Sphere: return "sphere";
-    case EnvParam::DualParaboloid: return "dual-paraboloid";
-    case EnvParam::LatLong: return "latlong";
-  }
-  return "?";
-}
-
 EnvUv env_uv(EnvParam p, const glm::dvec3& d) {
   switch (p) {
     case EnvParam::Sphere: {

@@ -27,10 +27,13 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
+#include "engine/scene/scene.hpp"
+
 namespace snell::render {
 
-enum class EnvParam : uint32_t { Cube = 0, Sphere = 1, DualParaboloid = 2, LatLong = 3 };
-std::string to_string(EnvParam p);
+// The scene's environment.parameterization (scene::to_string names it); its
+// values 0..3 are the shader's kEnvParam.
+using EnvParam = scene::Environment::Parameterization;
 
 struct EnvUv {
   uint32_t layer = 0;

@@ -1,8 +1,7 @@
 #include "engine/render/frame_submit.hpp"
 
-#include <chrono>
 
-#include "engine/vk/check.hpp"
+#include "engine/render/timed_submissions.hpp"
 
 namespace snell::render {
 
@@ -23,62 +22,6 @@ PassTimingMode profiling_mode_for(const vk::Context& ctx) {
 PassTimingMode whole_frame_mode_for(const vk::Context& ctx) {
   return profiling_mode_for(ctx) == PassTimingMode::Timestamps ? PassTimingMode::Timestamps : PassTimingMode::None;
 }
-
-namespace {
-
-// Command buffers recorded up front, then submitted one at a time, each timed
-// from vkQueueSubmit2 to its fence: recording, allocation and fence creation
-// stay out of the times.
-class TimedSubmissions {
-public:
-  TimedSubmissions(const vk::Context& ctx, uint32_t count) : ctx_(ctx), cmds_(count) {
-    VkCommandPoolCreateInfo pci{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
-    pci.flags = VK_COMMAND_POOL_CREATE_TRANSIENT_BIT;
-    pci.queueFamilyIndex = ctx.queue_family();
-    VkCommandPool pool;
-    SNELL_VK(vkCreateCommandPool(ctx.device(), &pci, nullptr, &pool));
-    pool_ = vk::UniqueCommandPool(ctx.device(), pool);
-    VkCommandBufferAllocateInfo ai{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
-    ai.commandPool = pool_;
-    ai.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
-    ai.commandBufferCount = count;
-    SNELL_VK(vkAllocateCommandBuffers(ctx.device(), &ai, cmds_.data()));  // freed with the pool
-    VkFenceCreateInfo fci{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
-    VkFence f;
-    SNELL_VK(vkCreateFence(ctx.device(), &fci, nullptr, &f));
-    fence_ = vk::UniqueFence(ctx.device(), f);
-  }
-  template <typename Record>
-  void record(uint32_t i, Record&& body) {
-    VkCommandBufferBeginInfo bi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
-    bi.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
-    SNELL_VK(vkBeginCommandBuffer(cmds_[i], &bi));
-    body(cmds_[i]);
-    SNELL_VK(vkEndCommandBuffer(cmds_[i]));
-  }
-  // Submits command buffer i and waits; returns the ms from submit to fence.
-  double submit(uint32_t i) {
-    VkFence f = fence_;
-    SNELL_VK(vkResetFences(ctx_.device(), 1, &f));
-    VkCommandBufferSubmitInfo cbi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
-    cbi.commandBuffer = cmds_[i];
-    VkSubmitInfo2 si{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
-    si.commandBufferInfoCount = 1;
-    si.pCommandBufferInfos = &cbi;
-    const auto t0 = std::chrono::steady_clock::now();
-    SNELL_VK(vkQueueSubmit2(ctx_.queue(), 1, &si, f));
-    SNELL_VK(vkWaitForFences(ctx_.device(), 1, &f, VK_TRUE, UINT64_MAX));
-    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  }
-
-private:
-  const vk::Context& ctx_;
-  vk::UniqueCommandPool pool_;
-  std::vector<VkCommandBuffer> cmds_;
-  vk::UniqueFence fence_;
-};
-
-} // namespace
 
 SubmittedFrame submit_frame(const vk::Context& ctx, Executor& executor, const graph::Graph& g,
                             const graph::CompiledGraph& c, PassTimingMode mode, std::optional<uint32_t> alone) {

@@ -83,7 +83,7 @@ Renderer::Renderer(const vk::Context& ctx, const scene::Scene& scene, VkFormat d
   fresnel.cg_scale = float(tq.cg_scale);
   fresnel.cg_power = float(tq.cg_power);
   surface_pass_ =
-      std::make_unique<passes::WaterSurfacePass>(ctx, cascades, fft, fresnel, uint32_t(env_param()), samples());
+      std::make_unique<passes::WaterSurfacePass>(ctx, cascades, fft, fresnel, uint32_t(scene_.environment.parameterization), samples());
   grid_dims_ = water::grid_dims_for_viewport(width_, height_, scene_.water.grid_spacing_px);
   const auto indices = water::grid_triangle_indices(grid_dims_);
   grid_index_count_ = uint32_t(indices.size());
@@ -146,11 +146,11 @@ void Renderer::upload_environment() {
   if (env.type == scene::Environment::Type::Exr) {
     if (env.path.empty()) bad_input("{}: environment.type is 'exr' but environment.path is empty", scene_.source.string());
     map = image::read_envmap(env.path);
-    cube = cube_from_envmap(map, cube_size_for(map));
     radiance = [&map](const glm::dvec3& d) { return glm::dvec3(sample_envmap_bilinear(map, d)); };
+    cube = cube_from_radiance(cube_size_for(map), radiance);
   } else {
-    cube = cube_from_sky(sky, kSkyCubeSize);
     radiance = [&sky](const glm::dvec3& d) { return sky_radiance(sky, d); };
+    cube = cube_from_radiance(kSkyCubeSize, radiance);
   }
   env_mean_ = upper_hemisphere_mean(cube);
   vk::ImageSpec spec{VK_FORMAT_R32G32B32A32_SFLOAT, cube.size, cube.size, 6, 1, VK_SAMPLE_COUNT_1_BIT, true,
@@ -160,7 +160,7 @@ void Renderer::upload_environment() {
 
   // The map reflections sample when it is not the cube; else a 1x1 stand-in
   // the water pass binds and never reads.
-  const EnvParam param = env_param();
+  const EnvParam param = env.parameterization;
   EnvParamMap pm;
   if (param != EnvParam::Cube) {
     uint64_t budget = env.map_kib > 0 ? uint64_t(env.map_kib) * 1024 : cube.rgba.size() * sizeof(float);
@@ -194,16 +194,6 @@ void Renderer::upload_environment() {
 
 VkSampleCountFlagBits Renderer::samples() const { return VkSampleCountFlagBits(scene_.render.msaa); }
 
-EnvParam Renderer::env_param() const {
-  switch (scene_.environment.parameterization) {
-    case scene::Environment::Parameterization::Sphere: return EnvParam::Sphere;
-    case scene::Environment::Parameterization::DualParaboloid: return EnvParam::DualParaboloid;
-    case scene::Environment::Parameterization::LatLong: return EnvParam::LatLong;
-    case scene::Environment::Parameterization::Cube: break;
-  }
-  return EnvParam::Cube;
-}
-
 void Renderer::update_waves(double t) {
   gpu::WaveSet set{};
   const auto& waves = waves_cpu_;
@@ -221,14 +211,13 @@ FrameGraph Renderer::build_frame(double t, bool capture, const std::optional<Dis
   using graph::ImageDesc;
   FrameGraph f;
   auto& g = f.graph;
-  auto& b = f.bindings;
   g.set_output_extent(width_, height_);  // for targets sized relative to the output
   // Every imported resource is bound at import (graph_import.hpp).
-  b.environment = import_owned(g, "environment", environment_, kSampledInFragment, kSampledInFragment);
-  b.env_map = import_owned(g, "environment_map", env_map_, kSampledInFragment, kSampledInFragment);
-  b.uniforms = import_owned(g, "frame_uniforms", uniforms_, kHostWritten, {});
-  b.view_uniforms = import_owned(g, "view_uniforms", view_uniforms_, kHostWritten, {});
-  passes::SceneInputs in{b.uniforms, b.environment, linear_clamp_, linear_repeat_, b.env_map, env_map_sampler_};
+  const auto environment = import_owned(g, "environment", environment_, kSampledInFragment, kSampledInFragment);
+  const auto env_map = import_owned(g, "environment_map", env_map_, kSampledInFragment, kSampledInFragment);
+  const auto uniforms_h = import_owned(g, "frame_uniforms", uniforms_, kHostWritten, {});
+  const auto view_uniforms_h = import_owned(g, "view_uniforms", view_uniforms_, kHostWritten, {});
+  passes::SceneInputs in{uniforms_h, environment, linear_clamp_, linear_repeat_, env_map, env_map_sampler_};
   // The main camera's view; reflection techniques will add views of their own.
   View view;
   view.camera = camera_matrices(scene_.camera, double(width_) / double(height_));
@@ -236,7 +225,7 @@ FrameGraph Renderer::build_frame(double t, bool capture, const std::optional<Dis
   view.height = height_;
   view.may_see_underside = scene_.water.enabled && scene_.camera.position.y <= volume_.height_m + volume_.up_m;
   view.under_water = scene_.water.enabled && scene_.camera.position.y < scene_.water.height_m;
-  const passes::ViewInputs vin{b.view_uniforms, width_, height_};
+  const passes::ViewInputs vin{view_uniforms_h, width_, height_};
 
   FrameLayout layout{env_mean_};
   layout.has_water = scene_.water.enabled;
@@ -246,8 +235,8 @@ FrameGraph Renderer::build_frame(double t, bool capture, const std::optional<Dis
     const auto& cam = view.camera;
     const auto grid = water::build_projected_grid(cam.view_proj, cam.position, volume_);
     view.grid = water::to_gpu(grid, volume_, cam.position, grid_dims_);
-    b.water_drawn = grid.visible;
-    b.grid_on_screen = grid.visible ? water::on_screen_fraction(grid, cam.view_proj, volume_.height_m, 64) : 0.0;
+    f.water.drawn = grid.visible;
+    f.water.grid_on_screen = grid.visible ? water::on_screen_fraction(grid, cam.view_proj, volume_.height_m, 64) : 0.0;
     // Nothing is declared when the frustum misses the water volume.
     if (grid.visible) {
       std::vector<passes::SurfaceImages> surfaces;
@@ -258,12 +247,12 @@ FrameGraph Renderer::build_frame(double t, bool capture, const std::optional<Dis
         const double texel = surface_size_m_ / kSurfaceResolution;
         const glm::dvec2 centre{snap(cam_xz.x, texel), snap(cam_xz.y, texel)};
         update_waves(t);
-        b.waves = import_owned(g, "waves", waves_, kHostWritten, {});
-        surfaces.push_back(waves_pass_->add(g, b.waves, kSurfaceResolution, surface_size_m_, centre));
+        const auto waves = import_owned(g, "waves", waves_, kHostWritten, {});
+        surfaces.push_back(waves_pass_->add(g, waves, kSurfaceResolution, surface_size_m_, centre));
       }
       for (const auto& s : surfaces) layout.cascades.push_back({s.size_m, s.centre, s.tiles});
-      b.grid_indices = import_owned(g, "water_grid_indices", grid_indices_, kHostWritten, {});
-      const passes::WaterSurfacePass::Grid mesh{grid_pass_->add(g, in, vin, surfaces, grid_dims_), b.grid_indices,
+      const auto grid_indices = import_owned(g, "water_grid_indices", grid_indices_, kHostWritten, {});
+      const passes::WaterSurfacePass::Grid mesh{grid_pass_->add(g, in, vin, surfaces, grid_dims_), grid_indices,
                                                 grid_index_count_};
       // With render.msaa > 1 the geometry draws into a multisampled target
       // that the background, drawn last, resolves into hdr.
@@ -271,8 +260,8 @@ FrameGraph Renderer::build_frame(double t, bool capture, const std::optional<Dis
       const auto target = msaa ? passes::BackgroundPass::create_msaa_target(g, vin, samples()) : hdr;
       const auto water =
           surface_pass_->add(g, in, vin, surfaces, mesh, target, passes::create_scene_depth(g, vin, samples()));
-      hdr = msaa ? background_pass_->add_behind(g, in, vin, water.hdr, water.depth, hdr)
-                 : background_pass_->add_behind(g, in, vin, water.hdr, water.depth);
+      hdr = background_pass_->add_behind(g, in, vin, water.hdr, water.depth,
+                                         msaa ? std::optional(hdr) : std::nullopt);
       drawn = true;
     }
   }
@@ -283,18 +272,18 @@ FrameGraph Renderer::build_frame(double t, bool capture, const std::optional<Dis
   std::memcpy(view_uniforms_.mapped(), &view_uniforms, sizeof(view_uniforms));
 
   if (capture) {
-    b.readback = import_owned(g, "capture_readback", readback_, {}, kHostRead, true);
-    passes::add_capture_pass(g, hdr, b.readback, width_, height_);
+    const auto readback = import_owned(g, "capture_readback", readback_, {}, kHostRead, true);
+    passes::add_capture_pass(g, hdr, readback, width_, height_);
   }
-  b.display_target = display;
+  graph::ImageHandle display_h;
   if (display) {
     const auto& s = display->spec;
-    b.display = g.import_image("display", ImageDesc{s.format, s.width, s.height}, display->initial,
+    display_h = g.import_image("display", ImageDesc{s.format, s.width, s.height}, display->initial,
                                display->final_state, true, display->image);
   } else {
-    b.display = g.create_image("display", g.output_relative(VK_FORMAT_R8G8B8A8_UNORM));
+    display_h = g.create_image("display", g.output_relative(VK_FORMAT_R8G8B8A8_UNORM));
   }
-  tonemap_pass_->add(g, in, vin, hdr, b.display, float(scene_.render.exposure));
+  tonemap_pass_->add(g, in, vin, hdr, display_h, float(scene_.render.exposure));
   f.compiled = g.compile();
   return f;
 }
@@ -319,8 +308,8 @@ FrameCapture Renderer::capture(double t, PassTimingMode timing, std::optional<ui
   out.culled = frame.compiled.culled;
   out.dot = graph::to_dot(frame.compiled);
   out.graph_json = graph::to_json(frame.compiled);
-  out.grid_visible = frame.bindings.water_drawn;
-  out.grid_on_screen = frame.bindings.grid_on_screen;
+  out.grid_visible = frame.water.drawn;
+  out.grid_on_screen = frame.water.grid_on_screen;
   readback_.invalidate();
   out.radiance = image::FloatImage(width_, height_, 4);
   std::memcpy(out.radiance.data.data(), readback_.mapped(), out.radiance.data.size() * sizeof(float));

@@ -36,20 +36,16 @@ struct DisplayTarget {
   graph::ExternalState initial, final_state;
 };
 
-// This frame's imported resources (each bound to its Vulkan object at import)
-// and what the frame found about the water.
-struct FrameBindings {
-  graph::ImageHandle environment, env_map, display;
-  graph::BufferHandle uniforms, view_uniforms, waves, readback, grid_indices;
-  std::optional<DisplayTarget> display_target;
-  bool water_drawn = false;     // the projected grid met the water volume
-  double grid_on_screen = 0;    // fraction of its vertices that land on screen (64x64 sample)
+// What building the frame found about the water.
+struct FrameWater {
+  bool drawn = false;          // the projected grid met the water volume
+  double grid_on_screen = 0;   // fraction of its vertices that land on screen (64x64 sample)
 };
 
 struct FrameGraph {
   graph::Graph graph;
   graph::CompiledGraph compiled;
-  FrameBindings bindings;
+  FrameWater water;
 };
 
 struct FrameCapture {
@@ -92,7 +88,6 @@ public:
 
 private:
   void upload_environment();
-  EnvParam env_param() const;
   VkSampleCountFlagBits samples() const;  // render.msaa
   void setup_waves();   // sines / Gerstner
   void setup_ocean();   // FFT cascades

@@ -59,18 +59,26 @@ void check_render_size(const vk::Context& ctx, const scene::Scene& s, const std:
          origin, w, h, gib(frame), ctx.device_name(), gib(a.largest_heap));
 }
 
-void check_samples(const vk::Context& ctx, const scene::Scene& s, const std::string& origin) {
+// The sample counts the device renders both colour and depth with, and their
+// list ("1, 4") for messages.
+VkSampleCountFlags scene_sample_counts(const vk::Context& ctx) {
   const auto& lim = ctx.properties().limits;
-  const VkSampleCountFlags both = lim.framebufferColorSampleCounts & lim.framebufferDepthSampleCounts;
-  if (!(both & VkSampleCountFlags(s.render.msaa))) {
-    std::string have;
-    for (uint32_t n = 1; n <= 64; n *= 2)
-      if (both & n) have += (have.empty() ? "" : ", ") + std::to_string(n);
+  return lim.framebufferColorSampleCounts & lim.framebufferDepthSampleCounts;
+}
+std::string sample_counts_text(VkSampleCountFlags counts, const char* separator) {
+  std::string have;
+  for (uint32_t n = 1; n <= 64; n *= 2)
+    if (counts & n) have += (have.empty() ? "" : separator) + std::to_string(n);
+  return have;
+}
+
+void check_samples(const vk::Context& ctx, const scene::Scene& s, const std::string& origin) {
+  const VkSampleCountFlags both = scene_sample_counts(ctx);
+  if (!(both & VkSampleCountFlags(s.render.msaa)))
     fail(ErrorKind::Unsupported,
          "{}: render.msaa = {}: '{}' renders colour and depth with {} samples per pixel only "
          "(framebufferColorSampleCounts & framebufferDepthSampleCounts)",
-         origin, s.render.msaa, ctx.device_name(), have);
-  }
+         origin, s.render.msaa, ctx.device_name(), sample_counts_text(both, ", "));
 }
 
 void check_ocean(const vk::Context& ctx, const scene::Scene& s, const std::string& origin) {
@@ -112,13 +120,8 @@ std::vector<DeviceLimitRow> device_limit_rows(const vk::Context& ctx) {
   return {
       {"render.width, render.height",
        fmt::format("each <= {} (render target side); width x height x 16 B <= {} (one allocation)", side, gib(single))},
-      {"render.msaa", [&] {
-         std::string have;
-         for (uint32_t n = 1; n <= 64; n *= 2)
-           if (lim.framebufferColorSampleCounts & lim.framebufferDepthSampleCounts & n)
-             have += (have.empty() ? "" : " | ") + std::to_string(n);
-         return have + " (framebufferColorSampleCounts & framebufferDepthSampleCounts)";
-       }()},
+      {"render.msaa", sample_counts_text(scene_sample_counts(ctx), " | ") +
+                          " (framebufferColorSampleCounts & framebufferDepthSampleCounts)"},
       {"water.resolution (fft)",
        fmt::format("<= {} (FFT: maxComputeSharedMemorySize {} B)", max_n, lim.maxComputeSharedMemorySize)},
       {"water.resolution x water.cascades (fft)",
