@@ -19,6 +19,7 @@ namespace {
 using graph::Access;
 
 constexpr uint32_t kElemsPerInvocation = 16;  // radix-16 stages: n/16 invocations per line
+constexpr uint32_t kSharedElemBytes = 16;  // ELEM = vec4 in shared/fft.h, for one field or two
 constexpr uint32_t kTmpPad = 4;  // elements added to each row of the intermediate (= PITCH - N in shared/fft.h)
 
 // 512 = 32 x 16 and 1024 = 32 x 32: two stages, one shared-memory exchange
@@ -34,11 +35,13 @@ uint32_t threads_per_line(uint32_t n) { return n / (uses_two_stages32(n) ? 32u :
 // lavapipe than 16 KiB (1 line), it crowds the CPU's L1 cache.
 constexpr uint32_t kMinInvocations = 64;
 constexpr uint32_t kMaxSharedBytes = 16384;
-uint32_t lines_per_workgroup(const vk::Context& ctx, uint32_t n, uint32_t elem_bytes) {
+// With one field a "line" here is a pair of lines (n / 2 of them).
+uint32_t lines_per_workgroup(const vk::Context& ctx, uint32_t n, uint32_t fields, uint32_t elem_bytes) {
   const auto& lim = ctx.properties().limits;
   const uint32_t t = threads_per_line(n);
+  const uint32_t max_lines = fields == 1 ? n / 2 : n;
   uint32_t lines = 1;
-  while (t * lines * 2 <= kMinInvocations && lines * 2 <= n &&
+  while (t * lines * 2 <= kMinInvocations && lines * 2 <= max_lines &&
          n * elem_bytes * lines * 2 <= std::min(kMaxSharedBytes, lim.maxComputeSharedMemorySize) &&
          t * lines * 2 <= lim.maxComputeWorkGroupInvocations && lines * 2 <= lim.maxComputeWorkGroupSize[1])
     lines *= 2;
@@ -52,9 +55,10 @@ uint32_t checked_fields(uint32_t fields) {
 }
 
 // Empty when the device can run n; else the limit it exceeds.
-std::string device_limit_reason(const vk::Context& ctx, uint32_t n, uint32_t fields) {
+std::string device_limit_reason(const vk::Context& ctx, uint32_t n) {
   const auto& lim = ctx.properties().limits;
-  const uint32_t shared_bytes = n * 8 * fields;  // one element (vec2 or vec4) per line element
+  // One vec4 per line element: two fields, or one field of two lines at once.
+  const uint32_t shared_bytes = n * kSharedElemBytes;
   if (shared_bytes > lim.maxComputeSharedMemorySize)
     return fmt::format("FftPass: n = {} needs {} bytes of shared memory > maxComputeSharedMemorySize = {} on '{}'", n,
                        shared_bytes, lim.maxComputeSharedMemorySize, ctx.device_name());
@@ -71,10 +75,10 @@ std::string device_limit_reason(const vk::Context& ctx, uint32_t n, uint32_t fie
   return {};
 }
 
-uint32_t checked_n(const vk::Context& ctx, uint32_t n, uint32_t fields) {
+uint32_t checked_n(const vk::Context& ctx, uint32_t n) {
   if (n < 16 || n > 4096 || (n & (n - 1)) != 0)
     bad_input("FftPass: n = {} is not supported (n must be a power of two in 16..4096)", n);
-  if (auto why = device_limit_reason(ctx, n, fields); !why.empty()) fail(ErrorKind::Unsupported, "{}", why);
+  if (auto why = device_limit_reason(ctx, n); !why.empty()) fail(ErrorKind::Unsupported, "{}", why);
   return n;
 }
 
@@ -95,15 +99,15 @@ vk::Pipeline make_pipeline(const vk::Context& ctx, const std::string& name, std:
 
 } // namespace
 
-std::string FftPass::unsupported_reason(const vk::Context& ctx, uint32_t n, uint32_t fields_per_element) {
-  return device_limit_reason(ctx, n, fields_per_element);
+std::string FftPass::unsupported_reason(const vk::Context& ctx, uint32_t n, uint32_t /*fields_per_element*/) {
+  return device_limit_reason(ctx, n);  // the same limits for one field and two (both use vec4 in shared memory)
 }
 
 FftPass::FftPass(const vk::Context& ctx, uint32_t n, uint32_t fields_per_element)
     : ctx_(ctx),
-      n_(checked_n(ctx, n, checked_fields(fields_per_element))),
-      fields_(fields_per_element),
-      lines_(lines_per_workgroup(ctx, n, 8 * fields_per_element)),
+      n_(checked_n(ctx, n)),
+      fields_(checked_fields(fields_per_element)),
+      lines_(lines_per_workgroup(ctx, n, fields_, kSharedElemBytes)),
       twiddles_(ctx, VkDeviceSize(n) * 2 * sizeof(float), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, vk::MemoryUse::Upload,
                 fmt::format("fft{} twiddles", n)) {
   // e^{+2 pi i m/n} from the exact rational angle m/n, in double, rounded once.
@@ -158,7 +162,7 @@ graph::BufferHandle FftPass::add(graph::Graph& g, graph::BufferHandle data, uint
 
   const float conj = inverse ? 1.0f : -1.0f;
   VkBuffer tw = twiddles_.get();
-  const uint32_t groups_x = n_ / lines_;
+  const uint32_t groups_x = n_ / (lines_ * (fields_ == 1 ? 2u : 1u));  // one field: two lines per invocation
   const vk::Context* ctx = &ctx_;
   auto record = [ctx, tw, groups_x, conj, layer_bytes](const vk::Pipeline* p, VkBuffer buffer,
                                                        const std::vector<Group>& gs, const graph::PassResources& res,

@@ -12,6 +12,7 @@
 // frequencies in the upper half). Stockham autosort: each row (column) is done
 // by one workgroup in shared memory (radix 16 stages, then 2, 4 or 8; n = 512,
 // 1024 as radix 32 x 16 / 32 x 32), several lines per workgroup at small n,
+// with one field two adjacent lines per invocation (the vec4 arithmetic of two),
 // twiddles from a table computed in double on the CPU. The intermediate between
 // the two passes is a transient storage buffer "<name>_tmp<i>" (one per group of
 // layers fitting maxStorageBufferRange, each group one dispatch). Buffers, not

@@ -1,20 +1,26 @@
 // Body of the FFT compute shaders: rows fft_rows.comp / fft_rows_1f.comp,
 // columns (FFT_COLS) fft_cols.comp / fft_cols_1f.comp. The data is a storage
 // buffer of layers of N x N elements, row-major, layer after layer, transformed
-// in place (rows: data -> tmp, columns: tmp -> data). An element (ELEM) is a
-// vec4 holding two complex numbers (x,y) and (z,w), transformed together
-// (FFT_FIELDS 2), or a vec2 holding one (FFT_FIELDS 1). One workgroup
-// transforms LINES lines (rows, or columns when FFT_COLS) of one layer.
+// in place (rows: data -> tmp, columns: tmp -> data). A stored element
+// (STORED) is a vec4 holding two complex numbers (x,y) and (z,w), transformed
+// together (FFT_FIELDS 2), or a vec2 holding one (FFT_FIELDS 1). The transform
+// always works on vec4 (ELEM): with one field, an invocation transforms two
+// adjacent lines at once, line 2l in .xy and 2l + 1 in .zw, so a single field
+// costs what two do per complex number (lavapipe, n = 512: 5.4 -> see README)
+// and each memory access uses a whole 16-byte pair. One workgroup transforms
+// LINES lines (rows, or columns when FFT_COLS; pairs of them with one field)
+// of one layer.
 // Stockham autosort, all log2(N) stages in shared memory: radix-16 stages, then one radix-2/4/8 stage for the
 // remainder. Each of the N/16 invocations owns 16 elements per stage.
 // Only the inverse (e^{+i...}) is implemented; the forward transform is
 // conj(inverse(conj(x))), applied on load/store (pc.conj = -1).
 // Twiddles: tw[m] = e^{+2 pi i m / N}, computed in double on the CPU.
 #extension GL_EXT_scalar_block_layout : require
-#if FFT_FIELDS == 1
-#define ELEM vec2
-#else
 #define ELEM vec4
+#if FFT_FIELDS == 1
+#define STORED vec2
+#else
+#define STORED vec4
 #endif
 
 // x: N / 16 (N / 32) invocations per line; y: LINES lines per workgroup (so a
@@ -38,8 +44,8 @@ layout(constant_id = 6) const bool TWO_STAGES16 = false;
 // is padded so a column does not map onto a few cache sets. Buffers, not
 // images: on CPU drivers a buffer store costs a fraction of an image store.
 const uint PITCH = N + 4u;
-layout(set = 0, binding = 0, std430) buffer Data { ELEM data[]; };  // this dispatch's layers, from its first
-layout(set = 0, binding = 1, std430) buffer Tmp { ELEM tmp[]; };
+layout(set = 0, binding = 0, std430) buffer Data { STORED data[]; };  // this dispatch's layers, from its first
+layout(set = 0, binding = 1, std430) buffer Tmp { STORED tmp[]; };
 layout(set = 0, binding = 2, std430) readonly buffer Twiddles { vec2 tw[]; };
 // conj: +1 inverse, -1 forward.
 layout(push_constant) uniform Push { float conj; } pc;
@@ -52,7 +58,6 @@ uint sbase;  // this line's part of sdata
 vec4 cmul(vec4 v, vec2 w) { return vec4(v.x * w.x - v.y * w.y, v.x * w.y + v.y * w.x, v.z * w.x - v.w * w.y, v.z * w.y + v.w * w.x); }
 vec2 cmul(vec2 v, vec2 w) { return vec2(v.x * w.x - v.y * w.y, v.x * w.y + v.y * w.x); }
 vec4 mul_i(vec4 v) { return vec4(-v.y, v.x, -v.w, v.z); }
-vec2 mul_i(vec2 v) { return vec2(-v.y, v.x); }
 
 const uint T = N / 16;
 
@@ -135,15 +140,28 @@ void dft32(inout ELEM v[32]) {
   }
 }
 
-int line, layer;  // this workgroup's line (row, or column when FFT_COLS) and layer of the dispatch
+int line, layer;  // this invocation's line (row, or column when FFT_COLS; line pair with one field) and layer
 // Element e of this workgroup's line: rows read the data, columns the intermediate.
 uint tmp_index(uint x, uint y) { return ((uint(layer) * (N / 4u) + y / 4u) * PITCH + x) * 4u + (y & 3u); }
+#if FFT_FIELDS == 1
+// Lines 2 line and 2 line + 1: adjacent in the intermediate (tmp_index(x, y + 1)
+// = tmp_index(x, y) + 1 for even y, tmp_index(x + 1, y) = tmp_index(x, y) + 4:
+// one 64-byte cache line holds four elements of both columns) and in the data.
+#ifdef FFT_COLS
+ELEM load_elem(uint e) { const uint i = tmp_index(2u * uint(line), e); return vec4(tmp[i], tmp[i + 4u]); }
+void store_elem(uint e, ELEM v) { const uint i = (uint(layer) * N + e) * N + 2u * uint(line); data[i] = v.xy; data[i + 1u] = v.zw; }
+#else
+ELEM load_elem(uint e) { const uint i = (uint(layer) * N + 2u * uint(line)) * N + e; return vec4(data[i], data[i + N]); }
+void store_elem(uint e, ELEM v) { const uint i = tmp_index(e, 2u * uint(line)); tmp[i] = v.xy; tmp[i + 1u] = v.zw; }
+#endif
+#else
 #ifdef FFT_COLS
 ELEM load_elem(uint e) { return tmp[tmp_index(uint(line), e)]; }
 void store_elem(uint e, ELEM v) { data[(uint(layer) * N + e) * N + uint(line)] = v; }
 #else
 ELEM load_elem(uint e) { return data[(uint(layer) * N + uint(line)) * N + e]; }
 void store_elem(uint e, ELEM v) { tmp[tmp_index(e, uint(line))] = v; }
+#endif
 #endif
 
 // TWO_STAGES32: stage 1, radix 32 (Ns = 1): butterfly tid reads tid + r T32 and
@@ -205,11 +223,7 @@ void main() {
   line = int(gl_WorkGroupID.x * LINES + gl_LocalInvocationID.y);
   sbase = gl_LocalInvocationID.y * N;
   layer = int(gl_WorkGroupID.z);
-#if FFT_FIELDS == 1
-  const ELEM cj = vec2(1.0, pc.conj);
-#else
   const ELEM cj = vec4(1.0, pc.conj, 1.0, pc.conj);
-#endif
   if (TWO_STAGES32) {
     main32(tid, cj);
     return;

@@ -22,16 +22,22 @@ TEST_F(FftErrors, ImpossibleSizesThrowBadInputWithTheValue) {
   }
 }
 
-// 4096 is in the accepted range but needs 64 KiB of shared memory: Unsupported
-// on a device with less (lavapipe: 32 KiB), naming the limit.
+// 4096 is in the accepted range but needs 64 KiB of shared memory (one field
+// too: two lines per invocation): Unsupported on a device with less (lavapipe:
+// 32 KiB), naming the limit; unsupported_reason says the same up front.
 TEST_F(FftErrors, OverDeviceLimitIsUnsupportedNamingTheLimit) {
   if (ctx().properties().limits.maxComputeSharedMemorySize >= 4096u * 16u) GTEST_SKIP() << "device has 64 KiB";
-  try {
-    passes::FftPass fft(ctx(), 4096);
-    ADD_FAILURE() << "n = 4096 accepted";
-  } catch (const Error& e) {
-    EXPECT_EQ(e.kind(), ErrorKind::Unsupported) << e.what();
-    EXPECT_NE(std::string(e.what()).find("maxComputeSharedMemorySize"), std::string::npos) << e.what();
+  for (uint32_t fields : {1u, 2u}) {
+    EXPECT_NE(passes::FftPass::unsupported_reason(ctx(), 4096, fields).find("maxComputeSharedMemorySize"),
+              std::string::npos) << fields;
+    EXPECT_EQ(passes::FftPass::unsupported_reason(ctx(), 2048, fields), "") << fields;
+    try {
+      passes::FftPass fft(ctx(), 4096, fields);
+      ADD_FAILURE() << "n = 4096 accepted, fields = " << fields;
+    } catch (const Error& e) {
+      EXPECT_EQ(e.kind(), ErrorKind::Unsupported) << e.what();
+      EXPECT_NE(std::string(e.what()).find("maxComputeSharedMemorySize"), std::string::npos) << e.what();
+    }
   }
 }
 
