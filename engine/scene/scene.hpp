@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 #include <nlohmann/json.hpp>
 
@@ -53,7 +54,8 @@ struct Wave {
 std::vector<Wave> default_waves();
 
 struct Water {
-  enum class Model { Sines, Gerstner, Fft } model = Model::Sines;
+  // none: no water (the same as enabled = false, which loading sets).
+  enum class Model { Sines, Gerstner, Fft, None } model = Model::Sines;
   std::vector<Wave> waves = default_waves();
   double height_m = 0;  // mean water level (y)
   enum class Spectrum { Phillips, PiersonMoskowitz, Jonswap, Tma } spectrum = Spectrum::Jonswap;
@@ -71,6 +73,45 @@ struct Water {
   int cascades = 1;
   double grid_spacing_px = 8;  // projected grid: pixels between neighbouring vertices on screen
   bool enabled = true;
+};
+
+// What an object is made of (the glass and transparency fields are parsed and
+// validated here; the passes that use them say so in their files).
+struct Material {
+  enum class Type { Opaque, Metal, Mirror, Glass, Transparent } type = Type::Opaque;
+  glm::dvec3 base_color{0.8, 0.8, 0.8};  // linear RGB albedo (opaque), tint (transparent)
+  double roughness = 0.5;                 // GGX perceptual roughness (alpha = roughness^2)
+  double metallic = 0.0;                  // opaque: metal-rough blend, 0 dielectric .. 1 metal
+  // metal: which published complex IOR (and the seed's R0 for Schlick);
+  // custom: ior_complex gives [n, k] for R, G, B.
+  enum class Metal { Gold, Silver, Copper, Iron, Aluminum, Custom } metal = Metal::Gold;
+  std::vector<glm::dvec2> ior_complex;    // empty, or 3 x [n, k]
+  double ior = 1.5;                       // glass
+  double dispersion = 0.0;                // glass: KHR_materials_dispersion, 20 / Abbe number
+  double transmission = 1.0;              // glass
+  double thickness = 0.0;                 // glass: thin-walled when 0 (m)
+  glm::dvec3 attenuation_color{1, 1, 1};  // glass (KHR_materials_volume)
+  double attenuation_distance = 0.0;      // glass: m; 0 = no absorption
+  double alpha = 1.0;                     // transparent: coverage / opacity
+  enum class Blend { Alpha, Additive } blend = Blend::Alpha;
+  enum class AlphaMode { Opaque, Mask, Blend } alpha_mode = AlphaMode::Blend;
+  double alpha_cutoff = 0.5;              // alpha_mode mask
+  bool alpha_to_coverage = false;         // mask through MSAA coverage (render.msaa = 4)
+  // "" none, "checker", or an image path (resolved like environment.path).
+  std::string texture;
+  double texture_scale = 8.0;             // checker: squares across the texture's [0, 1] range
+};
+
+struct Object {
+  std::string name;
+  enum class Shape { Sphere, Box, Plane, Gltf } shape = Shape::Sphere;
+  double radius = 0.5;                 // sphere (m)
+  std::vector<double> size;            // box [x, y, z], plane [x, z]: full side lengths (m); empty = 1 m
+  std::string path;                    // gltf: .gltf or .glb, resolved like environment.path
+  double scale = 1.0;                  // gltf: uniform scale
+  glm::dvec3 position{0, 0, 0};        // m
+  glm::dvec3 rotation_deg{0, 0, 0};    // about the world axes: x, then y, then z (right-handed)
+  Material material;
 };
 
 // How the renderer approximates what it cannot afford exactly.
@@ -99,6 +140,7 @@ struct Scene {
   Water water;
   Techniques techniques;
   Render render;
+  std::vector<Object> objects;
   std::filesystem::path source;  // the scene file (empty for load_scene_json)
 };
 
@@ -136,5 +178,8 @@ std::string to_string(Water::Model);
 std::string to_string(Water::Spectrum);
 std::string to_string(Water::Spreading);
 std::string to_string(Techniques::Fresnel);
+std::string to_string(Object::Shape);
+std::string to_string(Material::Type);
+std::string to_string(Material::Metal);
 
 } // namespace snell::scene

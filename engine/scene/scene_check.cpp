@@ -40,7 +40,11 @@ std::string bounds_text(const FieldRule& r) {
                              const std::string& ctx) {
   std::string want = type_name(rule);
   if (rule.type == FieldType::Vec3) want = "an array of 3 numbers";
-  else if (rule.type == FieldType::WaveList) want = "an array of wave objects";
+  else if (rule.type == FieldType::List) want = fmt::format("an array of {} objects", rule.entries->noun);
+  else if (rule.type == FieldType::Numbers)
+    want = rule.min_len == rule.max_len ? fmt::format("an array of {} numbers (or [])", rule.min_len)
+                                        : fmt::format("an array of {} to {} numbers (or [])", rule.min_len, rule.max_len);
+  else if (rule.type == FieldType::ComplexIor) want = "an array of 3 [n, k] pairs (R, G, B), or []";
   else if (rule.type == FieldType::Enum) want = "a string, one of " + describe_range(rule);
   else if (rule.type == FieldType::Integer) want = "an integer";
   else want = "a " + want;
@@ -82,6 +86,26 @@ std::pair<std::string_view, std::string_view> split_leaf(std::string_view p) {
 }
 } // namespace
 
+void check_entry(const EntrySchema& schema, const json& obj, const std::string& entry_path, const std::string& prefix,
+                 const std::string& ctx) {
+  for (auto& [k, val] : obj.items()) {
+    const std::string rel = prefix.empty() ? k : prefix + "." + k;
+    const std::string full = entry_path + "." + rel;
+    if (const EntryField* f = schema.find(rel)) {
+      check_value(f->rule, val, full, ctx);
+    } else if (schema.is_section(rel)) {
+      if (!val.is_object()) bad_input("{}: {} must be an object (a section), got {}", ctx, full, short_dump(val));
+      check_entry(schema, val, entry_path, rel, ctx);
+    } else {
+      const auto known = schema.known();
+      const std::string s = suggest(rel, known);
+      bad_input("{}: unknown field '{}'{}", ctx, full,
+                s.empty() ? fmt::format(" ({} fields: {})", schema.noun, fmt::join(known, ", "))
+                          : fmt::format(" (did you mean '{}.{}'?)", entry_path, s));
+    }
+  }
+}
+
 std::string type_name(const FieldRule& rule) {
   switch (rule.type) {
   case FieldType::Number: return "number";
@@ -90,7 +114,9 @@ std::string type_name(const FieldRule& rule) {
   case FieldType::String: return "string";
   case FieldType::Enum: return "enum";
   case FieldType::Vec3: return "vec3";
-  case FieldType::WaveList: return "waves";
+  case FieldType::Numbers: return "numbers";
+  case FieldType::ComplexIor: return "complex3";
+  case FieldType::List: return "list";
   }
   return "?";
 }
@@ -106,8 +132,13 @@ std::string describe_range(const FieldRule& rule) {
     return s;
   }
   case FieldType::Vec3:
+    if (rule.lo || rule.hi) return "each " + bounds_text(rule);
     return rule.normalize ? "non-zero (normalised)" : rule.nonzero ? "non-zero" : "finite";
-  case FieldType::WaveList:
+  case FieldType::Numbers:
+    return fmt::format("[] or {}{} numbers, each {}", rule.min_len,
+                       rule.max_len == rule.min_len ? "" : fmt::format(" or {}", rule.max_len), bounds_text(rule));
+  case FieldType::ComplexIor: return "n > 0, k >= 0";
+  case FieldType::List:
     return fmt::format("{}..{} entries", num_text(rule.lo.value_or(0)), num_text(rule.hi.value_or(0)));
   case FieldType::Bool: return "true | false";
   case FieldType::String: return "";
@@ -153,32 +184,42 @@ void check_value(const FieldRule& rule, const json& v, const std::string& path, 
       if (!e.is_number()) type_error(rule, v, path, ctx);
       double x = e.get<double>();
       if (!std::isfinite(x)) range_error(rule, v, path, ctx);
+      if (!in_range(rule, x)) range_error(rule, v, path, ctx);
       zero = zero && x == 0.0;
     }
     if (rule.nonzero && zero) range_error(rule, v, path, ctx);
     return;
   }
-  case FieldType::WaveList: {
+  case FieldType::Numbers: {
+    // [] stands for the default (what scene_to_json writes for an absent size).
+    if (!v.is_array() || (!v.empty() && (v.size() < rule.min_len || v.size() > rule.max_len)))
+      type_error(rule, v, path, ctx);
+    for (auto& e : v) {
+      if (!e.is_number()) type_error(rule, v, path, ctx);
+      const double x = e.get<double>();
+      if (!std::isfinite(x) || !in_range(rule, x)) range_error(rule, v, path, ctx);
+    }
+    return;
+  }
+  case FieldType::ComplexIor: {
+    if (!v.is_array() || (v.size() != 3 && !v.empty())) type_error(rule, v, path, ctx);  // [] = none
+    for (auto& p : v) {
+      if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number()) type_error(rule, v, path, ctx);
+      const double n = p[0].get<double>(), k = p[1].get<double>();
+      if (!std::isfinite(n) || !std::isfinite(k) || !(n > 0) || !(k >= 0)) range_error(rule, v, path, ctx);
+    }
+    return;
+  }
+  case FieldType::List: {
     if (!v.is_array()) type_error(rule, v, path, ctx);
     if (!in_range(rule, static_cast<double>(v.size())))
       bad_input("{}: {} has {} entries; allowed: {}", ctx, path, v.size(), describe_range(rule));
-    std::vector<std::string> names;
-    for (auto& f : wave_fields()) names.push_back(f.path);
     for (size_t i = 0; i < v.size(); ++i) {
-      std::string ep = fmt::format("{}.{}", path, i);
+      const std::string ep = fmt::format("{}.{}", path, i);
       if (!v[i].is_object())
-        bad_input("{}: {} must be an object with fields {}, got {}", ctx, ep,
-                  fmt::join(names, ", "), short_dump(v[i]));
-      for (auto& [k, val] : v[i].items()) {
-        const Field<Wave>* f = find_wave_field(k);
-        if (!f) {
-          std::string s = suggest(k, names);
-          bad_input("{}: unknown field '{}.{}'{}", ctx, ep, k,
-                    s.empty() ? fmt::format(" (known: {})", fmt::join(names, ", "))
-                              : fmt::format(" (did you mean '{}.{}'?)", ep, s));
-        }
-        check_value(f->rule, val, ep + "." + k, ctx);
-      }
+        bad_input("{}: {} must be an object with fields {}, got {}", ctx, ep, fmt::join(rule.entries->known(), ", "),
+                  short_dump(v[i]));
+      check_entry(*rule.entries, v[i], ep, "", ctx);
     }
     return;
   }

@@ -30,14 +30,12 @@ std::vector<Row> rows() {
   const Scene defaults;
   for (const Field<Scene>& f : scene_fields()) {
     json d = f.get(defaults);
-    std::string def = f.rule.type == FieldType::WaveList ? fmt::format("{} waves", d.size()) : compact(d);
+    const bool list = f.rule.type == FieldType::List;
+    const std::string def = list ? fmt::format("{} {}s", d.size(), f.rule.entries->noun) : compact(d);
     out.push_back({f.path, type_name(f.rule), def, describe_range(f.rule), f.doc});
-    if (f.rule.type == FieldType::WaveList) {
-      const Wave w;
-      for (const Field<Wave>& wf : wave_fields())
-        out.push_back({f.path + ".N." + wf.path, type_name(wf.rule), compact(wf.get(w)),
-                       describe_range(wf.rule), wf.doc});
-    }
+    if (list)
+      for (const EntryField& ef : f.rule.entries->fields)
+        out.push_back({f.path + ".N." + ef.path, type_name(ef.rule), compact(ef.def), describe_range(ef.rule), ef.doc});
   }
   return out;
 }
@@ -45,15 +43,7 @@ std::vector<Row> rows() {
 
 json scene_to_json(const Scene& s) {
   json j = json::object();
-  for (const Field<Scene>& f : scene_fields()) {
-    json* cur = &j;
-    size_t start = 0;
-    for (size_t dot = f.path.find('.'); dot != std::string::npos; dot = f.path.find('.', start)) {
-      cur = &(*cur)[f.path.substr(start, dot - start)];
-      start = dot + 1;
-    }
-    (*cur)[f.path.substr(start)] = f.get(s);
-  }
+  for (const Field<Scene>& f : scene_fields()) detail::set_at(j, f.path, f.get(s));
   return j;
 }
 

@@ -110,20 +110,9 @@ json parse_text(const std::string& text, const std::string& origin) {
   }
 }
 
-const json* value_at(const json& doc, const std::string& path) {
-  const json* cur = &doc;
-  size_t start = 0;
-  while (true) {
-    size_t dot = path.find('.', start);
-    std::string part = path.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
-    if (!cur->is_object() || !cur->contains(part)) return nullptr;
-    cur = &(*cur)[part];
-    if (dot == std::string::npos) return cur;
-    start = dot + 1;
-  }
-}
-
-std::string resolve_env_path(const std::string& p, const fs::path& base_dir, const std::string& ctx) {
+// field names the value in messages ("environment.path", "objects.0.path").
+std::string resolve_path(const std::string& p, const fs::path& base_dir, const std::string& ctx,
+                         const std::string& field) {
   if (p.empty()) return p;
   const std::string var = "$assets";
   if (p == var || p.rfind(var + "/", 0) == 0) {
@@ -131,7 +120,7 @@ std::string resolve_env_path(const std::string& p, const fs::path& base_dir, con
     return (assets_dir() / rest).lexically_normal().string();
   }
   if (p[0] == '$')
-    bad_input("{}: environment.path = \"{}\": unknown variable; only \"$assets/...\" is known", ctx, p);
+    bad_input("{}: {} = \"{}\": unknown variable; only \"$assets/...\" is known", ctx, field, p);
   fs::path path(p);
   if (path.is_absolute()) return path.lexically_normal().string();
   fs::path base = base_dir.empty() ? fs::current_path() : fs::absolute(base_dir);
@@ -139,6 +128,36 @@ std::string resolve_env_path(const std::string& p, const fs::path& base_dir, con
 }
 
 std::string vec_text(const glm::dvec3& v) { return fmt::format("[{}, {}, {}]", v.x, v.y, v.z); }
+
+// What one object's fields must agree on (each field alone passed its rule).
+void check_object(const Scene& s, size_t i, const std::string& ctx) {
+  const Object& o = s.objects[i];
+  const Material& m = o.material;
+  const std::string at = fmt::format("objects.{}", i);
+  const std::string shape = to_string(o.shape);
+  const bool sized = o.shape == Object::Shape::Box || o.shape == Object::Shape::Plane;
+  if (!o.size.empty() && !sized)
+    bad_input("{}: {}.size is for box and plane shapes; a {} has {}", ctx, at, shape,
+              o.shape == Object::Shape::Sphere ? "radius" : "scale");
+  const size_t want = o.shape == Object::Shape::Box ? 3 : 2;
+  if (sized && !o.size.empty() && o.size.size() != want)
+    bad_input("{}: {}.size has {} numbers; a {} takes {} ({})", ctx, at, o.size.size(), shape, want,
+              want == 3 ? "[x, y, z]" : "[x, z]");
+  if (o.shape == Object::Shape::Gltf && o.path.empty()) bad_input("{}: {}.shape = \"gltf\" needs {}.path", ctx, at, at);
+  if (o.shape != Object::Shape::Gltf && !o.path.empty())
+    bad_input("{}: {}.path is for shape \"gltf\"; this object is a {}", ctx, at, shape);
+  if (m.metal == Material::Metal::Custom && m.ior_complex.empty())
+    bad_input("{}: {}.material.metal = \"custom\" needs {}.material.ior_complex ([[n, k] x 3])", ctx, at, at);
+  if (m.metal != Material::Metal::Custom && !m.ior_complex.empty())
+    bad_input("{}: {}.material.ior_complex is given but material.metal = \"{}\"; set material.metal = \"custom\"",
+              ctx, at, to_string(m.metal));
+  if (m.alpha_to_coverage && s.render.msaa < 2)
+    bad_input("{}: {}.material.alpha_to_coverage needs render.msaa = 4 (it is {})", ctx, at, s.render.msaa);
+  if (!o.name.empty())
+    for (size_t j = 0; j < i; ++j)
+      if (s.objects[j].name == o.name)
+        bad_input("{}: {}.name = \"{}\" is also objects.{}.name; names must be unique", ctx, at, o.name, j);
+}
 
 void check_cross_fields(const Scene& s, const std::string& ctx) {
   const Camera& c = s.camera;
@@ -158,6 +177,7 @@ void check_cross_fields(const Scene& s, const std::string& ctx) {
               vec_text(c.up), vec_text(view));
   if (s.environment.type == Environment::Type::Exr && s.environment.path.empty())
     bad_input("{}: environment.type = \"exr\" needs environment.path (an EXR file)", ctx);
+  for (size_t i = 0; i < s.objects.size(); ++i) check_object(s, i, ctx);
 }
 } // namespace
 
@@ -176,8 +196,15 @@ Scene load_scene_json(const json& j, const std::string& origin, const std::vecto
 
   Scene s;
   for (const Field<Scene>& f : scene_fields())
-    if (const json* v = value_at(doc, f.path)) f.set(s, *v);
-  s.environment.path = resolve_env_path(s.environment.path, base_dir, origin);
+    if (const json* v = detail::value_at(doc, f.path)) f.set(s, *v);
+  s.environment.path = resolve_path(s.environment.path, base_dir, origin, "environment.path");
+  for (size_t i = 0; i < s.objects.size(); ++i) {
+    Object& o = s.objects[i];
+    o.path = resolve_path(o.path, base_dir, origin, fmt::format("objects.{}.path", i));
+    if (o.material.texture != "checker")
+      o.material.texture = resolve_path(o.material.texture, base_dir, origin, fmt::format("objects.{}.material.texture", i));
+  }
+  if (s.water.model == Water::Model::None) s.water.enabled = false;  // one switch for the renderer
   check_cross_fields(s, origin);
   return s;
 }

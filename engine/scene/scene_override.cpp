@@ -40,35 +40,46 @@ bool all_digits(const std::string& s) {
          std::all_of(s.begin(), s.end(), [](unsigned char c) { return std::isdigit(c); });
 }
 
-void apply_wave_override(json& doc, const std::vector<std::string>& parts, const json& value,
-                         const std::string& key, const std::string& ctx, const std::string& origin) {
-  // parts = {"water", "waves", N, field}
-  const Field<Scene>* list = find_scene_field("water.waves");
-  if (parts.size() != 4 || !all_digits(parts[2]))
-    bad_input("{}: '{}' is not a field; use water.waves=[...] or water.waves.N.<field> with N an "
-              "index", ctx, key);
-  const Field<Wave>* f = find_wave_field(parts[3]);
+// key = "<list>.N.<entry field>", e.g. water.waves.0.amplitude_m or
+// objects.1.material.type. Index N may be the list's size (appends an entry
+// with every other field at its default).
+void apply_list_override(json& doc, const Field<Scene>& list, const json& value, const std::string& key,
+                         const std::string& ctx, const std::string& origin) {
+  const EntrySchema& schema = *list.rule.entries;
+  const std::string rest = key.substr(list.path.size() + 1);
+  const size_t dot = rest.find('.');
+  const std::string index = rest.substr(0, dot);
+  if (dot == std::string::npos || !all_digits(index))
+    bad_input("{}: '{}' is not a field; use {}=[...] or {}.N.<field> with N an index", ctx, key, list.path,
+              list.path);
+  const std::string field = rest.substr(dot + 1);
+  const EntryField* f = schema.find(field);
   if (!f) {
-    std::vector<std::string> names;
-    for (auto& w : wave_fields()) names.push_back(w.path);
-    std::string s = suggest(parts[3], names);
+    if (schema.is_section(field))
+      bad_input("{}: '{}' is a section; set one of its fields (e.g. {}.<field>=value)", ctx, key, key);
+    const auto known = schema.known();
+    const std::string s = suggest(field, known);
     bad_input("{}: unknown field '{}'{}", ctx, key,
-              s.empty() ? fmt::format(" (wave fields: {})", fmt::join(names, ", "))
-                        : fmt::format(" (did you mean 'water.waves.{}.{}'?)", parts[2], s));
+              s.empty() ? fmt::format(" ({} fields: {})", schema.noun, fmt::join(known, ", "))
+                        : fmt::format(" (did you mean '{}.{}.{}'?)", list.path, index, s));
   }
   check_value(f->rule, value, key, ctx);
-  json& water = object_at(doc, parts, 1, origin);
-  if (!water.contains("waves")) water["waves"] = list->get(Scene{});  // the default set
-  json& waves = water["waves"];
-  if (!waves.is_array()) bad_input("{}: water.waves must be an array, got {}", origin, detail::message_dump(waves));
-  size_t idx = std::stoul(parts[2]);
-  if (idx > waves.size() || idx >= static_cast<size_t>(*list->rule.hi))
-    bad_input("{}: index {} out of range: water.waves has {} entries (index {} appends one)", ctx,
-              idx, waves.size(), waves.size());
-  if (idx == waves.size()) waves.push_back(json::object());
-  if (!waves[idx].is_object())
-    bad_input("{}: water.waves.{} must be an object, got {}", origin, idx, detail::message_dump(waves[idx]));
-  waves[idx][parts[3]] = value;
+  const std::vector<std::string> parts = split(list.path, '.');
+  json& parent = object_at(doc, parts, parts.size() - 1, origin);
+  if (!parent.contains(parts.back())) parent[parts.back()] = list.get(Scene{});  // the default list
+  json& entries = parent[parts.back()];
+  if (!entries.is_array())
+    bad_input("{}: {} must be an array, got {}", origin, list.path, detail::message_dump(entries));
+  const size_t idx = std::stoul(index);
+  if (idx > entries.size() || idx >= static_cast<size_t>(*list.rule.hi))
+    bad_input("{}: index {} out of range: {} has {} entries (index {} appends one)", ctx, idx, list.path,
+              entries.size(), entries.size());
+  if (idx == entries.size()) entries.push_back(json::object());
+  if (!entries[idx].is_object())
+    bad_input("{}: {}.{} must be an object, got {}", origin, list.path, idx, detail::message_dump(entries[idx]));
+  const std::vector<std::string> fparts = split(field, '.');
+  object_at(entries[idx], fparts, fparts.size() - 1, fmt::format("{}: {}.{}", origin, list.path, idx))[fparts.back()] =
+      value;
 }
 } // namespace
 
@@ -89,8 +100,8 @@ void apply_override(json& doc, const std::string& text, const std::string& origi
     object_at(doc, parts, parts.size() - 1, origin)[parts.back()] = value;
     return;
   }
-  if (parts.size() > 2 && parts[0] == "water" && parts[1] == "waves") {
-    apply_wave_override(doc, parts, value, key, ctx, origin);
+  if (const Field<Scene>* list = find_list_field_prefix(key)) {
+    apply_list_override(doc, *list, value, key, ctx, origin);
     return;
   }
   if (is_section(key))

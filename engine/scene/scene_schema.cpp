@@ -2,7 +2,9 @@
 // Defaults are not repeated here: they come from the struct initialisers in
 // scene.hpp (the table reads them through each row's getter from Scene{}).
 #include "engine/scene/scene_schema.hpp"
+#include "engine/scene/scene_detail.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <utility>
@@ -29,6 +31,17 @@ void from_j(const json& j, std::string& v) { v = j.get<std::string>(); }
 void from_j(const json& j, glm::dvec3& v) {
   v = {j[0].get<double>(), j[1].get<double>(), j[2].get<double>()};
 }
+json to_j(const std::vector<double>& v) { return json(v); }
+void from_j(const json& j, std::vector<double>& v) { v = j.get<std::vector<double>>(); }
+json to_j(const std::vector<glm::dvec2>& v) {
+  json a = json::array();
+  for (const auto& p : v) a.push_back(json::array({p.x, p.y}));
+  return a;
+}
+void from_j(const json& j, std::vector<glm::dvec2>& v) {
+  v.clear();
+  for (const json& p : j) v.push_back({p[0].get<double>(), p[1].get<double>()});
+}
 
 // ---- enum names --------------------------------------------------------------
 template <class E, size_t N>
@@ -41,9 +54,10 @@ constexpr Names<Environment::Parameterization, 4> kParams{
      {Environment::Parameterization::Sphere, "sphere"},
      {Environment::Parameterization::DualParaboloid, "dual-paraboloid"},
      {Environment::Parameterization::LatLong, "latlong"}}};
-constexpr Names<Water::Model, 3> kModels{{{Water::Model::Sines, "sines"},
+constexpr Names<Water::Model, 4> kModels{{{Water::Model::Sines, "sines"},
                                           {Water::Model::Gerstner, "gerstner"},
-                                          {Water::Model::Fft, "fft"}}};
+                                          {Water::Model::Fft, "fft"},
+                                          {Water::Model::None, "none"}}};
 constexpr Names<Water::Spectrum, 4> kSpectra{
     {{Water::Spectrum::Phillips, "phillips"},
      {Water::Spectrum::PiersonMoskowitz, "pierson-moskowitz"},
@@ -56,6 +70,26 @@ constexpr Names<Water::Spreading, 2> kSpreadings{
 constexpr Names<Techniques::Fresnel, 3> kFresnels{{{Techniques::Fresnel::Schlick, "schlick"},
                                                    {Techniques::Fresnel::Exact, "exact"},
                                                    {Techniques::Fresnel::Cg, "cg"}}};
+
+constexpr Names<Object::Shape, 4> kShapes{{{Object::Shape::Sphere, "sphere"},
+                                            {Object::Shape::Box, "box"},
+                                            {Object::Shape::Plane, "plane"},
+                                            {Object::Shape::Gltf, "gltf"}}};
+constexpr Names<Material::Type, 5> kMaterialTypes{{{Material::Type::Opaque, "opaque"},
+                                                   {Material::Type::Metal, "metal"},
+                                                   {Material::Type::Mirror, "mirror"},
+                                                   {Material::Type::Glass, "glass"},
+                                                   {Material::Type::Transparent, "transparent"}}};
+constexpr Names<Material::Metal, 6> kMetals{{{Material::Metal::Gold, "gold"},
+                                             {Material::Metal::Silver, "silver"},
+                                             {Material::Metal::Copper, "copper"},
+                                             {Material::Metal::Iron, "iron"},
+                                             {Material::Metal::Aluminum, "aluminum"},
+                                             {Material::Metal::Custom, "custom"}}};
+constexpr Names<Material::Blend, 2> kBlends{{{Material::Blend::Alpha, "alpha"}, {Material::Blend::Additive, "additive"}}};
+constexpr Names<Material::AlphaMode, 3> kAlphaModes{{{Material::AlphaMode::Opaque, "opaque"},
+                                                     {Material::AlphaMode::Mask, "mask"},
+                                                     {Material::AlphaMode::Blend, "blend"}}};
 
 template <class E, size_t N>
 std::string name_of(const Names<E, N>& names, E e) {
@@ -88,6 +122,17 @@ FieldRule vec3(bool nonzero = false, bool normalize = false) {
   r.nonzero = nonzero, r.normalize = normalize;
   return r;
 }
+FieldRule colour() {  // linear RGB, each channel in [0, 1]
+  FieldRule r = closed(0, 1);
+  r.type = FieldType::Vec3;
+  return r;
+}
+FieldRule numbers(size_t min_len, size_t max_len, FieldRule element) {
+  element.type = FieldType::Numbers;
+  element.min_len = min_len, element.max_len = max_len;
+  return element;
+}
+FieldRule complex_ior() { return {FieldType::ComplexIor}; }
 FieldRule boolean() { return {FieldType::Bool}; }
 FieldRule string() { return {FieldType::String}; }
 template <class E, size_t N>
@@ -121,37 +166,90 @@ Field<Scene> enum_row(std::string path, Sec Scene::*sec, E Sec::*mem, const Name
           }};
 }
 
+// A field of a list entry (Wave, Object) at a member, or a member of a member
+// (Object::material).
+template <class Entry, class T>
+Field<Entry> entry_row(std::string path, T Entry::*mem, FieldRule rule, std::string doc) {
+  bool norm = rule.normalize;
+  return {std::move(path), std::move(rule), std::move(doc), [mem](const Entry& e) { return to_j(e.*mem); },
+          [mem, norm](Entry& e, const json& j) {
+            from_j(j, e.*mem);
+            if constexpr (std::is_same_v<T, glm::dvec3>)
+              if (norm) e.*mem = glm::normalize(e.*mem);
+          }};
+}
+template <class Entry, class E, size_t N>
+Field<Entry> entry_enum(std::string path, E Entry::*mem, const Names<E, N>& names, std::string doc) {
+  return {std::move(path), choice(names), std::move(doc),
+          [mem, &names](const Entry& e) { return json(name_of(names, e.*mem)); },
+          [mem, &names](Entry& e, const json& j) {
+            for (auto& [v, n] : names)
+              if (j.get<std::string>() == n) e.*mem = v;
+          }};
+}
 template <class T>
-Field<Wave> wave_row(std::string name, T Wave::*mem, FieldRule rule, std::string doc) {
-  return {std::move(name), std::move(rule), std::move(doc),
-          [mem](const Wave& w) { return to_j(w.*mem); },
-          [mem](Wave& w, const json& j) { from_j(j, w.*mem); }};
+Field<Object> material_row(std::string path, T Material::*mem, FieldRule rule, std::string doc) {
+  return {"material." + path, std::move(rule), std::move(doc),
+          [mem](const Object& o) { return to_j(o.material.*mem); },
+          [mem](Object& o, const json& j) { from_j(j, o.material.*mem); }};
+}
+template <class E, size_t N>
+Field<Object> material_enum(std::string path, E Material::*mem, const Names<E, N>& names, std::string doc) {
+  return {"material." + path, choice(names), std::move(doc),
+          [mem, &names](const Object& o) { return json(name_of(names, o.material.*mem)); },
+          [mem, &names](Object& o, const json& j) {
+            for (auto& [v, n] : names)
+              if (j.get<std::string>() == n) o.material.*mem = v;
+          }};
 }
 
-Field<Scene> waves_row() {
-  FieldRule r = integer(0, 64);  // bounds apply to the entry count
-  r.type = FieldType::WaveList;
-  return {"water.waves", r,
-          "sum-of-sines / Gerstner components, each {amplitude_m, wavelength_m, direction_deg, "
-          "speed_mps, steepness} (see water.waves.N.*)",
-          [](const Scene& s) {
+template <class Entry>
+EntrySchema make_entry_schema(std::string noun, const std::vector<Field<Entry>>& fields) {
+  EntrySchema out{std::move(noun), {}};
+  const Entry def{};
+  for (const auto& f : fields) out.fields.push_back({f.path, f.rule, f.doc, f.get(def)});
+  return out;
+}
+
+// A list of entries (the JSON array at path), its entries' fields from
+// `fields` (nested by their dotted paths), its size within [0, max].
+template <class Entry>
+Field<Scene> list_row(std::string path, std::function<const std::vector<Entry>&(const Scene&)> read,
+                      std::function<std::vector<Entry>&(Scene&)> list, const std::vector<Field<Entry>>& fields,
+                      const EntrySchema& schema, double max, std::string doc) {
+  FieldRule r = integer(0, max);  // bounds apply to the entry count
+  r.type = FieldType::List;
+  r.entries = &schema;
+  return {std::move(path), r, std::move(doc),
+          [read, &fields](const Scene& s) {
             json a = json::array();
-            for (const Wave& w : s.water.waves) {
+            for (const Entry& e : read(s)) {
               json o = json::object();
-              for (auto& f : wave_fields()) o[f.path] = f.get(w);
+              for (auto& f : fields) detail::set_at(o, f.path, f.get(e));
               a.push_back(std::move(o));
             }
             return a;
           },
-          [](Scene& s, const json& j) {
-            s.water.waves.clear();
+          [list, &fields](Scene& s, const json& j) {
+            auto& out = list(s);
+            out.clear();
             for (const json& e : j) {
-              Wave w;
-              for (auto& [k, v] : e.items())
-                if (auto* f = find_wave_field(k)) f->set(w, v);
-              s.water.waves.push_back(w);
+              Entry entry;
+              for (auto& f : fields)
+                if (const json* v = detail::value_at(e, f.path)) f.set(entry, *v);
+              out.push_back(std::move(entry));
             }
           }};
+}
+
+
+const EntrySchema& wave_schema() {
+  static const EntrySchema s = make_entry_schema("wave", wave_fields());
+  return s;
+}
+const EntrySchema& object_schema() {
+  static const EntrySchema s = make_entry_schema("object", object_fields());
+  return s;
 }
 
 std::vector<Field<Scene>> build_scene_fields() {
@@ -192,7 +290,10 @@ std::vector<Field<Scene>> build_scene_fields() {
           "memory of a sphere, dual-paraboloid or latlong map (KiB, RGBA32F); 0 = the cube's"),
 
       enum_row("water.model", &S::water, &W::model, kModels, "surface model"),
-      waves_row(),
+      list_row<Wave>("water.waves", [](const S& s) -> const std::vector<Wave>& { return s.water.waves; },
+                     [](S& s) -> std::vector<Wave>& { return s.water.waves; }, wave_fields(), wave_schema(), 64,
+               "sum-of-sines / Gerstner components, each {amplitude_m, wavelength_m, direction_deg, "
+               "speed_mps, steepness} (see water.waves.N.*)"),
       row("water.height_m", &S::water, &W::height_m, number(), "mean water level y (m)"),
       enum_row("water.spectrum", &S::water, &W::spectrum, kSpectra, "fft: wave spectrum"),
       row("water.wind_speed", &S::water, &W::wind_speed, closed(0, 100),
@@ -229,17 +330,66 @@ std::vector<Field<Scene>> build_scene_fields() {
       row("render.exposure", &S::render, &R::exposure, gt(0), "linear exposure multiplier"),
       row("render.msaa", &S::render, &R::msaa, integer(1, 4, true),
           "samples per pixel for the scene's geometry, resolved before capture; 1 or 4 (2 where the device has it)"),
+
+      list_row<Object>("objects", [](const S& s) -> const std::vector<Object>& { return s.objects; },
+                       [](S& s) -> std::vector<Object>& { return s.objects; }, object_fields(), object_schema(), 256,
+               "objects over the water, each {name, shape, ..., material: {...}} (see objects.N.*)"),
   };
 }
 
 std::vector<Field<Wave>> build_wave_fields() {
+  using W = Wave;
   return {
-      wave_row("amplitude_m", &Wave::amplitude_m, ge(0), "crest height above mean (m)"),
-      wave_row("wavelength_m", &Wave::wavelength_m, gt(0), "crest-to-crest distance (m)"),
-      wave_row("direction_deg", &Wave::direction_deg, closed(-360, 360),
-               "travel direction (deg, 0 = +Z, 90 = +X)"),
-      wave_row("speed_mps", &Wave::speed_mps, ge(0), "phase speed (m/s); 0 = deep-water dispersion"),
-      wave_row("steepness", &Wave::steepness, closed(0, 1), "Gerstner Q (0 = sine, 1 = sharpest)"),
+      entry_row("amplitude_m", &W::amplitude_m, ge(0), "crest height above mean (m)"),
+      entry_row("wavelength_m", &W::wavelength_m, gt(0), "crest-to-crest distance (m)"),
+      entry_row("direction_deg", &W::direction_deg, closed(-360, 360), "travel direction (deg, 0 = +Z, 90 = +X)"),
+      entry_row("speed_mps", &W::speed_mps, ge(0), "phase speed (m/s); 0 = deep-water dispersion"),
+      entry_row("steepness", &W::steepness, closed(0, 1), "Gerstner Q (0 = sine, 1 = sharpest)"),
+  };
+}
+
+std::vector<Field<Object>> build_object_fields() {
+  using O = Object;
+  using M = Material;
+  return {
+      entry_row("name", &O::name, string(), "free-form; unique within the scene when given"),
+      entry_enum("shape", &O::shape, kShapes, "sphere (radius), box (size [x, y, z]), plane (size [x, z], facing +Y), "
+                                              "gltf (path, scale)"),
+      entry_row("radius", &O::radius, gt(0), "sphere radius (m)"),
+      entry_row("size", &O::size, numbers(2, 3, gt(0)),
+                "box [x, y, z] or plane [x, z]: full side lengths (m); absent = 1 m each"),
+      entry_row("path", &O::path, string(),
+                "gltf: .gltf or .glb file, absolute, \"$assets/...\" or relative to the scene file"),
+      entry_row("scale", &O::scale, gt(0), "gltf: uniform scale"),
+      entry_row("position", &O::position, vec3(), "centre (m)"),
+      entry_row("rotation_deg", &O::rotation_deg, vec3(),
+                "rotations about the world x, then y, then z axis (deg; right-handed, counter-clockwise seen "
+                "from the axis' positive end)"),
+      material_enum("type", &M::type, kMaterialTypes, "opaque, metal, mirror, glass or transparent"),
+      material_row("base_color", &M::base_color, colour(), "linear RGB albedo (opaque) or tint (transparent)"),
+      material_row("roughness", &M::roughness, closed(0, 1), "GGX perceptual roughness (opaque, metal)"),
+      material_row("metallic", &M::metallic, closed(0, 1), "opaque: 0 dielectric .. 1 metal (glTF metal-rough)"),
+      material_enum("metal", &M::metal, kMetals,
+                    "metal: published complex IOR per channel (gold, silver, copper: Johnson & Christy 1972; iron: "
+                    "1974; aluminum: Rakic 1995) or custom (ior_complex)"),
+      material_row("ior_complex", &M::ior_complex, complex_ior(), "metal custom: [[n, k], [n, k], [n, k]] for R, G, B"),
+      material_row("ior", &M::ior, closed(1, 3), "glass: index of refraction"),
+      material_row("dispersion", &M::dispersion, closed(0, 10), "glass: 20 / Abbe number (KHR_materials_dispersion)"),
+      material_row("transmission", &M::transmission, closed(0, 1), "glass: transmitted fraction"),
+      material_row("thickness", &M::thickness, ge(0), "glass: m; 0 = thin-walled"),
+      material_row("attenuation_color", &M::attenuation_color, colour(),
+                   "glass: colour after attenuation_distance (KHR_materials_volume)"),
+      material_row("attenuation_distance", &M::attenuation_distance, ge(0), "glass: m; 0 = no absorption"),
+      material_row("alpha", &M::alpha, closed(0, 1), "transparent: opacity"),
+      material_enum("blend", &M::blend, kBlends, "transparent: alpha (over) or additive"),
+      material_enum("alpha_mode", &M::alpha_mode, kAlphaModes,
+                    "transparent: opaque (alpha ignored), mask (alpha test at alpha_cutoff) or blend"),
+      material_row("alpha_cutoff", &M::alpha_cutoff, closed(0, 1), "transparent, mask: alpha below it is cut"),
+      material_row("alpha_to_coverage", &M::alpha_to_coverage, boolean(),
+                   "transparent, mask: alpha as MSAA coverage (needs render.msaa = 4)"),
+      material_row("texture", &M::texture, string(),
+                   "\"\" none, \"checker\", or an image file (resolved like environment.path)"),
+      material_row("texture_scale", &M::texture_scale, closed(0.001, 1e4), "checker: squares across the [0, 1] texture range"),
   };
 }
 } // namespace
@@ -264,15 +414,46 @@ const std::vector<Field<Wave>>& wave_fields() {
   return fields;
 }
 
-const Field<Scene>* find_scene_field(const std::string& path) {
-  for (auto& f : scene_fields())
+const std::vector<Field<Object>>& object_fields() {
+  static const std::vector<Field<Object>> fields = build_object_fields();
+  return fields;
+}
+
+const EntryField* EntrySchema::find(const std::string& path) const {
+  for (auto& f : fields)
     if (f.path == path) return &f;
   return nullptr;
 }
 
-const Field<Wave>* find_wave_field(const std::string& name) {
-  for (auto& f : wave_fields())
-    if (f.path == name) return &f;
+bool EntrySchema::is_section(const std::string& path) const {
+  for (auto& f : fields)
+    if (f.path.size() > path.size() && f.path.compare(0, path.size(), path) == 0 && f.path[path.size()] == '.')
+      return true;
+  return false;
+}
+
+std::vector<std::string> EntrySchema::known() const {
+  std::vector<std::string> out;
+  for (auto& f : fields) {
+    out.push_back(f.path);
+    const size_t dot = f.path.rfind('.');
+    if (dot != std::string::npos && std::find(out.begin(), out.end(), f.path.substr(0, dot)) == out.end())
+      out.push_back(f.path.substr(0, dot));
+  }
+  return out;
+}
+
+const Field<Scene>* find_list_field_prefix(const std::string& key) {
+  for (auto& f : scene_fields())
+    if (f.rule.type == FieldType::List && key.size() > f.path.size() && key.compare(0, f.path.size(), f.path) == 0 &&
+        key[f.path.size()] == '.')
+      return &f;
+  return nullptr;
+}
+
+const Field<Scene>* find_scene_field(const std::string& path) {
+  for (auto& f : scene_fields())
+    if (f.path == path) return &f;
   return nullptr;
 }
 
@@ -282,5 +463,8 @@ std::string to_string(Water::Model e) { return name_of(kModels, e); }
 std::string to_string(Water::Spectrum e) { return name_of(kSpectra, e); }
 std::string to_string(Water::Spreading e) { return name_of(kSpreadings, e); }
 std::string to_string(Techniques::Fresnel e) { return name_of(kFresnels, e); }
+std::string to_string(Object::Shape e) { return name_of(kShapes, e); }
+std::string to_string(Material::Type e) { return name_of(kMaterialTypes, e); }
+std::string to_string(Material::Metal e) { return name_of(kMetals, e); }
 
 } // namespace snell::scene

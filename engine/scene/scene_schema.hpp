@@ -13,19 +13,44 @@
 
 namespace snell::scene {
 
-enum class FieldType { Number, Integer, Bool, String, Enum, Vec3, WaveList };
+// Vec3: 3 numbers (each within lo..hi if given); Numbers: min_len..max_len
+// numbers within lo..hi; ComplexIor: 3 x [n > 0, k >= 0]; List: an array of
+// entries (objects) whose fields are `entries`, its size within lo..hi.
+enum class FieldType { Number, Integer, Bool, String, Enum, Vec3, Numbers, ComplexIor, List };
+
+struct EntrySchema;
 
 struct FieldRule {
   FieldType type = FieldType::Number;
-  std::optional<double> lo, hi;  // numeric bounds (Number, Integer, WaveList size)
+  std::optional<double> lo, hi;  // numeric bounds (Number, Integer, Vec3 and Numbers elements, List size)
   bool lo_open = false, hi_open = false;
   std::vector<std::string> choices;  // Enum values
   bool nonzero = false;    // Vec3 must not be (0,0,0)
   bool normalize = false;  // Vec3 is stored normalised
   bool pow2 = false;       // Integer must be a power of two
+  size_t min_len = 0, max_len = 0;      // Numbers
+  const EntrySchema* entries = nullptr;  // List
 };
 
-// Owner is Scene (scene_fields) or Wave (wave_fields, paths relative to an entry).
+// The fields of one list entry (a wave, an object), paths relative to the
+// entry ("amplitude_m", "material.type"), with each field's default.
+struct EntryField {
+  std::string path;
+  FieldRule rule;
+  std::string doc;
+  nlohmann::json def;
+};
+struct EntrySchema {
+  std::string noun;  // "wave", "object"
+  std::vector<EntryField> fields;
+  const EntryField* find(const std::string& path) const;
+  // True when path is a section of the entry ("material").
+  bool is_section(const std::string& path) const;
+  // Field paths and section names, for suggestions.
+  std::vector<std::string> known() const;
+};
+
+// Owner is Scene (scene_fields), Wave or Object (paths relative to an entry).
 template <class Owner>
 struct Field {
   std::string path;  // dotted, e.g. "camera.fov_y_deg"
@@ -38,14 +63,23 @@ struct Field {
 
 const std::vector<Field<Scene>>& scene_fields();
 const std::vector<Field<Wave>>& wave_fields();
+const std::vector<Field<Object>>& object_fields();
 
 // Field by exact path, or nullptr.
 const Field<Scene>* find_scene_field(const std::string& path);
-const Field<Wave>* find_wave_field(const std::string& name);
+
+// The list field (water.waves, objects) whose entries key names, e.g.
+// "objects" for "objects.2.material.type", or nullptr.
+const Field<Scene>* find_list_field_prefix(const std::string& key);
 
 // Throws snell::Error BadInput "<ctx>: <path> = <value> ..." if v breaks the rule.
 void check_value(const FieldRule& rule, const nlohmann::json& v, const std::string& path,
                  const std::string& ctx);
+
+// Checks the fields of one list entry (obj, at entry_path such as "objects.2";
+// prefix: the section inside it being walked, "" at the top).
+void check_entry(const EntrySchema& schema, const nlohmann::json& obj, const std::string& entry_path,
+                 const std::string& prefix, const std::string& ctx);
 
 // "number", "integer", "enum", "vec3", ...
 std::string type_name(const FieldRule& rule);

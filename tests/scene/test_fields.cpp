@@ -14,6 +14,13 @@ using json = nlohmann::json;
 using test::error_of;
 using test::expect_contains;
 
+// Nested object {"a": {"b": v}} for path "a.b".
+json nest(const std::string& path, const json& v) {
+  size_t dot = path.find('.');
+  if (dot == std::string::npos) return json{{path, v}};
+  return json{{path.substr(0, dot), nest(path.substr(dot + 1), v)}};
+}
+
 // Candidate non-default values for a field; the first one the loader accepts is used.
 std::vector<json> candidates(const Field<Scene>& f, const json& def) {
   switch (f.rule.type) {
@@ -36,9 +43,18 @@ std::vector<json> candidates(const Field<Scene>& f, const json& def) {
   case FieldType::Vec3:
     return {json::array({def[0].get<double>() + 0.5, def[1].get<double>() + 0.25,
                          def[2].get<double>() + 0.125})};
-  case FieldType::WaveList:
+  case FieldType::List:
+    if (f.path == "objects") {  // every entry field given (the getter reports them all)
+      json e = json::object();
+      for (const EntryField& ef : f.rule.entries->fields) e.merge_patch(nest(ef.path, ef.def));
+      e.merge_patch(json::parse(R"({"name": "b", "shape": "box", "size": [1, 2, 3], "position": [0, 1, 0],
+                                    "material": {"type": "metal", "metal": "copper", "roughness": 0.2}})"));
+      return {json::array({e})};
+    }
     return {json::parse(R"([{"amplitude_m": 0.7, "wavelength_m": 7.5, "direction_deg": 45,
                               "speed_mps": 3, "steepness": 0.25}])")};
+  case FieldType::Numbers:
+  case FieldType::ComplexIor: return {};  // entry fields only (tests/scene/test_objects.cpp)
   }
   return {};
 }
@@ -66,13 +82,6 @@ void expect_json_near(const json& got, const json& want, const std::string& what
   } else {
     EXPECT_EQ(got, want) << what;
   }
-}
-
-// Nested object {"a": {"b": v}} for path "a.b".
-json nest(const std::string& path, const json& v) {
-  size_t dot = path.find('.');
-  if (dot == std::string::npos) return json{{path, v}};
-  return json{{path.substr(0, dot), nest(path.substr(dot + 1), v)}};
 }
 
 // Fields whose non-default value needs another field (cross-field rules).
