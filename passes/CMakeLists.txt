@@ -9,5 +9,7 @@ add_library(snell_passes STATIC
   capture_pass.cpp
   tonemap_pass.cpp
   floor_pass.cpp
-  fft_pass.cpp)
-target_link_libraries(snell_passes PUBLIC snell_graph snell_vk snell_shaders snell_shader_headers glm::glm)
+  fft_pass.cpp
+  env_prefilter_pass.cpp
+  objects_pass.cpp)
+target_link_libraries(snell_passes PUBLIC snell_graph snell_vk snell_shaders snell_shader_headers snell_objects glm::glm)

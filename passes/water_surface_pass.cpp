@@ -57,7 +57,11 @@ WaterSurfacePass::Output WaterSurfacePass::add(graph::Graph& g, const SceneInput
   pass.read(grid.vertices, Access::StorageBufferReadVertex);
   pass.read(grid.indices, Access::IndexBuffer);
   for (const auto& s : surfaces) pass.read(s.normal, Access::SampledFragment);
-  hdr = pass.write(hdr, Access::ColorAttachmentWrite);
+  // Over what an earlier pass drew (objects: a written version of the
+  // targets), the water loads both and depth-tests against it.
+  const bool over = hdr.version > 0;
+  if (over) pass.read(depth, Access::DepthStencilWrite);  // load: keeps the objects' depth
+  hdr = pass.write(hdr, over ? Access::ColorAttachmentReadWrite : Access::ColorAttachmentWrite);
   depth = pass.write(depth, Access::DepthStencilWrite);
   pass.execute([this, in, view, surfaces, grid, hdr, depth](const graph::PassResources& r, VkCommandBuffer cmd) {
     // Pixels without water are written by the background pass, behind this

@@ -39,7 +39,9 @@ public:
   };
   // `surfaces`: the cascades whose normals are summed. depth: the frame's
   // scene depth (render_targets.hpp); the pass clears it if it is the first
-  // to draw, and stores it if a later pass reads it.
+  // to draw, and stores it if a later pass reads it. When hdr was written
+  // earlier in the graph (objects), the pass loads colour and depth and draws
+  // over them, depth-tested.
   Output add(graph::Graph& g, const SceneInputs& in, const ViewInputs& view,
              const std::vector<SurfaceImages>& surfaces, const Grid& grid, graph::ImageHandle hdr,
              graph::ImageHandle depth) const;

@@ -6,6 +6,7 @@
 #include "engine/render/env_cube.hpp"
 #include "engine/render/graph_import.hpp"
 #include "engine/render/view.hpp"
+#include "engine/render/objects_module.hpp"
 
 #include <functional>
 #include "engine/render/external_states.hpp"
@@ -58,7 +59,9 @@ Renderer::Renderer(const vk::Context& ctx, const scene::Scene& scene, VkFormat d
   check_scene_limits(ctx, scene);  // before any work: device and host limits, named
   linear_clamp_ = vk::make_sampler(ctx, "linear clamp", VK_FILTER_LINEAR, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE);
   linear_repeat_ = vk::make_sampler(ctx, "linear repeat", VK_FILTER_LINEAR, VK_SAMPLER_ADDRESS_MODE_REPEAT);
-  upload_environment();
+  const CubeFaces cube = upload_environment();
+  if (ObjectsModule::needed(scene_))
+    objects_ = std::make_unique<ObjectsModule>(ctx, executor_, scene_, environment_, cube, linear_clamp_.get(), samples());
 
   uniforms_ = vk::Buffer(ctx, sizeof(gpu::FrameUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, vk::MemoryUse::Upload,
                          "frame_uniforms");
@@ -137,7 +140,7 @@ void Renderer::setup_ocean() {
 
 Renderer::~Renderer() = default;
 
-void Renderer::upload_environment() {
+CubeFaces Renderer::upload_environment() {
   const auto& env = scene_.environment;
   CubeFaces cube;
   std::function<glm::dvec3(const glm::dvec3&)> radiance;
@@ -190,6 +193,7 @@ void Renderer::upload_environment() {
   env_map_sampler_ = vk::make_sampler(ctx_, "environment_map", VK_FILTER_LINEAR, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE,
                                       0.0f, param == EnvParam::LatLong ? VK_SAMPLER_ADDRESS_MODE_REPEAT
                                                                        : VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE);
+  return cube;
 }
 
 VkSampleCountFlagBits Renderer::samples() const { return VkSampleCountFlagBits(scene_.render.msaa); }
@@ -230,7 +234,21 @@ FrameGraph Renderer::build_frame(double t, bool capture, const std::optional<Dis
   FrameLayout layout{env_mean_};
   layout.has_water = scene_.water.enabled;
   auto hdr = passes::BackgroundPass::create_target(g, vin);
-  bool drawn = false;  // something is in hdr: the background goes behind it
+  // With render.msaa > 1 the geometry draws into a multisampled target that
+  // the background, drawn last, resolves into hdr.
+  const bool msaa = samples() != VK_SAMPLE_COUNT_1_BIT;
+  std::optional<graph::ImageHandle> target, depth;  // the geometry's, created by the first to draw
+  auto geometry_targets = [&] {
+    if (!target) {
+      target = msaa ? passes::BackgroundPass::create_msaa_target(g, vin, samples()) : hdr;
+      depth = passes::create_scene_depth(g, vin, samples());
+    }
+  };
+  if (objects_) {
+    geometry_targets();
+    const auto o = objects_->add(g, in, vin, *target, *depth);
+    target = o.hdr, depth = o.depth;
+  }
   if (scene_.water.enabled) {
     const auto& cam = view.camera;
     const auto grid = water::build_projected_grid(cam.view_proj, cam.position, volume_);
@@ -254,18 +272,14 @@ FrameGraph Renderer::build_frame(double t, bool capture, const std::optional<Dis
       const auto grid_indices = import_owned(g, "water_grid_indices", grid_indices_, kHostWritten, {});
       const passes::WaterSurfacePass::Grid mesh{grid_pass_->add(g, in, vin, surfaces, grid_dims_), grid_indices,
                                                 grid_index_count_};
-      // With render.msaa > 1 the geometry draws into a multisampled target
-      // that the background, drawn last, resolves into hdr.
-      const bool msaa = samples() != VK_SAMPLE_COUNT_1_BIT;
-      const auto target = msaa ? passes::BackgroundPass::create_msaa_target(g, vin, samples()) : hdr;
-      const auto water =
-          surface_pass_->add(g, in, vin, surfaces, mesh, target, passes::create_scene_depth(g, vin, samples()));
-      hdr = background_pass_->add_behind(g, in, vin, water.hdr, water.depth,
-                                         msaa ? std::optional(hdr) : std::nullopt);
-      drawn = true;
+      geometry_targets();
+      const auto water = surface_pass_->add(g, in, vin, surfaces, mesh, *target, *depth);
+      target = water.hdr, depth = water.depth;
     }
   }
-  if (!drawn) hdr = background_pass_->add(g, in, vin, hdr);
+  // The background behind whatever was drawn, or everywhere.
+  if (target) hdr = background_pass_->add_behind(g, in, vin, *target, *depth, msaa ? std::optional(hdr) : std::nullopt);
+  else hdr = background_pass_->add(g, in, vin, hdr);
   const auto uniforms = make_frame_uniforms(scene_, layout);
   std::memcpy(uniforms_.mapped(), &uniforms, sizeof(uniforms));
   const auto view_uniforms = make_view_uniforms(view);

@@ -4,6 +4,7 @@
 // built from the passes in passes/. Only what the scene needs is declared: a
 // scene without water declares no water passes.
 #include "engine/image/float_image.hpp"
+#include "engine/render/env_cube.hpp"
 #include "engine/render/env_param.hpp"
 #include "engine/render/executor.hpp"
 #include "engine/render/frame_submit.hpp"
@@ -29,6 +30,8 @@ class TonemapPass;
 }
 
 namespace snell::render {
+
+class ObjectsModule;
 
 struct DisplayTarget {
   VkImage image;
@@ -87,7 +90,7 @@ public:
   Executor& executor() { return executor_; }
 
 private:
-  void upload_environment();
+  CubeFaces upload_environment();  // returns the cube as uploaded (the objects' irradiance reads it)
   VkSampleCountFlagBits samples() const;  // render.msaa
   void setup_waves();   // sines / Gerstner
   void setup_ocean();   // FFT cascades
@@ -113,6 +116,7 @@ private:
   vk::Buffer grid_indices_;  // the grid's triangle list, written once (host-visible)
   uint32_t grid_index_count_ = 0;
   std::unique_ptr<passes::TonemapPass> tonemap_pass_;
+  std::unique_ptr<ObjectsModule> objects_;  // only when the scene has objects
   std::vector<std::string> warnings_;
   water::WaterVolume volume_{};
   double surface_size_m_ = 0;

@@ -91,6 +91,10 @@ Pipeline make_graphics_pipeline(const Context& ctx, const std::string& name, con
       {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_FRAGMENT_BIT, fs, "main", spec.get()}};
 
   VkPipelineVertexInputStateCreateInfo vi{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
+  vi.vertexBindingDescriptionCount = uint32_t(d.vertex_bindings.size());
+  vi.pVertexBindingDescriptions = d.vertex_bindings.data();
+  vi.vertexAttributeDescriptionCount = uint32_t(d.vertex_attributes.size());
+  vi.pVertexAttributeDescriptions = d.vertex_attributes.data();
   VkPipelineInputAssemblyStateCreateInfo ia{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
   ia.topology = d.topology;
   VkPipelineViewportStateCreateInfo vp{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
@@ -114,10 +118,10 @@ Pipeline make_graphics_pipeline(const Context& ctx, const std::string& name, con
     if (d.blend) {
       b.blendEnable = VK_TRUE;
       b.srcColorBlendFactor = VK_BLEND_FACTOR_ONE;
-      b.dstColorBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
+      b.dstColorBlendFactor = d.additive ? VK_BLEND_FACTOR_ONE : VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
       b.colorBlendOp = VK_BLEND_OP_ADD;
       b.srcAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
-      b.dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
+      b.dstAlphaBlendFactor = d.additive ? VK_BLEND_FACTOR_ONE : VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
       b.alphaBlendOp = VK_BLEND_OP_ADD;
     }
   }

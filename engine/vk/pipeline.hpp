@@ -44,6 +44,10 @@ struct GraphicsPipelineDesc {
   bool depth_write = false;
   VkCompareOp depth_compare = VK_COMPARE_OP_GREATER_OR_EQUAL; // reversed-Z
   bool blend = false;               // premultiplied-alpha "over"
+  bool additive = false;            // with blend: src + dst instead
+  // Vertex input (empty: the shader pulls its vertices from buffers or makes them).
+  std::vector<VkVertexInputBindingDescription> vertex_bindings;
+  std::vector<VkVertexInputAttributeDescription> vertex_attributes;
   bool alpha_to_coverage = false;
   uint32_t view_mask = 0;           // multiview
   std::vector<uint32_t> specialization;  // constant_id i = specialization[i], both stages

@@ -57,9 +57,10 @@ TEST_F(ProfileTest, EachPassMatchesItselfTimedAlone) {
   for (int i = 0; i < 2; ++i) r.capture(1.0, render::PassTimingMode::PerPassSubmit);  // warm-up
   const size_t n = r.capture(1.0, render::PassTimingMode::PerPassSubmit).passes.size();
   ASSERT_GT(n, 2u);
-  // Median of 15 back-to-back pairs; a pass outside 20% is measured once more,
-  // because a 2-core CI machine's neighbours can slow a sub-millisecond pass
-  // for a whole measurement. A real difference fails both.
+  // Median of 15 back-to-back pairs; a pass outside 20% is measured up to twice
+  // more, because a 2-core CI machine's neighbours can slow a pass for a whole
+  // measurement (seen: 0.78, then 1.23 for the same pass). A real difference
+  // fails all three.
   auto measure = [&](uint32_t k, std::string& name) {
     std::vector<double> split, alone, ratios;
     for (int i = 0; i < 15; ++i) {
@@ -85,8 +86,8 @@ TEST_F(ProfileTest, EachPassMatchesItselfTimedAlone) {
   for (uint32_t k = 0; k < n; ++k) {
     std::string name;
     double m = measure(k, name);
-    if (std::abs(m - 1.0) > 0.20) m = measure(k, name);
-    EXPECT_NEAR(m, 1.0, 0.20) << name << ": median of (per-pass-submit time / time alone), measured twice";
+    for (int again = 0; again < 2 && std::abs(m - 1.0) > 0.20; ++again) m = measure(k, name);
+    EXPECT_NEAR(m, 1.0, 0.20) << name << ": median of (per-pass-submit time / time alone), measured three times";
   }
 }
 

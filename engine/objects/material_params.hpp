@@ -1,0 +1,20 @@
+#pragma once
+// A scene object's transform and material as its passes read them
+// (gpu::ObjectGpu, shaders/shared/object.h).
+#include "engine/scene/scene.hpp"
+#include "shaders/shared/object.h"
+
+namespace snell::objects {
+
+// techniques.fresnel decides which reflectance a metal's passes use: the
+// seed's R0 table with Schlick (schlick and cg) or the exact conductor
+// Fresnel from the published complex indices (exact): f0 is always the R0
+// that Schlick uses, ior_n / ior_k the complex index per channel.
+gpu::ObjectGpu object_gpu(const scene::Object& o);
+
+// The metal's R0 (the seed's table) and complex index per channel (R, G, B),
+// the scene's own [n, k] for custom.
+glm::dvec3 metal_r0(const scene::Material& m);
+std::array<glm::dvec2, 3> metal_ior(const scene::Material& m);
+
+} // namespace snell::objects

@@ -1,0 +1,91 @@
+#version 460
+// Opaque objects (opaque, metal, mirror, glass; see object_shading.glsl).
+#extension GL_GOOGLE_include_directive : require
+#include "shared/frame.h"
+#include "shared/object.h"
+#include "shared/view.h"
+#include "common.glsl"
+layout(std140, binding = 0) uniform Frame { FrameUniforms frame; };
+layout(std140, binding = SNELL_VIEW_BINDING) uniform View { ViewUniforms view; };
+layout(std430, binding = SNELL_OBJECTS_BINDING) readonly buffer Objects { ObjectGpu objects[]; };
+layout(std140, binding = SNELL_IBL_BINDING) uniform Ibl { IblUniforms ibl; };
+layout(binding = 1) uniform samplerCube env_cube;     // the environment (mirrors, glass)
+layout(binding = 4) uniform sampler2D env_map;        // environment.parameterization's map (unread for the cube)
+layout(binding = 7) uniform samplerCube prefiltered;  // GGX-prefiltered environment, mip = roughness * (mips - 1)
+layout(binding = 8) uniform sampler2D brdf_lut;       // split sum (A, B): u = n.v, v = roughness
+#include "environment.glsl"
+#include "env_param.glsl"
+#include "object_shading.glsl"
+
+// techniques.fresnel for metals: 0 Schlick with the seed's R0, 1 exact (complex index), 2 cg (Schlick's form).
+layout(constant_id = 0) const int kFresnel = 0;
+layout(constant_id = 1) const int kEnvParam = 0;
+
+layout(location = 0) in vec3 world_pos;
+layout(location = 1) in vec3 world_normal;
+layout(location = 2) in vec2 uv;
+layout(location = 3) flat in int object;
+layout(location = 0) out vec4 radiance;
+
+// The environment along a mirror direction: environment.parameterization's map.
+vec3 mirrored_environment(vec3 dir) {
+  if (kEnvParam == 0) return environment_radiance(env_cube, dir);
+  return textureLod(env_map, env_param_uv(kEnvParam, normalize(dir)), 0.0).rgb * frame.env.x;
+}
+
+void main() {
+  const ObjectGpu o = objects[object];
+  vec3 n = normalize(world_normal);
+  const vec3 v = normalize(view.camera_pos.xyz - world_pos);
+  if (dot(n, v) < 0.0) n = -n;  // a plane seen from below: its other side
+  const float nv = clamp(dot(n, v), 1e-4, 1.0);
+  const vec3 r = reflect(-v, n);
+  const int kind = o.kind.x;
+  vec3 albedo = o.base_color.rgb;
+  if (o.texture.x > 0.5) {  // checker
+    const ivec2 c = ivec2(floor(uv * o.texture.y));
+    albedo *= ((c.x + c.y) & 1) == 0 ? 1.0 : 0.25;
+  }
+  const float roughness = o.f0.w;
+  const float a = max(roughness * roughness, 2e-3);
+  // The reflectance at this view angle.
+  vec3 f;
+  if (kind == SNELL_MAT_METAL && kFresnel == 1)
+    f = vec3(fresnel_conductor(nv, o.ior_n.r, o.ior_k.r), fresnel_conductor(nv, o.ior_n.g, o.ior_k.g),
+             fresnel_conductor(nv, o.ior_n.b, o.ior_k.b));
+  else if (kind == SNELL_MAT_MIRROR)
+    f = vec3(1.0);
+  else if (kind == SNELL_MAT_GLASS)
+    f = vec3(fresnel_exact(nv, 1.0 / o.ior_n.w));
+  else
+    f = schlick3(nv, o.f0.rgb);
+
+  vec3 color;
+  if (kind == SNELL_MAT_MIRROR || kind == SNELL_MAT_GLASS) {
+    // Sharp: the environment itself along r, and the sun's disk in it.
+    color = f * (mirrored_environment(r) + sun_disk(r));
+    if (kind == SNELL_MAT_GLASS) color += (1.0 - f) * o.texture.z * (environment_radiance(env_cube, -v) + sun_disk(-v));
+  } else {
+    const float mips = ibl.params.x;
+    const vec3 spec_env = textureLod(prefiltered, r, roughness * (mips - 1.0)).rgb * frame.env.x;
+    const vec2 ab = textureLod(brdf_lut, vec2(nv, roughness), 0.0).rg;
+    // Split sum: the Schlick weights A, B scale F0; the exact conductor uses F(n.v) instead.
+    const vec3 spec_weight = (kind == SNELL_MAT_METAL && kFresnel == 1) ? f * (ab.x + ab.y) : o.f0.rgb * ab.x + ab.y;
+    const float metallic = kind == SNELL_MAT_METAL ? 1.0 : o.ior_k.w;
+    const vec3 diffuse = albedo * (1.0 - metallic) * (1.0 - f) * sh_irradiance(n) * frame.env.x / PI;
+    color = spec_weight * spec_env + diffuse;
+    // The sun: GGX with Smith visibility, carrying the disk's irradiance.
+    const vec3 l = frame.sun_dir.xyz;
+    const float nl = dot(n, l);
+    if (nl > 0.0) {
+      const vec3 h = normalize(l + v);
+      const float solid_angle = 2.0 * PI * (1.0 - frame.sun_color.w);
+      const vec3 e_sun = frame.sun_color.rgb * frame.sun_dir.w * solid_angle * nl;
+      const float aa = max(a, 0.02);  // the disk is not a point: no lobe narrower than it
+      const vec3 fs = schlick3(clamp(dot(v, h), 0.0, 1.0), kind == SNELL_MAT_METAL && kFresnel == 1 ? f : o.f0.rgb);
+      color += e_sun * (fs * ggx_d(clamp(dot(n, h), 0.0, 1.0), aa) * smith_visibility(nl, nv, aa) +
+                        albedo * (1.0 - metallic) / PI);
+    }
+  }
+  radiance = vec4(color, 1.0);
+}

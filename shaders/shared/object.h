@@ -1,0 +1,46 @@
+// ObjectGpu: one scene object as its passes read it (binding 6, std430, one
+// entry per object, indexed by the draw's instance): its transform and its
+// material. IblUniforms: the environment's lighting for objects (binding 9).
+// Written by the host (engine/objects/material_params.cpp, engine/render/objects_module.cpp).
+#ifndef SNELL_OBJECT_H
+#define SNELL_OBJECT_H
+#include "glsl_cpp.h"
+
+#ifdef __cplusplus
+namespace snell::gpu {
+#endif
+
+#define SNELL_OBJECTS_BINDING 6
+#define SNELL_IBL_BINDING 9
+
+// ObjectGpu.kind.x
+#define SNELL_MAT_OPAQUE 0
+#define SNELL_MAT_METAL 1
+#define SNELL_MAT_MIRROR 2
+#define SNELL_MAT_GLASS 3
+#define SNELL_MAT_TRANSPARENT 4
+
+struct ObjectGpu {
+  mat4 model;         // object -> world
+  mat4 normal_model;  // inverse transpose of model (its upper 3x3 is used)
+  vec4 base_color;    // rgb: albedo (opaque) or tint (transparent); a: alpha
+  vec4 f0;            // rgb: reflectance at normal incidence (Schlick); w: GGX perceptual roughness
+  vec4 ior_n;         // rgb: n per channel (metals, exact conductor Fresnel); w: dielectric ior (glass)
+  vec4 ior_k;         // rgb: k per channel; w: metallic (opaque)
+  vec4 texture;       // x: 0 none, 1 checker; y: checker squares across [0, 1]; z: transmission (glass)
+  ivec4 kind;         // x: SNELL_MAT_*
+};
+
+// Diffuse irradiance as 9 spherical-harmonic coefficients (Ramamoorthi &
+// Hanrahan 2001), rgb each; the prefiltered cube's mip count.
+struct IblUniforms {
+  vec4 sh[9];    // rgb: coefficient of the irradiance E(n) (already convolved with the cosine lobe)
+  vec4 params;   // x: prefiltered mip count, y: roughness of the last mip (1)
+};
+
+#ifdef __cplusplus
+static_assert(sizeof(ObjectGpu) == 2 * 64 + 6 * 16, "std430 layout of ObjectGpu");
+static_assert(sizeof(IblUniforms) == 10 * 16, "std140 layout of IblUniforms");
+}
+#endif
+#endif

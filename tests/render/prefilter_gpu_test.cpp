@@ -1,0 +1,113 @@
+// The GGX-prefiltered environment cube (compute, Hammersley importance
+// sampling) against a CPU reference of the integral it estimates, written
+// here: for a texel direction n, with v = n,
+//   P(n) = int L(l) (n.l) D(h) dl / int (n.l) D(h) dl,  h = normalize(n + l),
+// by a midpoint quadrature about n. The environment is smooth and known in
+// closed form. Tolerance 2% relative: 256 samples per texel, bilinear lookups
+// of the 64-texel source, half-float storage (the measured worst is printed).
+#include "engine/render/env_cube.hpp"
+#include "engine/render/executor.hpp"
+#include "engine/render/external_states.hpp"
+#include "engine/render/graph_import.hpp"
+#include "engine/render/objects_module.hpp"
+#include "engine/render/upload.hpp"
+#include "tests/support/vulkan_fixture.hpp"
+
+#include <glm/geometric.hpp>
+#include <glm/gtc/packing.hpp>
+
+#include <cmath>
+#include <cstring>
+#include <numbers>
+
+namespace snell::test {
+namespace {
+constexpr double kPi = std::numbers::pi;
+
+glm::dvec3 sky(const glm::dvec3& d) {  // smooth, not in low SH bands alone
+  const double up = std::max(d.y, 0.0);
+  return {0.2 + 2.0 * up * up, 0.3 + 0.5 * std::abs(d.x), 0.1 + 0.4 * (1.0 + d.z) * (1.0 + d.z)};
+}
+
+glm::dvec3 reference(const glm::dvec3& n, double roughness) {
+  const double a = roughness * roughness, a2 = a * a;
+  const glm::dvec3 up = std::abs(n.y) < 0.999 ? glm::dvec3(0, 1, 0) : glm::dvec3(1, 0, 0);
+  const glm::dvec3 tx = glm::normalize(glm::cross(up, n)), ty = glm::cross(n, tx);
+  const int nt = 400, np = 200;
+  glm::dvec3 sum(0.0);
+  double wsum = 0;
+  for (int i = 0; i < nt; ++i) {
+    const double th = (i + 0.5) * (kPi / 2) / nt;
+    for (int j = 0; j < np; ++j) {
+      const double ph = (j + 0.5) * 2 * kPi / np;
+      const glm::dvec3 l = tx * (std::sin(th) * std::cos(ph)) + ty * (std::sin(th) * std::sin(ph)) + n * std::cos(th);
+      const double nh = std::cos(th / 2);  // h bisects n and l
+      const double dd = nh * nh * (a2 - 1) + 1, d = a2 / (kPi * dd * dd);
+      const double w = std::cos(th) * d * std::sin(th);
+      sum += sky(l) * w;
+      wsum += w;
+    }
+  }
+  return sum / wsum;
+}
+
+class PrefilterGpuTest : public VulkanTest {};
+
+TEST_F(PrefilterGpuTest, EachMipIsTheGgxLobeIntegralOfItsRoughness) {
+  const render::CubeFaces cube = render::cube_from_radiance(64, sky);
+  render::Executor executor(ctx());
+  vk::ImageSpec spec{VK_FORMAT_R32G32B32A32_SFLOAT, cube.size, cube.size, 6, 1, VK_SAMPLE_COUNT_1_BIT, true,
+                     VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT};
+  vk::Image env(ctx(), spec, "test environment");
+  render::upload_image(ctx(), executor, env, cube.rgba.data(), cube.rgba.size() * sizeof(float),
+                       render::kSampledInFragment);
+  auto sampler = vk::make_sampler(ctx(), "clamp", VK_FILTER_LINEAR, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE);
+  const vk::Image pre = render::prefilter_environment(ctx(), executor, env, sampler.get());
+  const auto& ps = pre.spec();
+  ASSERT_EQ(ps.width, 64u);
+  ASSERT_EQ(ps.mips, render::ObjectsModule::kPrefilterMips);
+
+  double worst = 0;
+  for (uint32_t m = 0; m < ps.mips; ++m) {
+    const uint32_t size = ps.width >> m;
+    const double roughness = double(m) / (ps.mips - 1);
+    vk::Buffer rb(ctx(), VkDeviceSize(size) * size * 6 * 8, VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::MemoryUse::Readback,
+                  "prefilter readback");
+    graph::Graph g;
+    const auto img = render::import_owned(g, "prefiltered", pre, render::kSampledInFragment, render::kSampledInFragment);
+    const auto buf = render::import_owned(g, "readback", rb, {}, render::kHostRead, true);
+    auto pass = g.add_pass("readback", graph::QueueType::Transfer);
+    pass.read(img, graph::Access::TransferSrc, {m, 1, 0, graph::kAll});
+    pass.write(buf, graph::Access::TransferDst);
+    pass.execute([img, buf, size, m](const graph::PassResources& r, VkCommandBuffer cmd) {
+      VkBufferImageCopy region{};
+      region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, m, 0, 6};
+      region.imageExtent = {size, size, 1};
+      vkCmdCopyImageToBuffer(cmd, r.image(img), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, r.buffer(buf), 1, &region);
+    });
+    auto compiled = g.compile();
+    ctx().submit_and_wait([&](VkCommandBuffer cmd) { executor.record(g, compiled, cmd); });
+    rb.invalidate();
+    const auto* half = static_cast<const uint16_t*>(rb.mapped());
+    // A spread of texels on every face (all of them on the small mips).
+    const uint32_t step = std::max(1u, size / 4);
+    for (uint32_t f = 0; f < 6; ++f)
+      for (uint32_t y = step / 2; y < size; y += step)
+        for (uint32_t x = step / 2; x < size; x += step) {
+          const glm::dvec3 n = glm::normalize(render::vulkan_cube_direction(f, (x + 0.5) / size, (y + 0.5) / size));
+          const glm::dvec3 want = m == 0 ? sky(n) : reference(n, roughness);
+          const uint16_t* t = half + ((size_t(f) * size + y) * size + x) * 4;
+          for (int c = 0; c < 3; ++c) {
+            const double got = glm::unpackHalf1x16(t[c]);
+            const double e = std::abs(got - want[c]) / want[c];
+            worst = std::max(worst, e);
+            EXPECT_LT(e, 0.02) << "mip " << m << " face " << f << " texel " << x << "," << y << " channel " << c
+                               << ": " << got << " vs " << want[c];
+          }
+        }
+  }
+  std::printf("  worst relative difference %.2e\n", worst);
+}
+
+} // namespace
+} // namespace snell::test
