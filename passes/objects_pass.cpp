@@ -10,12 +10,16 @@
 
 #include <cstddef>
 
+#include <fmt/format.h>
+
 namespace snell::passes {
 
 using graph::Access;
 
-ObjectsPass::ObjectsPass(const vk::Context& ctx, uint32_t fresnel, uint32_t env_param, VkSampleCountFlagBits samples)
-    : ctx_(ctx), pipeline_([&] {
+ObjectsPass::ObjectsPass(const vk::Context& ctx, uint32_t fresnel, uint32_t env_param, VkSampleCountFlagBits samples,
+                         const std::vector<int>& kinds)
+    : ctx_(ctx) {
+  for (const int kind : kinds) pipelines_.emplace_back(kind, [&] {
         vk::GraphicsPipelineDesc d;
         d.vertex_spirv = snell_spv_object_vert;
         d.fragment_spirv = snell_spv_object_frag;
@@ -45,9 +49,10 @@ ObjectsPass::ObjectsPass(const vk::Context& ctx, uint32_t fresnel, uint32_t env_
         d.depth_test = true;
         d.depth_write = true;
         d.cull = VK_CULL_MODE_NONE;  // planes are seen from both sides
-        d.specialization = {fresnel, env_param};
-        return vk::make_graphics_pipeline(ctx, "objects_opaque", d);
-      }()) {}
+        d.specialization = {fresnel, env_param, uint32_t(kind)};
+        return vk::make_graphics_pipeline(ctx, fmt::format("objects_opaque kind {}", kind), d);
+      }());
+}
 
 ObjectsPass::Output ObjectsPass::add(graph::Graph& g, const SceneInputs& in, const ViewInputs& view,
                                      const ObjectInputs& o, const std::vector<ObjectDraw>& draws,
@@ -70,7 +75,7 @@ ObjectsPass::Output ObjectsPass::add(graph::Graph& g, const SceneInputs& in, con
     // Where no object is, a later pass (water, background) writes: colour need not be cleared.
     begin_rendering(cmd, view.width, view.height, {r.view(hdr), c.load(VK_ATTACHMENT_LOAD_OP_DONT_CARE), {}},
                     {r.view(depth), z.load(VK_ATTACHMENT_LOAD_OP_CLEAR), 0.0f, z.store()});
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.pipeline);
+    const vk::Pipeline& layout_of = pipelines_.front().second;  // one layout for all kinds
     vk::PushDescriptors()
         .uniform_buffer(0, r.buffer(in.uniforms))
         .uniform_buffer(SNELL_VIEW_BINDING, r.buffer(view.uniforms))
@@ -80,12 +85,17 @@ ObjectsPass::Output ObjectsPass::add(graph::Graph& g, const SceneInputs& in, con
         .sampled(7, r.view(o.prefiltered), o.prefiltered_sampler)
         .sampled(8, r.view(o.brdf_lut), in.linear_clamp)
         .uniform_buffer(SNELL_IBL_BINDING, r.buffer(o.ibl))
-        .push(ctx_, cmd, pipeline_);
+        .push(ctx_, cmd, layout_of);
     const VkBuffer vb = r.buffer(o.vertices);
     const VkDeviceSize offset = 0;
     vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &offset);
     vkCmdBindIndexBuffer(cmd, r.buffer(o.indices), 0, VK_INDEX_TYPE_UINT32);
-    for (const ObjectDraw& d : draws) vkCmdDrawIndexed(cmd, d.index_count, 1, d.first_index, d.vertex_offset, d.object);
+    // One pipeline per material kind (its specialization constant).
+    for (const auto& [kind, pipeline] : pipelines_) {
+      vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline.pipeline);
+      for (const ObjectDraw& d : draws)
+        if (d.kind == kind) vkCmdDrawIndexed(cmd, d.index_count, 1, d.first_index, d.vertex_offset, d.object);
+    }
     vkCmdEndRendering(cmd);
   });
   return {hdr, depth};

@@ -10,6 +10,7 @@
 #include "engine/vk/pipeline.hpp"
 #include "passes/scene_inputs.hpp"
 
+#include <utility>
 #include <vector>
 
 namespace snell::passes {
@@ -29,12 +30,15 @@ struct ObjectDraw {
   uint32_t first_index = 0, index_count = 0;
   int32_t vertex_offset = 0;
   uint32_t object = 0;  // entry in the objects buffer
+  int kind = 0;         // SNELL_MAT_* of its material (shaders/shared/object.h)
 };
 
 class ObjectsPass {
 public:
   // fresnel: techniques.fresnel for metals (0 schlick, 1 exact, 2 cg); env_param as WaterSurfacePass.
-  ObjectsPass(const vk::Context& ctx, uint32_t fresnel, uint32_t env_param, VkSampleCountFlagBits samples);
+  // kinds: the material kinds to draw (a pipeline each, the kind a specialization constant).
+  ObjectsPass(const vk::Context& ctx, uint32_t fresnel, uint32_t env_param, VkSampleCountFlagBits samples,
+              const std::vector<int>& kinds);
   struct Output {
     graph::ImageHandle hdr, depth;
   };
@@ -43,7 +47,7 @@ public:
 
 private:
   const vk::Context& ctx_;
-  vk::Pipeline pipeline_;
+  std::vector<std::pair<int, vk::Pipeline>> pipelines_;  // by material kind
 };
 
 } // namespace snell::passes

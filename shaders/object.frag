@@ -20,6 +20,9 @@ layout(binding = 8) uniform sampler2D brdf_lut;       // split sum (A, B): u = n
 // techniques.fresnel for metals: 0 Schlick with the seed's R0, 1 exact (complex index), 2 cg (Schlick's form).
 layout(constant_id = 0) const int kFresnel = 0;
 layout(constant_id = 1) const int kEnvParam = 0;
+// The material kind (SNELL_MAT_*) this pipeline draws: one pipeline per kind
+// present, so no pixel pays for another kind's branch.
+layout(constant_id = 2) const int kKind = SNELL_MAT_OPAQUE;
 
 layout(location = 0) in vec3 world_pos;
 layout(location = 1) in vec3 world_normal;
@@ -40,7 +43,7 @@ void main() {
   if (dot(n, v) < 0.0) n = -n;  // a plane seen from below: its other side
   const float nv = clamp(dot(n, v), 1e-4, 1.0);
   const vec3 r = reflect(-v, n);
-  const int kind = o.kind.x;
+  const int kind = kKind;
   vec3 albedo = o.base_color.rgb;
   if (o.texture.x > 0.5) {  // checker
     const ivec2 c = ivec2(floor(uv * o.texture.y));

@@ -64,10 +64,11 @@ ObjectsModule::ObjectsModule(const vk::Context& ctx, Executor& executor, const s
   for (size_t i = 0; i < scene.objects.size(); ++i) {
     const auto& o = scene.objects[i];
     const objects::Mesh m = mesh_of(o, origin, i);
-    draws_.push_back({uint32_t(indices.size()), uint32_t(m.indices.size()), int32_t(vertices.size()), uint32_t(i)});
+    gpu.push_back(objects::object_gpu(o));
+    draws_.push_back({uint32_t(indices.size()), uint32_t(m.indices.size()), int32_t(vertices.size()), uint32_t(i),
+                      gpu.back().kind.x});
     vertices.insert(vertices.end(), m.vertices.begin(), m.vertices.end());
     indices.insert(indices.end(), m.indices.begin(), m.indices.end());
-    gpu.push_back(objects::object_gpu(o));
   }
   vertices_ = host_buffer(ctx, vertices, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, "object_vertices");
   indices_ = host_buffer(ctx, indices, VK_BUFFER_USAGE_INDEX_BUFFER_BIT, "object_indices");
@@ -88,8 +89,11 @@ ObjectsModule::ObjectsModule(const vk::Context& ctx, Executor& executor, const s
   upload_image(ctx, executor, brdf_lut_, table.data(), table.size() * sizeof(float), kSampledInFragment);
   trilinear_ = vk::make_sampler(ctx, "prefiltered trilinear", VK_FILTER_LINEAR, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE);
   const auto& tq = scene.techniques;
+  std::vector<int> kinds;
+  for (const auto& d : draws_)
+    if (std::find(kinds.begin(), kinds.end(), d.kind) == kinds.end()) kinds.push_back(d.kind);
   pass_ = std::make_unique<passes::ObjectsPass>(ctx, uint32_t(tq.fresnel), uint32_t(scene.environment.parameterization),
-                                                samples);
+                                                samples, kinds);
 }
 
 ObjectsModule::~ObjectsModule() = default;

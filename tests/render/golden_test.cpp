@@ -1,5 +1,6 @@
 // Golden images (the default scene with sines and Gerstner waves, the FFT
-// ocean, an EXR lat-long environment), stored per device under
+// ocean, an EXR lat-long environment, the metals scene with Schlick and with
+// the exact conductor Fresnel), stored per device under
 // tests/golden/<device-key>/. Regenerate with `cmake --build build --target
 // update-golden` (runs this test with SNELL_UPDATE_GOLDEN=1).
 // Tolerances (linear radiance), same device: max |diff| <= 0.05, at most 0.1%
@@ -87,6 +88,10 @@ TEST_F(GoldenTest, DefaultGerstner) { check_golden(ctx(), "default-gerstner-160x
 TEST_F(GoldenTest, FftOcean) {
   check_golden(ctx(), "fft-ocean-160x90", {"water.resolution=64", "water.cascades=2"},
                SNELL_SOURCE_DIR "/scenes/fft-ocean.json");
+}
+TEST_F(GoldenTest, Metals) { check_golden(ctx(), "metals-160x90", {}, SNELL_SOURCE_DIR "/scenes/metals.json"); }
+TEST_F(GoldenTest, MetalsExactFresnel) {
+  check_golden(ctx(), "metals-exact-160x90", {"techniques.fresnel=exact"}, SNELL_SOURCE_DIR "/scenes/metals.json");
 }
 TEST_F(GoldenTest, ExrLatLongEnvironment) {
   if (assets_dir_or_empty().empty()) SNELL_ASSETS_MISSING("shared assets not found (set SNELL_ASSETS_DIR)");
