@@ -1,15 +1,24 @@
 #pragma once
-// objects_opaque (graphics): the scene's opaque objects (opaque, metal, mirror,
-// glass) through vertex input from one vertex and one index buffer, one
-// indexed draw per object with firstInstance = its entry in the objects
-// buffer (shaders/shared/object.h). Reads the frame and view constants, the
-// environment cube and map, the prefiltered cube, the BRDF table, the IBL
-// constants, the objects buffer, the vertex and index buffers; writes the
-// geometry's colour target and the scene depth (it draws first: the water
-// depth-tests against it, the background goes behind both).
+// objects_opaque and objects_blend (graphics): the scene's objects through
+// vertex input from one vertex and one index buffer, one indexed draw per
+// object with firstInstance = its entry in the objects buffer
+// (shaders/shared/object.h), one pipeline per (material kind, alpha handling)
+// present, both specialization constants.
+// - objects_opaque draws first: opaque, metal, mirror, glass, and transparent
+//   objects that are opaque, alpha-tested (mask) or alpha-to-coverage. It
+//   writes the geometry's colour target and the scene depth; the water
+//   depth-tests against it and the background goes behind both.
+// - objects_blend draws last, after the background: alpha-blended and
+//   additive objects, in the order given (back to front), depth test on and
+//   depth writes off, and resolves the samples when the target is
+//   multisampled.
+// Both read the frame and view constants, the environment cube and map, the
+// prefiltered cube, the BRDF table, the IBL constants, the textures, the
+// objects buffer, the vertex and index buffers.
 #include "engine/vk/pipeline.hpp"
 #include "passes/scene_inputs.hpp"
 
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -23,31 +32,46 @@ struct ObjectInputs {
   graph::BufferHandle ibl;       // gpu::IblUniforms
   graph::ImageHandle prefiltered;
   graph::ImageHandle brdf_lut;
+  std::vector<graph::ImageHandle> textures;  // by slot; [0] a white stand-in for objects without one
   VkSampler prefiltered_sampler = VK_NULL_HANDLE;  // trilinear
+  VkSampler texture_sampler = VK_NULL_HANDLE;
 };
+
+// The pipeline a draw uses: material kind (SNELL_MAT_*) and alpha handling (SNELL_ALPHA_*).
+using ObjectPipelineKey = std::pair<int, int>;
 
 struct ObjectDraw {
   uint32_t first_index = 0, index_count = 0;
   int32_t vertex_offset = 0;
   uint32_t object = 0;  // entry in the objects buffer
-  int kind = 0;         // SNELL_MAT_* of its material (shaders/shared/object.h)
+  ObjectPipelineKey key{0, 0};
+  uint32_t texture = 0;  // slot in ObjectInputs::textures
 };
 
 class ObjectsPass {
 public:
+  enum class Stage { Opaque, Blend };
   // fresnel: techniques.fresnel for metals (0 schlick, 1 exact, 2 cg); env_param as WaterSurfacePass.
-  // kinds: the material kinds to draw (a pipeline each, the kind a specialization constant).
-  ObjectsPass(const vk::Context& ctx, uint32_t fresnel, uint32_t env_param, VkSampleCountFlagBits samples,
-              const std::vector<int>& kinds);
+  // keys: the pipelines to build (for Blend, alpha handling blend or additive only).
+  ObjectsPass(const vk::Context& ctx, Stage stage, uint32_t fresnel, uint32_t env_param, VkSampleCountFlagBits samples,
+              const std::vector<ObjectPipelineKey>& keys);
   struct Output {
     graph::ImageHandle hdr, depth;
   };
+  // Opaque: writes hdr and depth. Blend: tests depth, blends into hdr, and
+  // resolves into resolve_into when given (the returned hdr is then that).
   Output add(graph::Graph& g, const SceneInputs& in, const ViewInputs& view, const ObjectInputs& objects,
-             const std::vector<ObjectDraw>& draws, graph::ImageHandle hdr, graph::ImageHandle depth) const;
+             const std::vector<ObjectDraw>& draws, graph::ImageHandle hdr, graph::ImageHandle depth,
+             std::optional<graph::ImageHandle> resolve_into = {}) const;
 
 private:
+  void draw(const graph::PassResources& r, VkCommandBuffer cmd, const SceneInputs& in, const ViewInputs& view,
+            const ObjectInputs& o, const std::vector<ObjectDraw>& draws) const;
+  void push(const graph::PassResources& r, VkCommandBuffer cmd, const SceneInputs& in, const ViewInputs& view,
+            const ObjectInputs& o, uint32_t texture) const;
   const vk::Context& ctx_;
-  std::vector<std::pair<int, vk::Pipeline>> pipelines_;  // by material kind
+  Stage stage_;
+  std::vector<std::pair<ObjectPipelineKey, vk::Pipeline>> pipelines_;
 };
 
 } // namespace snell::passes

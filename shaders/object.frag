@@ -1,5 +1,6 @@
 #version 460
-// Opaque objects (opaque, metal, mirror, glass; see object_shading.glsl).
+// Objects (opaque, metal, mirror, glass, transparent; see object_shading.glsl).
+// One pipeline per (material kind, alpha handling) present in the scene.
 #extension GL_GOOGLE_include_directive : require
 #include "shared/frame.h"
 #include "shared/object.h"
@@ -13,6 +14,9 @@ layout(binding = 1) uniform samplerCube env_cube;     // the environment (mirror
 layout(binding = 4) uniform sampler2D env_map;        // environment.parameterization's map (unread for the cube)
 layout(binding = 7) uniform samplerCube prefiltered;  // GGX-prefiltered environment, mip = roughness * (mips - 1)
 layout(binding = 8) uniform sampler2D brdf_lut;       // split sum (A, B): u = n.v, v = roughness
+// The draw's image texture (sRGB colour + alpha), pushed per draw: an array
+// indexed per object crashed lavapipe's shader compiler (LLVM 15, EarlyCSE).
+layout(binding = SNELL_TEXTURES_BINDING) uniform sampler2D object_texture;
 #include "environment.glsl"
 #include "env_param.glsl"
 #include "object_shading.glsl"
@@ -23,6 +27,8 @@ layout(constant_id = 1) const int kEnvParam = 0;
 // The material kind (SNELL_MAT_*) this pipeline draws: one pipeline per kind
 // present, so no pixel pays for another kind's branch.
 layout(constant_id = 2) const int kKind = SNELL_MAT_OPAQUE;
+// SNELL_ALPHA_*: opaque, mask (discard), coverage (the pipeline's alpha to coverage), blend, additive.
+layout(constant_id = 3) const int kAlpha = SNELL_ALPHA_OPAQUE;
 
 layout(location = 0) in vec3 world_pos;
 layout(location = 1) in vec3 world_normal;
@@ -45,10 +51,16 @@ void main() {
   const vec3 r = reflect(-v, n);
   const int kind = kKind;
   vec3 albedo = o.base_color.rgb;
-  if (o.texture.x > 0.5) {  // checker
+  float alpha = o.base_color.a;
+  if (o.texture.x > 1.5) {  // image
+    const vec4 t = texture(object_texture, uv);
+    albedo *= t.rgb;
+    alpha *= t.a;
+  } else if (o.texture.x > 0.5) {  // checker
     const ivec2 c = ivec2(floor(uv * o.texture.y));
     albedo *= ((c.x + c.y) & 1) == 0 ? 1.0 : 0.25;
   }
+  if (kAlpha == SNELL_ALPHA_MASK && alpha < o.texture.w) discard;
   const float roughness = o.f0.w;
   const float a = max(roughness * roughness, 2e-3);
   // The reflectance at this view angle.
@@ -90,5 +102,8 @@ void main() {
                         albedo * (1.0 - metallic) / PI);
     }
   }
-  radiance = vec4(color, 1.0);
+  if (kAlpha == SNELL_ALPHA_BLEND) radiance = vec4(color * alpha, alpha);         // premultiplied over
+  else if (kAlpha == SNELL_ALPHA_ADDITIVE) radiance = vec4(color * alpha, 0.0);   // adds, covers nothing
+  else if (kAlpha == SNELL_ALPHA_COVERAGE) radiance = vec4(color, alpha);         // alpha -> sample mask
+  else radiance = vec4(color, 1.0);
 }

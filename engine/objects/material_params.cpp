@@ -39,7 +39,14 @@ std::array<glm::dvec2, 3> metal_ior(const scene::Material& m) {
           glm::dvec2(c[2].real(), c[2].imag())};
 }
 
-gpu::ObjectGpu object_gpu(const scene::Object& o) {
+int alpha_handling(const scene::Material& m) {
+  using A = scene::Material::AlphaMode;
+  if (m.type != scene::Material::Type::Transparent || m.alpha_mode == A::Opaque) return SNELL_ALPHA_OPAQUE;
+  if (m.alpha_mode == A::Mask) return m.alpha_to_coverage ? SNELL_ALPHA_COVERAGE : SNELL_ALPHA_MASK;
+  return m.blend == scene::Material::Blend::Additive ? SNELL_ALPHA_ADDITIVE : SNELL_ALPHA_BLEND;
+}
+
+gpu::ObjectGpu object_gpu(const scene::Object& o, int texture_slot) {
   using T = scene::Material::Type;
   const scene::Material& m = o.material;
   gpu::ObjectGpu g{};
@@ -58,13 +65,14 @@ gpu::ObjectGpu object_gpu(const scene::Object& o) {
   const auto ior = metal_ior(m);
   g.ior_n = glm::vec4(float(ior[0].x), float(ior[1].x), float(ior[2].x), float(m.ior));
   g.ior_k = glm::vec4(float(ior[0].y), float(ior[1].y), float(ior[2].y), float(m.type == T::Opaque ? m.metallic : 0.0));
-  g.texture = glm::vec4(m.texture == "checker" ? 1.0f : 0.0f, float(m.texture_scale), float(m.transmission), 0.0f);
+  const int tex = m.texture.empty() ? SNELL_TEX_NONE : m.texture == "checker" ? SNELL_TEX_CHECKER : SNELL_TEX_IMAGE;
+  g.texture = glm::vec4(float(tex), float(m.texture_scale), float(m.transmission), float(m.alpha_cutoff));
   const int kind = m.type == T::Metal ? SNELL_MAT_METAL
                    : m.type == T::Mirror ? SNELL_MAT_MIRROR
                    : m.type == T::Glass ? SNELL_MAT_GLASS
                    : m.type == T::Transparent ? SNELL_MAT_TRANSPARENT
                                               : SNELL_MAT_OPAQUE;
-  g.kind = glm::ivec4(kind, 0, 0, 0);
+  g.kind = glm::ivec4(kind, tex == SNELL_TEX_IMAGE ? texture_slot : 0, alpha_handling(m), 0);
   return g;
 }
 

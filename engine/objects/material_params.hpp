@@ -10,7 +10,13 @@ namespace snell::objects {
 // seed's R0 table with Schlick (schlick and cg) or the exact conductor
 // Fresnel from the published complex indices (exact): f0 is always the R0
 // that Schlick uses, ior_n / ior_k the complex index per channel.
-gpu::ObjectGpu object_gpu(const scene::Object& o);
+// texture_slot: the object's image texture in the scene's sampler array (an
+// image path in material.texture), else ignored.
+gpu::ObjectGpu object_gpu(const scene::Object& o, int texture_slot = 0);
+
+// SNELL_ALPHA_*: how the object's passes treat its alpha (only transparent
+// objects have one; mask with alpha_to_coverage is coverage).
+int alpha_handling(const scene::Material& m);
 
 // The metal's R0 (the seed's table) and complex index per channel (R, G, B),
 // the scene's own [n, k] for custom.

@@ -1,11 +1,16 @@
 #include "engine/render/objects_module.hpp"
 #include "engine/core/error.hpp"
 #include "engine/objects/material_params.hpp"
+#include "engine/objects/blend_order.hpp"
 #include "engine/objects/mesh.hpp"
 #include "engine/render/external_states.hpp"
 #include "engine/render/graph_import.hpp"
 #include "engine/render/ibl.hpp"
 #include "engine/render/upload.hpp"
+#include "engine/image/ldr_read.hpp"
+
+#include <fmt/format.h>
+#include <glm/geometric.hpp>
 #include "passes/env_prefilter_pass.hpp"
 
 #include <algorithm>
@@ -58,15 +63,41 @@ ObjectsModule::ObjectsModule(const vk::Context& ctx, Executor& executor, const s
                              VkSampleCountFlagBits samples)
     : ctx_(ctx) {
   const std::string origin = scene.source.string();
+  // Image textures: one slot per distinct file, after the white stand-in.
+  const uint8_t white[4] = {255, 255, 255, 255};
+  auto upload_texture = [&](const image::Rgba8Image& img, const std::string& name) {
+    vk::ImageSpec spec{VK_FORMAT_R8G8B8A8_SRGB, img.width, img.height, 1, 1, VK_SAMPLE_COUNT_1_BIT, false,
+                       VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT};
+    textures_.emplace_back(ctx, spec, name);
+    upload_image(ctx, executor, textures_.back(), img.rgba.data(), img.rgba.size(), kSampledInFragment);
+  };
+  upload_texture(image::Rgba8Image{1, 1, {white, white + 4}}, "texture_white");
+  std::vector<std::string> paths;
+  auto slot_of = [&](size_t i) -> int {
+    const std::string& p = scene.objects[i].material.texture;
+    if (p.empty() || p == "checker") return 0;
+    for (size_t k = 0; k < paths.size(); ++k)
+      if (paths[k] == p) return int(k + 1);
+    if (paths.size() + 1 >= SNELL_MAX_TEXTURES)
+      bad_input("{}: objects.{}.material.texture = \"{}\": more than {} image textures in one scene", origin, i, p,
+                SNELL_MAX_TEXTURES - 1);
+    paths.push_back(p);
+    upload_texture(image::read_ldr_rgba8(p), fmt::format("texture {}", paths.size()));
+    return int(paths.size());
+  };
+
   std::vector<objects::Vertex> vertices;
   std::vector<uint32_t> indices;
   std::vector<gpu::ObjectGpu> gpu;
   for (size_t i = 0; i < scene.objects.size(); ++i) {
     const auto& o = scene.objects[i];
     const objects::Mesh m = mesh_of(o, origin, i);
-    gpu.push_back(objects::object_gpu(o));
-    draws_.push_back({uint32_t(indices.size()), uint32_t(m.indices.size()), int32_t(vertices.size()), uint32_t(i),
-                      gpu.back().kind.x});
+    gpu.push_back(objects::object_gpu(o, slot_of(i)));
+    const passes::ObjectDraw d{uint32_t(indices.size()), uint32_t(m.indices.size()), int32_t(vertices.size()),
+                               uint32_t(i), {gpu.back().kind.x, gpu.back().kind.z}, uint32_t(gpu.back().kind.y)};
+    const bool blended = d.key.second == SNELL_ALPHA_BLEND || d.key.second == SNELL_ALPHA_ADDITIVE;
+    (blended ? blend_draws_ : opaque_draws_).push_back(d);
+    if (blended) blend_centres_.push_back(o.position);
     vertices.insert(vertices.end(), m.vertices.begin(), m.vertices.end());
     indices.insert(indices.end(), m.indices.begin(), m.indices.end());
   }
@@ -88,19 +119,28 @@ ObjectsModule::ObjectsModule(const vk::Context& ctx, Executor& executor, const s
   brdf_lut_ = vk::Image(ctx, lut, "brdf_lut");
   upload_image(ctx, executor, brdf_lut_, table.data(), table.size() * sizeof(float), kSampledInFragment);
   trilinear_ = vk::make_sampler(ctx, "prefiltered trilinear", VK_FILTER_LINEAR, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE);
+  texture_sampler_ = vk::make_sampler(ctx, "object textures", VK_FILTER_LINEAR, VK_SAMPLER_ADDRESS_MODE_REPEAT);
   const auto& tq = scene.techniques;
-  std::vector<int> kinds;
-  for (const auto& d : draws_)
-    if (std::find(kinds.begin(), kinds.end(), d.kind) == kinds.end()) kinds.push_back(d.kind);
-  pass_ = std::make_unique<passes::ObjectsPass>(ctx, uint32_t(tq.fresnel), uint32_t(scene.environment.parameterization),
-                                                samples, kinds);
+  auto keys_of = [](const std::vector<passes::ObjectDraw>& draws) {
+    std::vector<passes::ObjectPipelineKey> keys;
+    for (const auto& d : draws)
+      if (std::find(keys.begin(), keys.end(), d.key) == keys.end()) keys.push_back(d.key);
+    return keys;
+  };
+  using Stage = passes::ObjectsPass::Stage;
+  const auto fresnel = uint32_t(tq.fresnel), param = uint32_t(scene.environment.parameterization);
+  // The opaque pass runs even with no opaque objects: it clears the depth the
+  // blended ones test against (one pipeline, no draws).
+  auto opaque_keys = keys_of(opaque_draws_);
+  if (opaque_keys.empty()) opaque_keys.push_back({SNELL_MAT_OPAQUE, SNELL_ALPHA_OPAQUE});
+  opaque_pass_ = std::make_unique<passes::ObjectsPass>(ctx, Stage::Opaque, fresnel, param, samples, opaque_keys);
+  if (!blend_draws_.empty())
+    blend_pass_ = std::make_unique<passes::ObjectsPass>(ctx, Stage::Blend, fresnel, param, samples, keys_of(blend_draws_));
 }
 
 ObjectsModule::~ObjectsModule() = default;
 
-ObjectsModule::Output ObjectsModule::add(graph::Graph& g, const passes::SceneInputs& in,
-                                         const passes::ViewInputs& view, graph::ImageHandle hdr,
-                                         graph::ImageHandle depth) const {
+passes::ObjectInputs ObjectsModule::import(graph::Graph& g) const {
   passes::ObjectInputs o;
   o.objects = import_owned(g, "objects", objects_, kHostWritten, {});
   o.vertices = import_owned(g, "object_vertices", vertices_, kHostWritten, {});
@@ -108,9 +148,28 @@ ObjectsModule::Output ObjectsModule::add(graph::Graph& g, const passes::SceneInp
   o.ibl = import_owned(g, "ibl_uniforms", ibl_, kHostWritten, {});
   o.prefiltered = import_owned(g, "environment_prefiltered", prefiltered_, kSampledInFragment, kSampledInFragment);
   o.brdf_lut = import_owned(g, "brdf_lut", brdf_lut_, kSampledInFragment, kSampledInFragment);
+  for (size_t i = 0; i < textures_.size(); ++i)
+    o.textures.push_back(import_owned(g, fmt::format("object_texture{}", i), textures_[i], kSampledInFragment,
+                                      kSampledInFragment));
   o.prefiltered_sampler = trilinear_.get();
-  const auto out = pass_->add(g, in, view, o, draws_, hdr, depth);
+  o.texture_sampler = texture_sampler_.get();
+  return o;
+}
+
+ObjectsModule::Output ObjectsModule::add_opaque(graph::Graph& g, const passes::SceneInputs& in,
+                                                const passes::ViewInputs& view, graph::ImageHandle hdr,
+                                                graph::ImageHandle depth) const {
+  const auto out = opaque_pass_->add(g, in, view, import(g), opaque_draws_, hdr, depth);
   return {out.hdr, out.depth};
+}
+
+graph::ImageHandle ObjectsModule::add_blended(graph::Graph& g, const passes::SceneInputs& in,
+                                              const passes::ViewInputs& view, const glm::dvec3& eye,
+                                              graph::ImageHandle hdr, graph::ImageHandle depth,
+                                              std::optional<graph::ImageHandle> resolve_into) const {
+  std::vector<passes::ObjectDraw> ordered;
+  for (const size_t i : objects::back_to_front(blend_centres_, eye)) ordered.push_back(blend_draws_[i]);
+  return blend_pass_->add(g, in, view, import(g), ordered, hdr, depth, resolve_into).hdr;
 }
 
 } // namespace snell::render

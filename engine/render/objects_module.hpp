@@ -1,8 +1,10 @@
 #pragma once
 // The objects technique: asked whether a scene needs it (it has objects), it
-// builds what the scene's objects need once (meshes, the objects buffer, the
-// image-based lighting: prefiltered cube, BRDF table, irradiance) and
-// declares their passes each frame. A scene without objects builds none of it.
+// builds what the scene's objects need once (meshes, the objects buffer,
+// textures, the image-based lighting: prefiltered cube, BRDF table,
+// irradiance) and declares their passes each frame: objects_opaque first,
+// objects_blend (only when some object blends) after the background. A scene
+// without objects builds none of it.
 #include "engine/render/env_cube.hpp"
 #include "engine/render/executor.hpp"
 #include "engine/scene/scene.hpp"
@@ -10,7 +12,10 @@
 #include "passes/objects_pass.hpp"
 
 #include <memory>
+#include <optional>
 #include <vector>
+
+#include <glm/vec3.hpp>
 
 namespace snell::render {
 
@@ -25,9 +30,16 @@ public:
   struct Output {
     graph::ImageHandle hdr, depth;
   };
-  // Draws the opaque objects into hdr (the geometry's target) and depth.
-  Output add(graph::Graph& g, const passes::SceneInputs& in, const passes::ViewInputs& view, graph::ImageHandle hdr,
-             graph::ImageHandle depth) const;
+  // Draws the objects that are not blended into hdr (the geometry's target)
+  // and depth (cleared when there are none).
+  Output add_opaque(graph::Graph& g, const passes::SceneInputs& in, const passes::ViewInputs& view,
+                    graph::ImageHandle hdr, graph::ImageHandle depth) const;
+  bool has_blended() const { return !blend_draws_.empty(); }
+  // The blended objects over everything, back to front from `eye`; resolves
+  // into resolve_into when given. Returns the final HDR image.
+  graph::ImageHandle add_blended(graph::Graph& g, const passes::SceneInputs& in, const passes::ViewInputs& view,
+                                 const glm::dvec3& eye, graph::ImageHandle hdr, graph::ImageHandle depth,
+                                 std::optional<graph::ImageHandle> resolve_into) const;
 
   // The prefiltered cube's mips (mip m: roughness m / (mips - 1)) and its face size.
   static constexpr uint32_t kPrefilterMips = 5;
@@ -37,12 +49,15 @@ public:
   const vk::Image& prefiltered() const { return prefiltered_; }
 
 private:
+  passes::ObjectInputs import(graph::Graph& g) const;
   const vk::Context& ctx_;
   vk::Buffer vertices_, indices_, objects_, ibl_;
   vk::Image prefiltered_, brdf_lut_;
-  vk::UniqueSampler trilinear_;
-  std::vector<passes::ObjectDraw> draws_;
-  std::unique_ptr<passes::ObjectsPass> pass_;
+  std::vector<vk::Image> textures_;  // [0] is a 1x1 white stand-in for unused slots
+  vk::UniqueSampler trilinear_, texture_sampler_;
+  std::vector<passes::ObjectDraw> opaque_draws_, blend_draws_;
+  std::vector<glm::dvec3> blend_centres_;  // world-space centre of each blended draw
+  std::unique_ptr<passes::ObjectsPass> opaque_pass_, blend_pass_;
 };
 
 // Builds the GGX-prefiltered cube of `environment` (a cube sampled in

@@ -246,7 +246,7 @@ FrameGraph Renderer::build_frame(double t, bool capture, const std::optional<Dis
   };
   if (objects_) {
     geometry_targets();
-    const auto o = objects_->add(g, in, vin, *target, *depth);
+    const auto o = objects_->add_opaque(g, in, vin, *target, *depth);
     target = o.hdr, depth = o.depth;
   }
   if (scene_.water.enabled) {
@@ -277,9 +277,16 @@ FrameGraph Renderer::build_frame(double t, bool capture, const std::optional<Dis
       target = water.hdr, depth = water.depth;
     }
   }
-  // The background behind whatever was drawn, or everywhere.
-  if (target) hdr = background_pass_->add_behind(g, in, vin, *target, *depth, msaa ? std::optional(hdr) : std::nullopt);
-  else hdr = background_pass_->add(g, in, vin, hdr);
+  // The background behind whatever was drawn, or everywhere; then blended
+  // objects over it all. The last of them resolves the samples into hdr.
+  const bool blended = objects_ && objects_->has_blended();
+  const auto resolve = [&](bool last) { return msaa && last ? std::optional(hdr) : std::nullopt; };
+  if (target) {
+    const auto behind = background_pass_->add_behind(g, in, vin, *target, *depth, resolve(!blended));
+    hdr = blended ? objects_->add_blended(g, in, vin, view.camera.position, behind, *depth, resolve(true)) : behind;
+  } else {
+    hdr = background_pass_->add(g, in, vin, hdr);
+  }
   const auto uniforms = make_frame_uniforms(scene_, layout);
   std::memcpy(uniforms_.mapped(), &uniforms, sizeof(uniforms));
   const auto view_uniforms = make_view_uniforms(view);

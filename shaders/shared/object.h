@@ -12,6 +12,20 @@ namespace snell::gpu {
 
 #define SNELL_OBJECTS_BINDING 6
 #define SNELL_IBL_BINDING 9
+#define SNELL_TEXTURES_BINDING 10
+#define SNELL_MAX_TEXTURES 16  // image textures per scene (each draw binds its own)
+
+// ObjectGpu.texture.x
+#define SNELL_TEX_NONE 0
+#define SNELL_TEX_CHECKER 1
+#define SNELL_TEX_IMAGE 2
+
+// How a pipeline treats alpha (a specialization constant of the object passes)
+#define SNELL_ALPHA_OPAQUE 0    // ignored
+#define SNELL_ALPHA_MASK 1      // cut below the cutoff
+#define SNELL_ALPHA_COVERAGE 2  // alpha to coverage (MSAA)
+#define SNELL_ALPHA_BLEND 3     // premultiplied "over", after the opaque geometry
+#define SNELL_ALPHA_ADDITIVE 4  // added, after the opaque geometry
 
 // ObjectGpu.kind.x
 #define SNELL_MAT_OPAQUE 0
@@ -27,8 +41,8 @@ struct ObjectGpu {
   vec4 f0;            // rgb: reflectance at normal incidence (Schlick); w: GGX perceptual roughness
   vec4 ior_n;         // rgb: n per channel (metals, exact conductor Fresnel); w: dielectric ior (glass)
   vec4 ior_k;         // rgb: k per channel; w: metallic (opaque)
-  vec4 texture;       // x: 0 none, 1 checker; y: checker squares across [0, 1]; z: transmission (glass)
-  ivec4 kind;         // x: SNELL_MAT_*
+  vec4 texture;       // x: SNELL_TEX_*; y: checker squares across [0, 1]; z: transmission (glass); w: alpha cutoff
+  ivec4 kind;         // x: SNELL_MAT_*; y: image texture slot (the host binds it); z: SNELL_ALPHA_*
 };
 
 // Diffuse irradiance as 9 spherical-harmonic coefficients (Ramamoorthi &

@@ -1,6 +1,6 @@
 // Golden images (the default scene with sines and Gerstner waves, the FFT
 // ocean, an EXR lat-long environment, the metals scene with Schlick and with
-// the exact conductor Fresnel), stored per device under
+// the exact conductor Fresnel, the transparency scene at 4x MSAA), stored per device under
 // tests/golden/<device-key>/. Regenerate with `cmake --build build --target
 // update-golden` (runs this test with SNELL_UPDATE_GOLDEN=1).
 // Tolerances (linear radiance), same device: max |diff| <= 0.05, at most 0.1%
@@ -92,6 +92,9 @@ TEST_F(GoldenTest, FftOcean) {
 TEST_F(GoldenTest, Metals) { check_golden(ctx(), "metals-160x90", {}, SNELL_SOURCE_DIR "/scenes/metals.json"); }
 TEST_F(GoldenTest, MetalsExactFresnel) {
   check_golden(ctx(), "metals-exact-160x90", {"techniques.fresnel=exact"}, SNELL_SOURCE_DIR "/scenes/metals.json");
+}
+TEST_F(GoldenTest, Transparency) {
+  check_golden(ctx(), "transparency-160x90", {}, SNELL_SOURCE_DIR "/scenes/transparency.json");
 }
 TEST_F(GoldenTest, ExrLatLongEnvironment) {
   if (assets_dir_or_empty().empty()) SNELL_ASSETS_MISSING("shared assets not found (set SNELL_ASSETS_DIR)");

@@ -1,0 +1,52 @@
+#include "engine/image/ldr_read.hpp"
+
+#include "engine/core/error.hpp"
+
+#include <climits>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <string>
+
+// One private copy of stb_image (tinygltf brings its own).
+#define STB_IMAGE_STATIC
+#define STB_IMAGE_IMPLEMENTATION
+#define STBI_NO_STDIO
+#define STBI_NO_HDR  // HDR environments go through OpenEXR
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wunused-function"
+#include <stb_image.h>
+#pragma GCC diagnostic pop
+
+namespace snell::image {
+
+Rgba8Image decode_ldr_rgba8(const uint8_t* data, size_t size, const std::string& origin) {
+  if (size == 0) bad_input("{}: empty image data", origin);
+  if (size > size_t(INT_MAX)) bad_input("{}: {} bytes of image data is more than stb_image reads", origin, size);
+  int w = 0, h = 0, comp = 0;
+  if (!stbi_info_from_memory(data, int(size), &w, &h, &comp))
+    bad_input("{}: not a readable image ({})", origin, stbi_failure_reason());
+  if (w <= 0 || h <= 0 || uint32_t(w) > kMaxTextureSide || uint32_t(h) > kMaxTextureSide ||
+      uint64_t(w) * uint64_t(h) > kMaxTexturePixels)
+    bad_input("{}: image of {} x {} pixels is over the texture limits ({} a side, {} pixels)", origin, w, h,
+              kMaxTextureSide, kMaxTexturePixels);
+  stbi_uc* pixels = stbi_load_from_memory(data, int(size), &w, &h, &comp, 4);
+  if (!pixels) bad_input("{}: broken image ({})", origin, stbi_failure_reason());
+  Rgba8Image out;
+  out.width = uint32_t(w);
+  out.height = uint32_t(h);
+  out.rgba.assign(pixels, pixels + size_t(w) * size_t(h) * 4);
+  stbi_image_free(pixels);
+  return out;
+}
+
+Rgba8Image read_ldr_rgba8(const std::filesystem::path& file) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(file, ec)) bad_input("{}: texture file not found", file.string());
+  std::ifstream in(file, std::ios::binary);
+  if (!in) bad_input("{}: cannot open texture file", file.string());
+  const std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return decode_ldr_rgba8(bytes.data(), bytes.size(), file.string());
+}
+
+} // namespace snell::image
