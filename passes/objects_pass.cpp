@@ -49,7 +49,8 @@ ObjectsPass::ObjectsPass(const vk::Context& ctx, Stage stage, uint32_t fresnel, 
     d.vertex_attributes = {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, uint32_t(offsetof(V, position))},
                            {1, 0, VK_FORMAT_R32G32B32_SFLOAT, uint32_t(offsetof(V, normal))},
                            {2, 0, VK_FORMAT_R32G32_SFLOAT, uint32_t(offsetof(V, uv))},
-                           {3, 0, VK_FORMAT_R32G32B32A32_SFLOAT, uint32_t(offsetof(V, tangent))}};
+                           {3, 0, VK_FORMAT_R32G32B32A32_SFLOAT, uint32_t(offsetof(V, tangent))},
+                           {4, 0, VK_FORMAT_R32G32B32A32_SFLOAT, uint32_t(offsetof(V, color))}};
     d.color_formats = {BackgroundPass::kHdrFormat};
     d.depth_format = kSceneDepthFormat;
     d.samples = samples;

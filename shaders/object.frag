@@ -34,6 +34,8 @@ layout(location = 0) in vec3 world_pos;
 layout(location = 1) in vec3 world_normal;
 layout(location = 2) in vec2 uv;
 layout(location = 3) flat in int object;
+layout(location = 4) in vec4 vertex_color;
+layout(location = 5) in vec4 world_tangent;
 layout(location = 0) out vec4 radiance;
 
 // The environment along a mirror direction: environment.parameterization's map.
@@ -50,8 +52,8 @@ void main() {
   const float nv = clamp(dot(n, v), 1e-4, 1.0);
   const vec3 r = reflect(-v, n);
   const int kind = kKind;
-  vec3 albedo = o.base_color.rgb;
-  float alpha = o.base_color.a;
+  vec3 albedo = o.base_color.rgb * vertex_color.rgb;
+  float alpha = o.base_color.a * vertex_color.a;
   if (o.texture.x > 1.5) {  // image
     const vec4 t = texture(object_texture, uv);
     albedo *= t.rgb;

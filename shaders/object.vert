@@ -12,11 +12,14 @@ layout(location = 0) in vec3 in_position;
 layout(location = 1) in vec3 in_normal;
 layout(location = 2) in vec2 in_uv;
 layout(location = 3) in vec4 in_tangent;
+layout(location = 4) in vec4 in_color;
 
 layout(location = 0) out vec3 world_pos;
 layout(location = 1) out vec3 world_normal;
 layout(location = 2) out vec2 uv;
 layout(location = 3) flat out int object;
+layout(location = 4) out vec4 color;
+layout(location = 5) out vec4 world_tangent;  // xyz, w: bitangent sign
 
 void main() {
   object = gl_InstanceIndex;
@@ -25,5 +28,7 @@ void main() {
   world_pos = w.xyz;
   world_normal = mat3(o.normal_model) * in_normal;
   uv = in_uv;
+  color = in_color;
+  world_tangent = vec4(mat3(o.model) * in_tangent.xyz, in_tangent.w * (determinant(mat3(o.model)) < 0.0 ? -1.0 : 1.0));
   gl_Position = view.view_proj * w;
 }

@@ -11,14 +11,15 @@
 
 namespace snell::objects {
 
-// Interleaved, 48 bytes: the pipelines' one vertex binding (object_pass.cpp).
+// Interleaved, 64 bytes: the pipelines' one vertex binding (objects_pass.cpp).
 struct Vertex {
   glm::vec3 position;  // object space (m)
   glm::vec3 normal;    // unit
   glm::vec2 uv;
   glm::vec4 tangent;   // xyz unit, w = bitangent sign (glTF convention)
+  glm::vec4 color{1.0f};  // linear RGBA (glTF COLOR_0), multiplies the base colour
 };
-static_assert(sizeof(Vertex) == 48);
+static_assert(sizeof(Vertex) == 64);
 
 struct Mesh {
   std::vector<Vertex> vertices;

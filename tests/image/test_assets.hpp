@@ -36,11 +36,4 @@ struct TempDir {
 
 } // namespace snell::image::test
 
-// Skips the test (with the path in the message) when an assets folder is
-// missing; fails it instead under SNELL_REQUIRE_ASSETS=1 (CI).
-#define SNELL_REQUIRE_ASSET_DIR(dir)                                                              \
-  do {                                                                                            \
-    if (!std::filesystem::is_directory(dir))                                                      \
-      SNELL_ASSETS_MISSING("shared assets folder missing: "                                       \
-                           << (dir).string() << " (set SNELL_ASSETS_DIR or the CMake cache var SNELL_ASSETS_DIR)"); \
-  } while (0)
+

@@ -7,6 +7,7 @@
 // file>" (exit 2): a crash, hang, abort or stray exception fails the file.
 #include "engine/image/exr_write.hpp"
 #include "test_assets.hpp"
+#include "tests/support/probe_process.hpp"
 
 #include <fstream>
 #include <random>
@@ -31,95 +32,8 @@
 namespace fs = std::filesystem;
 
 namespace {
-
-struct ProbeResult {
-  bool exited = false;
-  int exit_code = -1;
-  int signal = 0;
-  bool timed_out = false;
-  bool over_memory = false;  // resident set over the cap (sanitized builds)
-  std::string output;
-  double seconds = 0;
-  long max_rss_kb = 0;
-};
-
-#if defined(__SANITIZE_ADDRESS__)
-#define SNELL_SANITIZED 1
-// Resident set of a process from /proc/<pid>/statm (pages), in bytes; 0 if unreadable.
-double resident_bytes(pid_t pid) {
-  std::ifstream f("/proc/" + std::to_string(pid) + "/statm");
-  double size = 0, resident = 0;
-  if (!(f >> size >> resident)) return 0;
-  return resident * double(sysconf(_SC_PAGESIZE));
-}
-#endif
-
-ProbeResult run_probe(const fs::path& file, double timeout_s, rlim_t mem_bytes) {
-  ProbeResult r;
-  int fds[2];
-  if (pipe(fds) != 0) {
-    r.output = "pipe failed";
-    return r;
-  }
-  const std::string probe = SNELL_EXR_PROBE, arg = file.string();
-  const auto t0 = std::chrono::steady_clock::now();
-  const pid_t pid = fork();
-  if (pid == 0) {
-#ifndef SNELL_SANITIZED
-    const rlimit lim{mem_bytes, mem_bytes};
-    setrlimit(RLIMIT_AS, &lim);
-#endif
-    const rlimit core{0, 0};
-    setrlimit(RLIMIT_CORE, &core);
-    dup2(fds[1], STDOUT_FILENO);
-    dup2(fds[1], STDERR_FILENO);
-    close(fds[0]);
-    close(fds[1]);
-    execl(probe.c_str(), probe.c_str(), arg.c_str(), static_cast<char*>(nullptr));
-    _exit(127);
-  }
-  close(fds[1]);
-  fcntl(fds[0], F_SETFL, O_NONBLOCK);
-  int status = 0;
-  rusage ru{};
-  char buf[4096];
-  for (;;) {
-    ssize_t n;
-    while ((n = read(fds[0], buf, sizeof buf)) > 0) r.output.append(buf, size_t(n));
-    const pid_t w = wait4(pid, &status, WNOHANG, &ru);
-    if (w == pid) break;
-    const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-#ifdef SNELL_SANITIZED
-    if (resident_bytes(pid) > double(mem_bytes)) {
-      r.over_memory = true;
-      kill(pid, SIGKILL);
-      wait4(pid, &status, 0, &ru);
-      break;
-    }
-#endif
-    if (el > timeout_s) {
-      r.timed_out = true;
-      kill(pid, SIGKILL);
-      wait4(pid, &status, 0, &ru);
-      break;
-    }
-    pollfd p{fds[0], POLLIN, 0};
-    poll(&p, 1, 5);
-  }
-  ssize_t n;
-  while ((n = read(fds[0], buf, sizeof buf)) > 0) r.output.append(buf, size_t(n));
-  close(fds[0]);
-  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  r.max_rss_kb = ru.ru_maxrss;
-  if (!r.timed_out && WIFEXITED(status)) {
-    r.exited = true;
-    r.exit_code = WEXITSTATUS(status);
-  } else if (WIFSIGNALED(status)) {
-    r.signal = WTERMSIG(status);
-  }
-  while (!r.output.empty() && (r.output.back() == '\n' || r.output.back() == '\r')) r.output.pop_back();
-  return r;
-}
+using snell::test::ProbeResult;
+using snell::test::run_probe;
 
 // Checks one probe result; returns "" when fine, else what is wrong.
 std::string judge(const fs::path& file, const ProbeResult& r) {
@@ -149,15 +63,8 @@ TEST(ExrDamaged, EveryFileLoadsOrFailsCleanly) {
   ASSERT_GT(files.size(), 100u) << "expected 170+ files in " << dir;
 
   // Two children at a time (the machine has 2 cores).
-  std::vector<ProbeResult> results(files.size());
-  std::atomic<size_t> next{0};
-  auto worker = [&] {
-    for (size_t i; (i = next++) < files.size();) results[i] = run_probe(files[i], kTimeout, kMem);
-  };
   const auto t0 = std::chrono::steady_clock::now();
-  std::thread t1(worker), t2(worker);
-  t1.join();
-  t2.join();
+  const std::vector<ProbeResult> results = snell::test::run_probes(SNELL_EXR_PROBE, files, kTimeout, kMem);
   const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   size_t loaded = 0, errors = 0, slowest = 0, biggest = 0;
@@ -180,7 +87,7 @@ TEST(ExrDamaged, SharedEnvMapsLoadInTheProbe) {
   size_t n = 0;
   for (const auto& e : fs::directory_iterator(dir)) {
     if (e.path().extension() != ".exr") continue;
-    const ProbeResult r = run_probe(e.path(), kTimeout, kMem);
+    const ProbeResult r = run_probe(SNELL_EXR_PROBE, e.path(), kTimeout, kMem);
     EXPECT_EQ(judge(e.path(), r), "");
     EXPECT_EQ(r.exit_code, 0) << e.path() << ": " << r.output;
     ++n;
@@ -192,7 +99,7 @@ TEST(ExrDamaged, ProbeHarnessDetectsFailures) {
   // The harness itself must be able to fail: a missing file is an error
   // naming the file, and a child that hangs is reported as timed out.
   const fs::path missing = fs::temp_directory_path() / "snell_missing_probe_input.exr";
-  const ProbeResult r = run_probe(missing, kTimeout, kMem);
+  const ProbeResult r = run_probe(SNELL_EXR_PROBE, missing, kTimeout, kMem);
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(judge(missing, r), "");
   EXPECT_NE(judge(fs::path("other_name.exr"), r), "");
@@ -233,14 +140,7 @@ TEST(ExrDamaged, RandomByteFlipsOfValidFilesFailCleanly) {
     files.push_back(tmp.path / ("mutant_" + std::to_string(i) + "_" + sources[size_t(i) % sources.size()].first));
     std::ofstream(files.back(), std::ios::binary).write(bytes.data(), std::streamsize(bytes.size()));
   }
-  std::vector<ProbeResult> results(files.size());
-  std::atomic<size_t> next{0};
-  auto worker = [&] {
-    for (size_t i; (i = next++) < files.size();) results[i] = run_probe(files[i], kTimeout, kMem);
-  };
-  std::thread t1(worker), t2(worker);
-  t1.join();
-  t2.join();
+  const std::vector<ProbeResult> results = snell::test::run_probes(SNELL_EXR_PROBE, files, kTimeout, kMem);
   size_t loaded = 0;
   double slowest = 0;
   for (size_t i = 0; i < files.size(); ++i) {

@@ -1,0 +1,114 @@
+// The loader on small files written here: the node hierarchy's transforms,
+// flat normals when none are given, strips expanded, and each kind of bad
+// reference refused with a message naming the file and the object.
+#include "engine/core/error.hpp"
+#include "engine/gltf/gltf_model.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <cstring>
+#include <string>
+
+namespace snell::gltf {
+namespace {
+using json = nlohmann::json;
+
+std::string base64(const std::vector<uint8_t>& b) {
+  static const char* k = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  for (size_t i = 0; i < b.size(); i += 3) {
+    const uint32_t v = (uint32_t(b[i]) << 16) | (i + 1 < b.size() ? uint32_t(b[i + 1]) << 8 : 0) |
+                       (i + 2 < b.size() ? uint32_t(b[i + 2]) : 0);
+    out += k[(v >> 18) & 63];
+    out += k[(v >> 12) & 63];
+    out += i + 1 < b.size() ? k[(v >> 6) & 63] : '=';
+    out += i + 2 < b.size() ? k[v & 63] : '=';
+  }
+  return out;
+}
+
+// One triangle (0,0,0), (1,0,0), (0,1,0) with no normals, as a glTF document.
+json triangle_doc() {
+  std::vector<uint8_t> bytes(36);
+  const float p[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+  std::memcpy(bytes.data(), p, 36);
+  return json::parse(R"({
+    "asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}],
+    "nodes": [{"children": [1], "translation": [10, 0, 0]}, {"mesh": 0, "scale": [2, 2, 2]}],
+    "meshes": [{"primitives": [{"attributes": {"POSITION": 0}}]}],
+    "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3",
+                   "min": [0, 0, 0], "max": [1, 1, 0]}],
+    "bufferViews": [{"buffer": 0, "byteLength": 36}],
+    "buffers": [{"byteLength": 36, "uri": "data:application/octet-stream;base64,)" + base64(bytes) + R"("}]
+  })");
+}
+
+Model load(const json& doc) {
+  const std::string text = doc.dump();
+  return load_gltf_memory(reinterpret_cast<const uint8_t*>(text.data()), text.size(), false, "t.gltf", {});
+}
+std::string error_of(const json& doc) {
+  try {
+    load(doc);
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "(loaded)";
+}
+
+TEST(GltfLoad, HierarchyTransformsAndFlatNormals) {
+  const Model m = load(triangle_doc());
+  ASSERT_EQ(m.primitives.size(), 1u);
+  const auto& mesh = m.primitives[0].mesh;
+  ASSERT_EQ(mesh.indices.size(), 3u);
+  // Parent translation (10, 0, 0) after the child's scale 2.
+  EXPECT_EQ(glm::vec3(mesh.vertices[1].position), glm::vec3(12, 0, 0));
+  EXPECT_EQ(glm::vec3(mesh.vertices[2].position), glm::vec3(10, 2, 0));
+  for (const auto& v : mesh.vertices) EXPECT_NEAR(v.normal.z, 1.0f, 1e-6);  // counter-clockwise: +Z
+}
+
+TEST(GltfLoad, BadReferencesNameTheFileAndTheObject) {
+  auto with = [](auto edit) {
+    json d = triangle_doc();
+    edit(d);
+    return error_of(d);
+  };
+  auto has = [](const std::string& m, const std::string& part) {
+    EXPECT_NE(m.find("t.gltf"), std::string::npos) << m;
+    EXPECT_NE(m.find(part), std::string::npos) << m;
+  };
+  has(with([](json& d) { d["accessors"][0]["count"] = 4; }), "");  // past the view: tinygltf or snell
+  has(with([](json& d) { d["nodes"][1]["children"] = {0}; }), "cycle");
+  has(with([](json& d) { d["nodes"][1]["mesh"] = 7; }), "mesh 7");
+  has(with([](json& d) {
+        d["meshes"][0]["primitives"][0]["indices"] = 1;
+        d["accessors"].push_back({{"bufferView", 1}, {"componentType", 5121}, {"count", 3}, {"type", "SCALAR"}});
+        d["bufferViews"].push_back({{"buffer", 1}, {"byteLength", 3}});
+        d["buffers"].push_back({{"byteLength", 3}, {"uri", "data:application/octet-stream;base64,AAEF"}});
+      }),
+      "index 2 = 5 is out of range");
+  has(with([](json& d) { d["nodes"][0]["rotation"] = {0, 0, 0, 0}; }), "unit quaternion");
+  has(with([](json& d) { d["extensionsRequired"] = {"KHR_draco_mesh_compression"}; d["extensionsUsed"] = {"KHR_draco_mesh_compression"}; }),
+      "KHR_draco_mesh_compression");
+  has(with([](json& d) { d["buffers"][0]["uri"] = "$(touch /tmp/snell_pwned).bin"; }), "");
+  EXPECT_FALSE(std::filesystem::exists("/tmp/snell_pwned")) << "a URI was expanded by a shell";
+}
+
+TEST(GltfLoad, StripsAreExpandedKeepingTheWinding) {
+  json d = triangle_doc();
+  std::vector<uint8_t> bytes(48);
+  const float p[12] = {0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0};
+  std::memcpy(bytes.data(), p, 48);
+  d["buffers"][0] = {{"byteLength", 48}, {"uri", "data:application/octet-stream;base64," + base64(bytes)}};
+  d["bufferViews"][0]["byteLength"] = 48;
+  d["accessors"][0]["count"] = 4;
+  d["accessors"][0]["max"] = {1, 1, 0};
+  d["meshes"][0]["primitives"][0]["mode"] = 5;  // triangle strip
+  const Model m = load(d);
+  ASSERT_EQ(m.primitives.at(0).mesh.indices.size(), 6u);
+  for (const auto& v : m.primitives[0].mesh.vertices) EXPECT_NEAR(v.normal.z, 1.0f, 1e-6) << "a strip triangle flipped";
+}
+
+} // namespace
+} // namespace snell::gltf
