@@ -24,6 +24,7 @@ find_package(glm REQUIRED)
 find_package(OpenEXR REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(TinyGLTF REQUIRED)
+find_package(JPEG REQUIRED)  # libjpeg-turbo: texture JPEGs (engine/image/jpeg_decode.hpp)
 find_path(STB_INCLUDE_DIR stb_image_write.h PATH_SUFFIXES stb REQUIRED)
 find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 

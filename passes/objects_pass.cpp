@@ -39,7 +39,11 @@ ObjectsPass::ObjectsPass(const vk::Context& ctx, Stage stage, uint32_t fresnel, 
                   {7, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, fs},
                   {8, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, fs},
                   {SNELL_IBL_BINDING, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, fs},
-                  {SNELL_TEXTURES_BINDING, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, fs}};
+                  {SNELL_TEXTURES_BINDING, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, fs},
+                  {SNELL_METAL_ROUGH_BINDING, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, fs},
+                  {SNELL_NORMAL_MAP_BINDING, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, fs},
+                  {SNELL_OCCLUSION_BINDING, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, fs},
+                  {SNELL_EMISSIVE_BINDING, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, fs}};
     // Vertex input, not pulling: the fixed-function fetch is the fast path
     // on GPUs, every mesh (analytic or glTF, repacked after its accessors
     // are checked) has this one layout, and on lavapipe the fetch compiles
@@ -66,8 +70,11 @@ ObjectsPass::ObjectsPass(const vk::Context& ctx, Stage stage, uint32_t fresnel, 
 }
 
 void ObjectsPass::push(const graph::PassResources& r, VkCommandBuffer cmd, const SceneInputs& in,
-                       const ViewInputs& view, const ObjectInputs& o, uint32_t texture) const {
-  vk::PushDescriptors()
+                       const ViewInputs& view, const ObjectInputs& o, const std::array<uint32_t, 5>& textures) const {
+  vk::PushDescriptors d;
+  for (uint32_t k = 0; k < 5; ++k)
+    d.sampled(SNELL_TEXTURES_BINDING + k, r.view(o.textures.at(textures[k])), o.texture_sampler);
+  d
       .uniform_buffer(0, r.buffer(in.uniforms))
       .uniform_buffer(SNELL_VIEW_BINDING, r.buffer(view.uniforms))
       .sampled(1, r.view(in.environment), in.linear_clamp)
@@ -76,7 +83,6 @@ void ObjectsPass::push(const graph::PassResources& r, VkCommandBuffer cmd, const
       .sampled(7, r.view(o.prefiltered), o.prefiltered_sampler)
       .sampled(8, r.view(o.brdf_lut), in.linear_clamp)
       .uniform_buffer(SNELL_IBL_BINDING, r.buffer(o.ibl))
-      .sampled(SNELL_TEXTURES_BINDING, r.view(o.textures.at(texture)), o.texture_sampler)
       .push(ctx_, cmd, pipelines_.front().second);  // one layout for every pipeline
 }
 
@@ -86,12 +92,12 @@ void ObjectsPass::draw(const graph::PassResources& r, VkCommandBuffer cmd, const
   const VkDeviceSize offset = 0;
   vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &offset);
   vkCmdBindIndexBuffer(cmd, r.buffer(o.indices), 0, VK_INDEX_TYPE_UINT32);
-  push(r, cmd, in, view, o, 0);
-  uint32_t pushed = 0;  // the texture slot bound now
+  std::array<uint32_t, 5> pushed{};  // the texture slots bound now
+  push(r, cmd, in, view, o, pushed);
   const vk::Pipeline* bound = nullptr;
   auto issue = [&](const ObjectDraw& dr, const vk::Pipeline& p) {
     if (&p != bound) vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.pipeline), bound = &p;
-    if (dr.texture != pushed) push(r, cmd, in, view, o, pushed = dr.texture);
+    if (dr.textures != pushed) push(r, cmd, in, view, o, pushed = dr.textures);
     vkCmdDrawIndexed(cmd, dr.index_count, 1, dr.first_index, dr.vertex_offset, dr.object);
   };
   if (stage_ == Stage::Opaque) {

@@ -18,6 +18,7 @@
 #include "engine/vk/pipeline.hpp"
 #include "passes/scene_inputs.hpp"
 
+#include <array>
 #include <optional>
 #include <utility>
 #include <vector>
@@ -45,7 +46,9 @@ struct ObjectDraw {
   int32_t vertex_offset = 0;
   uint32_t object = 0;  // entry in the objects buffer
   ObjectPipelineKey key{0, 0};
-  uint32_t texture = 0;  // slot in ObjectInputs::textures
+  // Slots in ObjectInputs::textures: base colour, metal-rough, normal,
+  // occlusion, emissive (bindings SNELL_TEXTURES_BINDING.. + 4); 0 = white.
+  std::array<uint32_t, 5> textures{};
 };
 
 class ObjectsPass {
@@ -68,7 +71,7 @@ private:
   void draw(const graph::PassResources& r, VkCommandBuffer cmd, const SceneInputs& in, const ViewInputs& view,
             const ObjectInputs& o, const std::vector<ObjectDraw>& draws) const;
   void push(const graph::PassResources& r, VkCommandBuffer cmd, const SceneInputs& in, const ViewInputs& view,
-            const ObjectInputs& o, uint32_t texture) const;
+            const ObjectInputs& o, const std::array<uint32_t, 5>& textures) const;
   const vk::Context& ctx_;
   Stage stage_;
   std::vector<std::pair<ObjectPipelineKey, vk::Pipeline>> pipelines_;

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # scripts/run-fuzz.sh LOADER [SECONDS]: fuzz one loader of untrusted input with
-# libFuzzer + ASan + UBSan (clang), LOADER = scene | exr, for SECONDS (default
+# libFuzzer + ASan + UBSan (clang), LOADER = scene | exr | gltf, for SECONDS (default
 # 60). Seeds: the project's own files (scenes/, tests/fuzz/seeds/<loader>/,
 # the golden EXRs it wrote) and, read-only at run time, the shared corpora in
 # ../shared/assets (or SNELL_ASSETS_DIR); none is copied into the repo. The
@@ -9,9 +9,9 @@
 # which ctest replays in every build (fuzz.<loader>_regressions).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-loader=${1:?usage: scripts/run-fuzz.sh scene|exr [SECONDS]}
+loader=${1:?usage: scripts/run-fuzz.sh scene|exr|gltf [SECONDS]}
 seconds=${2:-60}
-case "$loader" in scene|exr) ;; *) echo "run-fuzz: unknown loader '$loader' (scene, exr)" >&2; exit 2 ;; esac
+case "$loader" in scene|exr|gltf) ;; *) echo "run-fuzz: unknown loader '$loader' (scene, exr, gltf)" >&2; exit 2 ;; esac
 ./scripts/setup-deps.sh
 cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang-14 \
   -DCMAKE_CXX_COMPILER=clang++-14 -DSNELL_FUZZ=ON -DSNELL_BUILD_TESTS=OFF -DSNELL_BUILD_BENCH=OFF \
@@ -23,6 +23,8 @@ mkdir -p "$corpus" "tests/fuzz/regressions/$loader"
 seeds=()
 if [ "$loader" = scene ]; then
   seeds+=(scenes tests/fuzz/seeds/scene)
+elif [ "$loader" = gltf ]; then
+  for d in gltf-validator gltf-samples; do [ -d "$assets/$d" ] && seeds+=("$assets/$d"); done
 else
   seeds+=(tests/golden)
   [ -d "$assets/openexr-images" ] && seeds+=("$assets/openexr-images")

@@ -10,7 +10,7 @@ PACKAGES=(
   glslang-tools glslang-dev spirv-tools
   libglm-dev libglfw3-dev
   libopenexr-dev
-  libfmt-dev nlohmann-json3-dev libstb-dev libtinygltf-dev libcli11-dev
+  libfmt-dev nlohmann-json3-dev libstb-dev libjpeg-dev libtinygltf-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libvkfft-dev libfftw3-dev
   xvfb xauth

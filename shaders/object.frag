@@ -14,9 +14,13 @@ layout(binding = 1) uniform samplerCube env_cube;     // the environment (mirror
 layout(binding = 4) uniform sampler2D env_map;        // environment.parameterization's map (unread for the cube)
 layout(binding = 7) uniform samplerCube prefiltered;  // GGX-prefiltered environment, mip = roughness * (mips - 1)
 layout(binding = 8) uniform sampler2D brdf_lut;       // split sum (A, B): u = n.v, v = roughness
-// The draw's image texture (sRGB colour + alpha), pushed per draw: an array
-// indexed per object crashed lavapipe's shader compiler (LLVM 15, EarlyCSE).
-layout(binding = SNELL_TEXTURES_BINDING) uniform sampler2D object_texture;
+// The draw's textures, pushed per draw (an array indexed per object crashed
+// lavapipe's shader compiler, LLVM 15 EarlyCSE); white where the draw has none.
+layout(binding = SNELL_TEXTURES_BINDING) uniform sampler2D base_color_tex;
+layout(binding = SNELL_METAL_ROUGH_BINDING) uniform sampler2D metal_rough_tex;
+layout(binding = SNELL_NORMAL_MAP_BINDING) uniform sampler2D normal_tex;
+layout(binding = SNELL_OCCLUSION_BINDING) uniform sampler2D occlusion_tex;
+layout(binding = SNELL_EMISSIVE_BINDING) uniform sampler2D emissive_tex;
 #include "environment.glsl"
 #include "env_param.glsl"
 #include "object_shading.glsl"
@@ -46,16 +50,26 @@ vec3 mirrored_environment(vec3 dir) {
 
 void main() {
   const ObjectGpu o = objects[object];
-  vec3 n = normalize(world_normal);
   const vec3 v = normalize(view.camera_pos.xyz - world_pos);
-  if (dot(n, v) < 0.0) n = -n;  // a plane seen from below: its other side
+  vec3 n = normalize(world_normal);
+  const bool back = dot(n, v) < 0.0;  // a plane seen from below: its other side
+  if (back) n = -n;
+  const vec2 tuv = vec2(dot(o.uv_xform[0].xyz, vec3(uv, 1.0)), dot(o.uv_xform[1].xyz, vec3(uv, 1.0)));
+  if (o.maps.y > 0.5) {  // normal map, tangent space (glTF: +Y up in the image)
+    const vec3 t = normalize(world_tangent.xyz - n * dot(n, world_tangent.xyz));
+    const vec3 b = cross(normalize(world_normal), t) * world_tangent.w * (back ? -1.0 : 1.0);
+    vec3 tn = texture(normal_tex, tuv).xyz * 2.0 - 1.0;
+    tn.xy *= o.emissive.w;
+    const vec3 mapped = t * tn.x + b * tn.y + n * tn.z;
+    if (dot(mapped, mapped) > 1e-12) n = normalize(mapped);
+  }
   const float nv = clamp(dot(n, v), 1e-4, 1.0);
   const vec3 r = reflect(-v, n);
   const int kind = kKind;
   vec3 albedo = o.base_color.rgb * vertex_color.rgb;
   float alpha = o.base_color.a * vertex_color.a;
   if (o.texture.x > 1.5) {  // image
-    const vec4 t = texture(object_texture, uv);
+    const vec4 t = texture(base_color_tex, tuv);
     albedo *= t.rgb;
     alpha *= t.a;
   } else if (o.texture.x > 0.5) {  // checker
@@ -63,8 +77,17 @@ void main() {
     albedo *= ((c.x + c.y) & 1) == 0 ? 1.0 : 0.25;
   }
   if (kAlpha == SNELL_ALPHA_MASK && alpha < o.texture.w) discard;
-  const float roughness = o.f0.w;
+  float roughness = o.f0.w, metallic_map = 1.0;
+  if (o.maps.x > 0.5) {  // glTF metal-rough: G roughness, B metallic
+    const vec4 t = texture(metal_rough_tex, tuv);
+    roughness *= t.g;
+    metallic_map = t.b;
+  }
   const float a = max(roughness * roughness, 2e-3);
+  // Opaque (glTF metal-rough): the reflectance from this pixel's albedo and metalness.
+  const float metal_opaque = o.ior_k.w * metallic_map;
+  const vec3 f0_here = kind == SNELL_MAT_OPAQUE || kind == SNELL_MAT_TRANSPARENT ? mix(vec3(0.04), albedo, metal_opaque) : o.f0.rgb;
+  const float ao = o.maps.z > 0.0 ? 1.0 + o.maps.z * (texture(occlusion_tex, tuv).r - 1.0) : 1.0;
   // The reflectance at this view angle.
   vec3 f;
   if (kind == SNELL_MAT_METAL && kFresnel == 1)
@@ -75,7 +98,7 @@ void main() {
   else if (kind == SNELL_MAT_GLASS)
     f = vec3(fresnel_exact(nv, 1.0 / o.ior_n.w));
   else
-    f = schlick3(nv, o.f0.rgb);
+    f = schlick3(nv, f0_here);
 
   vec3 color;
   if (kind == SNELL_MAT_MIRROR || kind == SNELL_MAT_GLASS) {
@@ -87,10 +110,10 @@ void main() {
     const vec3 spec_env = textureLod(prefiltered, r, roughness * (mips - 1.0)).rgb * frame.env.x;
     const vec2 ab = textureLod(brdf_lut, vec2(nv, roughness), 0.0).rg;
     // Split sum: the Schlick weights A, B scale F0; the exact conductor uses F(n.v) instead.
-    const vec3 spec_weight = (kind == SNELL_MAT_METAL && kFresnel == 1) ? f * (ab.x + ab.y) : o.f0.rgb * ab.x + ab.y;
-    const float metallic = kind == SNELL_MAT_METAL ? 1.0 : o.ior_k.w;
+    const vec3 spec_weight = (kind == SNELL_MAT_METAL && kFresnel == 1) ? f * (ab.x + ab.y) : f0_here * ab.x + ab.y;
+    const float metallic = kind == SNELL_MAT_METAL ? 1.0 : metal_opaque;
     const vec3 diffuse = albedo * (1.0 - metallic) * (1.0 - f) * sh_irradiance(n) * frame.env.x / PI;
-    color = spec_weight * spec_env + diffuse;
+    color = ao * (spec_weight * spec_env + diffuse);
     // The sun: GGX with Smith visibility, carrying the disk's irradiance.
     const vec3 l = frame.sun_dir.xyz;
     const float nl = dot(n, l);
@@ -99,11 +122,12 @@ void main() {
       const float solid_angle = 2.0 * PI * (1.0 - frame.sun_color.w);
       const vec3 e_sun = frame.sun_color.rgb * frame.sun_dir.w * solid_angle * nl;
       const float aa = max(a, 0.02);  // the disk is not a point: no lobe narrower than it
-      const vec3 fs = schlick3(clamp(dot(v, h), 0.0, 1.0), kind == SNELL_MAT_METAL && kFresnel == 1 ? f : o.f0.rgb);
+      const vec3 fs = schlick3(clamp(dot(v, h), 0.0, 1.0), kind == SNELL_MAT_METAL && kFresnel == 1 ? f : f0_here);
       color += e_sun * (fs * ggx_d(clamp(dot(n, h), 0.0, 1.0), aa) * smith_visibility(nl, nv, aa) +
                         albedo * (1.0 - metallic) / PI);
     }
   }
+  color += o.emissive.rgb * (o.maps.w > 0.5 ? texture(emissive_tex, tuv).rgb : vec3(1.0));
   if (kAlpha == SNELL_ALPHA_BLEND) radiance = vec4(color * alpha, alpha);         // premultiplied over
   else if (kAlpha == SNELL_ALPHA_ADDITIVE) radiance = vec4(color * alpha, 0.0);   // adds, covers nothing
   else if (kAlpha == SNELL_ALPHA_COVERAGE) radiance = vec4(color, alpha);         // alpha -> sample mask

@@ -9,6 +9,7 @@
 #include "engine/core/error.hpp"
 
 #include <algorithm>
+#include <climits>
 #include <cmath>
 #include <fstream>
 #include <functional>
@@ -67,6 +68,14 @@ bool write_refused(std::string* err, const std::string&, const std::vector<unsig
 bool load_image(tinygltf::Image* image, const int index, std::string* err, std::string*, int, int,
                 const unsigned char* bytes, int size, void* user) {
   auto* io = static_cast<IoState*>(user);
+  if (image->bufferView >= 0) {
+    // tinygltf hands over a bufferView's bytes without checking that the view
+    // lies inside its buffer (found by fuzzing): decoded after parsing instead,
+    // from the checked view (decode_buffer_view_images).
+    image->width = image->height = 0;
+    image->image.clear();
+    return true;
+  }
   try {
     image::Rgba8Image img = image::decode_ldr_rgba8(bytes, size_t(std::max(size, 0)), fmt::format("image {}", index));
     if (io->total + img.rgba.size() > io->limits.max_total_bytes)
@@ -86,6 +95,28 @@ bool load_image(tinygltf::Image* image, const int index, std::string* err, std::
     image->width = image->height = 0;
     image->image.clear();
     return true;
+  }
+}
+
+// Images stored in buffer views, decoded from the checked view (see load_image).
+void decode_buffer_view_images(tinygltf::Model& g, IoState& io) {
+  for (size_t i = 0; i < g.images.size(); ++i) {
+    tinygltf::Image& im = g.images[i];
+    if (im.bufferView < 0) continue;
+    const std::string ctx = fmt::format("{}: image {}", io.origin, i);
+    if (size_t(im.bufferView) >= g.bufferViews.size())
+      bad_input("{}: bufferView {} does not exist ({} in the file)", ctx, im.bufferView, g.bufferViews.size());
+    const tinygltf::BufferView& v = g.bufferViews[size_t(im.bufferView)];
+    if (v.buffer < 0 || size_t(v.buffer) >= g.buffers.size())
+      bad_input("{}: bufferView {} names buffer {}, which does not exist", ctx, im.bufferView, v.buffer);
+    const auto& b = g.buffers[size_t(v.buffer)].data;
+    if (v.byteOffset > b.size() || v.byteLength > b.size() - v.byteOffset)
+      bad_input("{}: bufferView {} (offset {}, length {}) runs past the end of buffer {} ({} bytes)", ctx,
+                im.bufferView, v.byteOffset, v.byteLength, v.buffer, b.size());
+    std::string err;
+    im.bufferView = -1;  // load_image decodes it now
+    load_image(&im, int(i), &err, nullptr, 0, 0, b.data() + v.byteOffset, int(std::min<size_t>(v.byteLength, INT32_MAX)), &io);
+    if (!err.empty()) bad_input("{}: {}", ctx, err);
   }
 }
 
@@ -314,6 +345,7 @@ Model load(const std::string& origin, const Limits& limits, IoState& io,
     while (!err.empty() && (err.back() == '\n' || err.back() == ' ')) err.pop_back();
     bad_input("{}: invalid glTF: {}", origin, err.empty() ? "tinygltf could not parse it" : err);
   }
+  decode_buffer_view_images(g, io);
   Model out = convert(g, origin, limits);
   out.warnings.insert(out.warnings.end(), io.image_warnings.begin(), io.image_warnings.end());
   return out;

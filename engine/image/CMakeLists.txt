@@ -8,6 +8,7 @@ add_library(snell_image STATIC
   exr_write.cpp
   png_write.cpp
   ldr_read.cpp
+  jpeg_decode.cpp
   tonemap.cpp)
 target_include_directories(snell_image PRIVATE ${STB_INCLUDE_DIR})
-target_link_libraries(snell_image PUBLIC snell_base glm::glm fmt::fmt OpenEXR::OpenEXR PRIVATE OpenEXR::OpenEXRCore)
+target_link_libraries(snell_image PUBLIC snell_base glm::glm fmt::fmt OpenEXR::OpenEXR PRIVATE OpenEXR::OpenEXRCore JPEG::JPEG)

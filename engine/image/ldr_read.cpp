@@ -1,6 +1,7 @@
 #include "engine/image/ldr_read.hpp"
 
 #include "engine/core/error.hpp"
+#include "engine/image/jpeg_decode.hpp"
 
 #include <climits>
 #include <cstring>
@@ -8,11 +9,12 @@
 #include <iterator>
 #include <string>
 
-// One private copy of stb_image (tinygltf brings its own).
+// One private copy of stb_image, for PNG only: JPEG goes through libjpeg-turbo
+// (jpeg_decode.hpp says why), HDR environments through OpenEXR.
 #define STB_IMAGE_STATIC
 #define STB_IMAGE_IMPLEMENTATION
 #define STBI_NO_STDIO
-#define STBI_NO_HDR  // HDR environments go through OpenEXR
+#define STBI_ONLY_PNG
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wunused-function"
 #include <stb_image.h>
@@ -23,6 +25,11 @@ namespace snell::image {
 Rgba8Image decode_ldr_rgba8(const uint8_t* data, size_t size, const std::string& origin) {
   if (size == 0) bad_input("{}: empty image data", origin);
   if (size > size_t(INT_MAX)) bad_input("{}: {} bytes of image data is more than stb_image reads", origin, size);
+  if (size >= 3 && data[0] == 0xFF && data[1] == 0xD8 && data[2] == 0xFF) {  // JPEG
+    detail::JpegResult j = detail::decode_jpeg(data, size, kMaxTextureSide, kMaxTexturePixels);
+    if (!j.error.empty()) bad_input("{}: {}", origin, j.error);
+    return {j.width, j.height, std::move(j.rgba)};
+  }
   int w = 0, h = 0, comp = 0;
   if (!stbi_info_from_memory(data, int(size), &w, &h, &comp))
     bad_input("{}: not a readable image ({})", origin, stbi_failure_reason());

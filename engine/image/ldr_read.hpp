@@ -1,6 +1,6 @@
 #pragma once
-// Reading 8-bit textures (PNG, JPEG, and the other formats stb_image reads)
-// as RGBA8, for object textures. Colour textures are sRGB-encoded, as glTF
+// Reading 8-bit textures (PNG through stb_image, JPEG through libjpeg-turbo:
+// the formats glTF allows) as RGBA8, for object textures. Colour textures are sRGB-encoded, as glTF
 // and PNG have them; the sampler decodes them (VK_FORMAT_R8G8B8A8_SRGB).
 #include <cstdint>
 #include <filesystem>

@@ -46,7 +46,7 @@ int alpha_handling(const scene::Material& m) {
   return m.blend == scene::Material::Blend::Additive ? SNELL_ALPHA_ADDITIVE : SNELL_ALPHA_BLEND;
 }
 
-gpu::ObjectGpu object_gpu(const scene::Object& o, int texture_slot) {
+gpu::ObjectGpu object_gpu(const scene::Object& o) {
   using T = scene::Material::Type;
   const scene::Material& m = o.material;
   gpu::ObjectGpu g{};
@@ -72,7 +72,11 @@ gpu::ObjectGpu object_gpu(const scene::Object& o, int texture_slot) {
                    : m.type == T::Glass ? SNELL_MAT_GLASS
                    : m.type == T::Transparent ? SNELL_MAT_TRANSPARENT
                                               : SNELL_MAT_OPAQUE;
-  g.kind = glm::ivec4(kind, tex == SNELL_TEX_IMAGE ? texture_slot : 0, alpha_handling(m), 0);
+  g.kind = glm::ivec4(kind, 0, alpha_handling(m), 0);
+  g.emissive = glm::vec4(0, 0, 0, 1);
+  g.maps = glm::vec4(0);
+  g.uv_xform[0] = glm::vec4(1, 0, 0, 0);
+  g.uv_xform[1] = glm::vec4(0, 1, 0, 0);
   return g;
 }
 

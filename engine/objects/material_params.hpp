@@ -10,9 +10,7 @@ namespace snell::objects {
 // seed's R0 table with Schlick (schlick and cg) or the exact conductor
 // Fresnel from the published complex indices (exact): f0 is always the R0
 // that Schlick uses, ior_n / ior_k the complex index per channel.
-// texture_slot: the object's image texture in the scene's sampler array (an
-// image path in material.texture), else ignored.
-gpu::ObjectGpu object_gpu(const scene::Object& o, int texture_slot = 0);
+gpu::ObjectGpu object_gpu(const scene::Object& o);
 
 // SNELL_ALPHA_*: how the object's passes treat its alpha (only transparent
 // objects have one; mask with alpha_to_coverage is coverage).

@@ -7,6 +7,10 @@
 #include "engine/render/graph_import.hpp"
 #include "engine/render/ibl.hpp"
 #include "engine/render/upload.hpp"
+#include "engine/render/gltf_objects.hpp"
+#include "engine/gltf/gltf_model.hpp"
+
+#include <map>
 #include "engine/image/ldr_read.hpp"
 
 #include <fmt/format.h>
@@ -28,8 +32,7 @@ objects::Mesh mesh_of(const scene::Object& o, const std::string& origin, size_t 
   case S::Plane: return objects::make_plane(sz.size() == 2 ? glm::dvec2(sz[0], sz[1]) : glm::dvec2(1.0));
   case S::Gltf: break;
   }
-  fail(ErrorKind::Unsupported, "{}: objects.{} ('{}'): shape \"gltf\" is not drawn yet; the loader is still to come",
-       origin, i, o.name);
+  fail(ErrorKind::Internal, "{}: objects.{} ('{}'): a glTF object has no analytic mesh", origin, i, o.name);
 }
 
 template <class T>
@@ -63,43 +66,65 @@ ObjectsModule::ObjectsModule(const vk::Context& ctx, Executor& executor, const s
                              VkSampleCountFlagBits samples)
     : ctx_(ctx) {
   const std::string origin = scene.source.string();
-  // Image textures: one slot per distinct file, after the white stand-in.
+  // Textures: slot 0 a white stand-in; then one per distinct image file
+  // (material.texture) and per glTF image and colour space.
   const uint8_t white[4] = {255, 255, 255, 255};
-  auto upload_texture = [&](const image::Rgba8Image& img, const std::string& name) {
-    vk::ImageSpec spec{VK_FORMAT_R8G8B8A8_SRGB, img.width, img.height, 1, 1, VK_SAMPLE_COUNT_1_BIT, false,
-                       VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT};
+  auto upload_texture = [&](const image::Rgba8Image& img, bool srgb, const std::string& name) {
+    if (textures_.size() >= SNELL_MAX_TEXTURES)
+      bad_input("{}: more than {} textures in one scene ({})", origin, SNELL_MAX_TEXTURES, name);
+    vk::ImageSpec spec{srgb ? VK_FORMAT_R8G8B8A8_SRGB : VK_FORMAT_R8G8B8A8_UNORM, img.width, img.height, 1, 1,
+                       VK_SAMPLE_COUNT_1_BIT, false, VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT};
     textures_.emplace_back(ctx, spec, name);
     upload_image(ctx, executor, textures_.back(), img.rgba.data(), img.rgba.size(), kSampledInFragment);
+    return uint32_t(textures_.size() - 1);
   };
-  upload_texture(image::Rgba8Image{1, 1, {white, white + 4}}, "texture_white");
-  std::vector<std::string> paths;
-  auto slot_of = [&](size_t i) -> int {
-    const std::string& p = scene.objects[i].material.texture;
-    if (p.empty() || p == "checker") return 0;
-    for (size_t k = 0; k < paths.size(); ++k)
-      if (paths[k] == p) return int(k + 1);
-    if (paths.size() + 1 >= SNELL_MAX_TEXTURES)
-      bad_input("{}: objects.{}.material.texture = \"{}\": more than {} image textures in one scene", origin, i, p,
-                SNELL_MAX_TEXTURES - 1);
-    paths.push_back(p);
-    upload_texture(image::read_ldr_rgba8(p), fmt::format("texture {}", paths.size()));
-    return int(paths.size());
+  upload_texture(image::Rgba8Image{1, 1, {white, white + 4}}, false, "texture_white");
+  std::map<std::string, uint32_t> file_slots;
+  auto file_slot = [&](const std::string& p) {
+    if (auto it = file_slots.find(p); it != file_slots.end()) return it->second;
+    return file_slots[p] = upload_texture(image::read_ldr_rgba8(p), true, p);
   };
 
   std::vector<objects::Vertex> vertices;
   std::vector<uint32_t> indices;
   std::vector<gpu::ObjectGpu> gpu;
-  for (size_t i = 0; i < scene.objects.size(); ++i) {
-    const auto& o = scene.objects[i];
-    const objects::Mesh m = mesh_of(o, origin, i);
-    gpu.push_back(objects::object_gpu(o, slot_of(i)));
+  auto add_part = [&](ObjectPart&& part, const glm::dvec3& centre) {
+    const auto& m = part.mesh;
+    if (m.indices.empty()) return;
+    gpu.push_back(part.gpu);
     const passes::ObjectDraw d{uint32_t(indices.size()), uint32_t(m.indices.size()), int32_t(vertices.size()),
-                               uint32_t(i), {gpu.back().kind.x, gpu.back().kind.z}, uint32_t(gpu.back().kind.y)};
+                               uint32_t(gpu.size() - 1), {part.gpu.kind.x, part.gpu.kind.z}, part.textures};
     const bool blended = d.key.second == SNELL_ALPHA_BLEND || d.key.second == SNELL_ALPHA_ADDITIVE;
     (blended ? blend_draws_ : opaque_draws_).push_back(d);
-    if (blended) blend_centres_.push_back(o.position);
+    if (blended) blend_centres_.push_back(centre);
     vertices.insert(vertices.end(), m.vertices.begin(), m.vertices.end());
     indices.insert(indices.end(), m.indices.begin(), m.indices.end());
+  };
+  for (size_t i = 0; i < scene.objects.size(); ++i) {
+    const auto& o = scene.objects[i];
+    if (o.shape == scene::Object::Shape::Gltf) {
+      gltf::Model model;
+      try {
+        model = gltf::load_gltf(o.path);
+      } catch (const Error& e) {
+        fail(e.kind(), "{}: objects.{} ('{}'): {}", origin, i, o.name, e.what());
+      }
+      for (const auto& w : model.warnings) warnings_.push_back(fmt::format("objects.{}: {}", i, w));
+      std::map<std::pair<int, bool>, uint32_t> image_slots;
+      auto slot = [&](int image, bool srgb) {
+        const auto key = std::make_pair(image, srgb);
+        if (auto it = image_slots.find(key); it != image_slots.end()) return it->second;
+        return image_slots[key] = upload_texture(model.images.at(size_t(image)), srgb,
+                                                 fmt::format("{} image {}", o.path, image));
+      };
+      for (ObjectPart& part : gltf_parts(o, model, slot)) add_part(std::move(part), o.position);
+      continue;
+    }
+    ObjectPart part;
+    part.mesh = mesh_of(o, origin, i);
+    part.gpu = objects::object_gpu(o);
+    if (part.gpu.texture.x > 1.5f) part.textures[0] = file_slot(o.material.texture);
+    add_part(std::move(part), o.position);
   }
   vertices_ = host_buffer(ctx, vertices, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, "object_vertices");
   indices_ = host_buffer(ctx, indices, VK_BUFFER_USAGE_INDEX_BUFFER_BIT, "object_indices");

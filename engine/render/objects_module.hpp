@@ -47,6 +47,8 @@ public:
   static constexpr uint32_t kPrefilterSamples = 256;
   static constexpr uint32_t kBrdfTableSize = 32;
   const vk::Image& prefiltered() const { return prefiltered_; }
+  // What loading the scene's glTF models reported (unsupported extensions, skipped primitives).
+  const std::vector<std::string>& warnings() const { return warnings_; }
 
 private:
   passes::ObjectInputs import(graph::Graph& g) const;
@@ -58,6 +60,7 @@ private:
   std::vector<passes::ObjectDraw> opaque_draws_, blend_draws_;
   std::vector<glm::dvec3> blend_centres_;  // world-space centre of each blended draw
   std::unique_ptr<passes::ObjectsPass> opaque_pass_, blend_pass_;
+  std::vector<std::string> warnings_;
 };
 
 // Builds the GGX-prefiltered cube of `environment` (a cube sampled in

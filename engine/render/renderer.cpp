@@ -60,8 +60,10 @@ Renderer::Renderer(const vk::Context& ctx, const scene::Scene& scene, VkFormat d
   linear_clamp_ = vk::make_sampler(ctx, "linear clamp", VK_FILTER_LINEAR, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE);
   linear_repeat_ = vk::make_sampler(ctx, "linear repeat", VK_FILTER_LINEAR, VK_SAMPLER_ADDRESS_MODE_REPEAT);
   const CubeFaces cube = upload_environment();
-  if (ObjectsModule::needed(scene_))
+  if (ObjectsModule::needed(scene_)) {
     objects_ = std::make_unique<ObjectsModule>(ctx, executor_, scene_, environment_, cube, linear_clamp_.get(), samples());
+    warnings_.insert(warnings_.end(), objects_->warnings().begin(), objects_->warnings().end());
+  }
 
   uniforms_ = vk::Buffer(ctx, sizeof(gpu::FrameUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, vk::MemoryUse::Upload,
                          "frame_uniforms");

@@ -12,8 +12,13 @@ namespace snell::gpu {
 
 #define SNELL_OBJECTS_BINDING 6
 #define SNELL_IBL_BINDING 9
-#define SNELL_TEXTURES_BINDING 10
-#define SNELL_MAX_TEXTURES 16  // image textures per scene (each draw binds its own)
+// A draw's five textures (glTF's), bindings 10..14, pushed per draw:
+#define SNELL_TEXTURES_BINDING 10  // base colour (sRGB) + alpha
+#define SNELL_METAL_ROUGH_BINDING 11  // G roughness, B metallic (linear)
+#define SNELL_NORMAL_MAP_BINDING 12   // tangent-space normal (linear)
+#define SNELL_OCCLUSION_BINDING 13    // R ambient occlusion (linear)
+#define SNELL_EMISSIVE_BINDING 14     // emissive colour (sRGB)
+#define SNELL_MAX_TEXTURES 64  // texture images per scene
 
 // ObjectGpu.texture.x
 #define SNELL_TEX_NONE 0
@@ -42,7 +47,10 @@ struct ObjectGpu {
   vec4 ior_n;         // rgb: n per channel (metals, exact conductor Fresnel); w: dielectric ior (glass)
   vec4 ior_k;         // rgb: k per channel; w: metallic (opaque)
   vec4 texture;       // x: SNELL_TEX_*; y: checker squares across [0, 1]; z: transmission (glass); w: alpha cutoff
-  ivec4 kind;         // x: SNELL_MAT_*; y: image texture slot (the host binds it); z: SNELL_ALPHA_*
+  ivec4 kind;         // x: SNELL_MAT_*; y: unused; z: SNELL_ALPHA_*
+  vec4 emissive;      // rgb: emitted radiance (glTF factor x strength); w: normal map scale
+  vec4 maps;          // x: 1 = metal-rough texture, y: 1 = normal map, z: occlusion strength (0: none), w: 1 = emissive texture
+  vec4 uv_xform[2];   // rows of the 2x3 texture transform (KHR_texture_transform): uv' = (dot(r0, (uv, 1)), dot(r1, (uv, 1)))
 };
 
 // Diffuse irradiance as 9 spherical-harmonic coefficients (Ramamoorthi &
@@ -53,7 +61,7 @@ struct IblUniforms {
 };
 
 #ifdef __cplusplus
-static_assert(sizeof(ObjectGpu) == 2 * 64 + 6 * 16, "std430 layout of ObjectGpu");
+static_assert(sizeof(ObjectGpu) == 2 * 64 + 10 * 16, "std430 layout of ObjectGpu");
 static_assert(sizeof(IblUniforms) == 10 * 16, "std140 layout of IblUniforms");
 }
 #endif

@@ -1,15 +1,19 @@
 // Object textures through stb_image: a PNG written by png_write reads back
-// exactly; a missing file, a file that is not an image, a truncated PNG and
-// a header claiming more pixels than the limits are BadInput naming the file.
+// exactly; a missing file, a file that is not an image, a truncated PNG, a
+// header claiming more pixels than the limits and a JPEG Huffman table stb
+// would overrun are BadInput naming the file.
 #include "engine/core/error.hpp"
 #include "engine/image/ldr_read.hpp"
 #include "engine/image/png_write.hpp"
 
 #include <gtest/gtest.h>
+#include <jpeglib.h>
 #include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
+#include <cstdio>
+#include <cstdlib>
 #include <iterator>
 
 namespace snell::image {
@@ -43,6 +47,40 @@ TEST_F(LdrRead, PngRoundTrip) {
   EXPECT_EQ(img.rgba, rgba);
 }
 
+// A JPEG written by libjpeg here (a flat colour) decodes to that colour.
+TEST_F(LdrRead, JpegDecodes) {
+  jpeg_compress_struct c{};
+  jpeg_error_mgr err{};
+  c.err = jpeg_std_error(&err);
+  jpeg_create_compress(&c);
+  unsigned char* out = nullptr;
+  unsigned long out_size = 0;
+  jpeg_mem_dest(&c, &out, &out_size);
+  c.image_width = 16, c.image_height = 8, c.input_components = 3, c.in_color_space = JCS_RGB;
+  jpeg_set_defaults(&c);
+  jpeg_set_quality(&c, 95, TRUE);
+  jpeg_start_compress(&c, TRUE);
+  std::vector<uint8_t> row(16 * 3);
+  for (int x = 0; x < 16; ++x) row[x * 3] = 200, row[x * 3 + 1] = 100, row[x * 3 + 2] = 30;
+  while (c.next_scanline < c.image_height) {
+    JSAMPROW r = row.data();
+    jpeg_write_scanlines(&c, &r, 1);
+  }
+  jpeg_finish_compress(&c);
+  jpeg_destroy_compress(&c);
+  std::ofstream(dir_ / "flat.jpg", std::ios::binary).write(reinterpret_cast<const char*>(out), std::streamsize(out_size));
+  free(out);
+  const Rgba8Image img = read_ldr_rgba8(dir_ / "flat.jpg");
+  ASSERT_EQ(img.width, 16u);
+  ASSERT_EQ(img.height, 8u);
+  for (size_t p = 0; p < 16 * 8; ++p) {
+    EXPECT_NEAR(img.rgba[p * 4], 200, 3);
+    EXPECT_NEAR(img.rgba[p * 4 + 1], 100, 3);
+    EXPECT_NEAR(img.rgba[p * 4 + 2], 30, 3);
+    EXPECT_EQ(img.rgba[p * 4 + 3], 255);
+  }
+}
+
 TEST_F(LdrRead, BadFilesNameTheFile) {
   EXPECT_NE(message_of(dir_ / "missing.png").find("missing.png: texture file not found"), std::string::npos);
   std::ofstream(dir_ / "text.png") << "not an image at all";
@@ -61,6 +99,13 @@ TEST_F(LdrRead, BadFilesNameTheFile) {
   std::ofstream(dir_ / "huge.png", std::ios::binary) << huge;
   const std::string m = message_of(dir_ / "huge.png");
   EXPECT_NE(m.find("huge.png"), std::string::npos) << m;
+  // A JPEG whose Huffman table declares 16 x 19 = 304 codes: Debian's stb_image
+  // wrote past its 257-entry table (tests/fuzz/regressions/gltf/); libjpeg refuses it.
+  std::string jpeg = "\xFF\xD8\xFF\xC4";
+  jpeg += std::string("\x00\x13\x00", 3) + std::string(16, '\x13');
+  std::ofstream(dir_ / "dht.jpg", std::ios::binary) << jpeg;
+  const std::string d = message_of(dir_ / "dht.jpg");
+  EXPECT_NE(d.find("dht.jpg: broken JPEG ("), std::string::npos) << d;
 }
 
 } // namespace

@@ -1,6 +1,7 @@
 // Golden images (the default scene with sines and Gerstner waves, the FFT
 // ocean, an EXR lat-long environment, the metals scene with Schlick and with
-// the exact conductor Fresnel, the transparency scene at 4x MSAA), stored per device under
+// the exact conductor Fresnel, the transparency scene at 4x MSAA, three glTF
+// models from the shared assets), stored per device under
 // tests/golden/<device-key>/. Regenerate with `cmake --build build --target
 // update-golden` (runs this test with SNELL_UPDATE_GOLDEN=1).
 // Tolerances (linear radiance), same device: max |diff| <= 0.05, at most 0.1%
@@ -95,6 +96,10 @@ TEST_F(GoldenTest, MetalsExactFresnel) {
 }
 TEST_F(GoldenTest, Transparency) {
   check_golden(ctx(), "transparency-160x90", {}, SNELL_SOURCE_DIR "/scenes/transparency.json");
+}
+TEST_F(GoldenTest, GltfModels) {
+  if (assets_dir_or_empty().empty()) SNELL_ASSETS_MISSING("shared assets not found (set SNELL_ASSETS_DIR)");
+  check_golden(ctx(), "gltf-models-160x90", {}, SNELL_SOURCE_DIR "/scenes/gltf-models.json");
 }
 TEST_F(GoldenTest, ExrLatLongEnvironment) {
   if (assets_dir_or_empty().empty()) SNELL_ASSETS_MISSING("shared assets not found (set SNELL_ASSETS_DIR)");

@@ -1,0 +1,30 @@
+#pragma once
+// A scene object of shape gltf as the object passes draw it: one part per
+// primitive of the loaded model, each with its mesh (model space), its
+// gpu::ObjectGpu from the primitive's glTF material (or from the scene's
+// material when the object sets a type other than opaque), and its five
+// texture slots.
+#include "engine/gltf/gltf_model.hpp"
+#include "engine/scene/scene.hpp"
+#include "shaders/shared/object.h"
+
+#include <array>
+#include <functional>
+#include <vector>
+
+namespace snell::render {
+
+struct ObjectPart {
+  objects::Mesh mesh;
+  gpu::ObjectGpu gpu{};
+  std::array<uint32_t, 5> textures{};  // base colour, metal-rough, normal, occlusion, emissive; 0 = white
+};
+
+// slot(image, srgb): the texture slot of the model's image, uploaded sRGB or linear.
+std::vector<ObjectPart> gltf_parts(const scene::Object& o, const gltf::Model& model,
+                                   const std::function<uint32_t(int image, bool srgb)>& slot);
+
+// The glTF material's parameters (kind, factors, maps, texture transform) for an object at `model`.
+gpu::ObjectGpu gltf_material_gpu(const gltf::Material& m, const glm::mat4& model, bool alpha_to_coverage);
+
+} // namespace snell::render

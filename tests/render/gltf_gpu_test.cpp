@@ -1,0 +1,126 @@
+// glTF models on the GPU (validation on, as every GPU test): each valid
+// sample model (gltf-samples/, see its README) is scaled to a unit box in
+// front of the camera and must render with finite pixels that differ from
+// the same scene without it; each broken model must be refused with an error
+// naming its file, or render with finite pixels (never a crash or NaN).
+#include "engine/core/error.hpp"
+#include "engine/gltf/gltf_model.hpp"
+#include "engine/render/renderer.hpp"
+#include "tests/render/render_test_util.hpp"
+#include "tests/support/assets_required.hpp"
+#include "tests/support/vulkan_fixture.hpp"
+
+#include <glm/common.hpp>
+
+#include <cmath>
+#include <filesystem>
+
+namespace snell::test {
+namespace {
+namespace fs = std::filesystem;
+
+class GltfGpuTest : public VulkanTest {
+protected:
+  void SetUp() override {
+    VulkanTest::SetUp();
+    if (assets_dir_or_empty().empty()) SNELL_ASSETS_MISSING("shared assets not found (set SNELL_ASSETS_DIR)");
+    dir_ = fs::path(assets_dir_or_empty()) / "gltf-samples";
+    SNELL_REQUIRE_ASSET_DIR(dir_);
+  }
+  // The scene with the model fitted into a 1.6 m box at (0, 1, 0), or without it.
+  std::vector<std::string> scene_with(const fs::path& file, bool model) {
+    std::vector<std::string> set = {"water.model=none", "camera.position=[0,1.4,-3]", "camera.target=[0,1,0]",
+                                    "camera.fov_y_deg=50"};
+    if (!model) return set;
+    double scale = 1.0;
+    glm::dvec3 centre(0.0);
+    try {  // fit what loads; a file that does not load is the renderer's to refuse
+      const auto m = gltf::load_gltf(file);
+      glm::dvec3 lo(1e300), hi(-1e300);
+      for (const auto& p : m.primitives)
+        for (const auto& v : p.mesh.vertices) lo = glm::min(lo, glm::dvec3(v.position)), hi = glm::max(hi, glm::dvec3(v.position));
+      if (hi.x >= lo.x) {
+        const double extent = std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z, 1e-6});
+        scale = 1.6 / extent;
+        centre = (lo + hi) * 0.5;
+      }
+    } catch (const Error&) {
+    }
+    const glm::dvec3 at = glm::dvec3(0, 1, 0) - centre * scale;
+    set.insert(set.end(), {"objects.0.shape=gltf", "objects.0.path=" + file.string(),
+                           "objects.0.scale=" + std::to_string(scale),
+                           "objects.0.position=[" + std::to_string(at.x) + "," + std::to_string(at.y) + "," +
+                               std::to_string(at.z) + "]"});
+    return set;
+  }
+  image::FloatImage render(const std::vector<std::string>& set) {
+    render::Renderer r(ctx(), default_scene(64, 36, set));
+    return r.capture(0.0).radiance;
+  }
+  fs::path dir_;
+};
+
+double changed_fraction(const image::FloatImage& a, const image::FloatImage& b) {
+  size_t n = 0;
+  for (uint32_t y = 0; y < a.height; ++y)
+    for (uint32_t x = 0; x < a.width; ++x) {
+      double d = 0;
+      for (uint32_t c = 0; c < 3; ++c) d = std::max(d, double(std::abs(a.at(x, y, c) - b.at(x, y, c))));
+      n += d > 1e-3;
+    }
+  return double(n) / (a.width * a.height);
+}
+
+TEST_F(GltfGpuTest, ValidSampleModelsRender) {
+  const std::vector<std::string> models = {
+      "assimp/BoxTextured-glTF/BoxTextured.gltf", "assimp/BoxTextured-glTF-Binary/BoxTextured.glb",
+      "assimp/BoxTextured-glTF-Embedded/BoxTextured.gltf", "assimp/2CylinderEngine-glTF-Binary/2CylinderEngine.glb",
+      "assimp/textureTransform/TextureTransformTest.gltf", "assimp/BoxTexcoords-glTF/boxTexcoords.gltf",
+      "assimp/SimpleMorph/glTF/SimpleMorph.gltf", "assimp/AnimatedMorphCube/glTF/AnimatedMorphCube.gltf",
+      "tinygltf/Cube/Cube.gltf"};
+  const auto empty = render(scene_with({}, false));
+  for (const auto& rel : models) {
+    SCOPED_TRACE(rel);
+    const fs::path file = dir_ / rel;
+    if (!fs::exists(file)) {
+      ADD_FAILURE() << file << " is not in the shared assets";
+      continue;
+    }
+    const auto img = render(scene_with(file, true));
+    EXPECT_TRUE(rgb_stats(img).finite);
+    const double f = changed_fraction(img, empty);
+    std::printf("  %-58s %5.1f%% of the pixels show the model\n", rel.c_str(), 100 * f);
+    EXPECT_GT(f, 0.02);
+  }
+}
+
+TEST_F(GltfGpuTest, BrokenSampleModelsAreRefusedOrRenderFinite) {
+  size_t refused = 0, rendered = 0;
+  for (const char* sub : {"assimp/IndexOutOfRange", "assimp/BoxWithInfinites-glTF-Binary",
+                          "assimp/BoxBadNormals-glTF-Binary", "assimp/RecursiveNodes", "assimp/MissingBin",
+                          "assimp/IncorrectVertexArrays", "tinygltf/BoundsChecking"}) {
+    const fs::path folder = dir_ / sub;
+    if (!fs::is_directory(folder)) {
+      ADD_FAILURE() << folder << " is not in the shared assets";
+      continue;
+    }
+    for (const auto& e : fs::directory_iterator(folder)) {
+      const auto ext = e.path().extension();
+      if (ext != ".gltf" && ext != ".glb") continue;
+      SCOPED_TRACE(e.path().string());
+      try {
+        const auto img = render(scene_with(e.path(), true));
+        EXPECT_TRUE(rgb_stats(img).finite);
+        ++rendered;
+      } catch (const Error& err) {
+        EXPECT_NE(std::string(err.what()).find(e.path().filename().string()), std::string::npos) << err.what();
+        ++refused;
+      }
+    }
+  }
+  std::printf("  broken models: %zu refused, %zu rendered finite\n", refused, rendered);
+  EXPECT_GT(refused, 5u);
+}
+
+} // namespace
+} // namespace snell::test
