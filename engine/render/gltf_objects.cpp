@@ -4,7 +4,11 @@
 
 #include <cmath>
 
+#include <glm/geometric.hpp>
 #include <glm/gtc/matrix_inverse.hpp>
+#include <glm/trigonometric.hpp>
+
+#include <algorithm>
 
 namespace snell::render {
 
@@ -58,6 +62,20 @@ std::vector<ObjectPart> gltf_parts(const scene::Object& o, const gltf::Model& mo
     parts.push_back(std::move(part));
   }
   return parts;
+}
+
+scene::Camera scene_camera_from_gltf(const scene::Object& o, const gltf::Camera& c, const scene::Camera& base) {
+  const glm::dmat4 world = objects::object_to_world(o.position, o.rotation_deg, o.scale) * c.world;
+  scene::Camera out = base;
+  out.position = glm::dvec3(world * glm::dvec4(0, 0, 0, 1));
+  const glm::dvec3 forward = glm::normalize(glm::dmat3(world) * glm::dvec3(0, 0, -1));
+  out.target = out.position + forward;
+  out.up = glm::normalize(glm::dmat3(world) * glm::dvec3(0, 1, 0));
+  if (c.perspective) out.fov_y_deg = glm::degrees(c.yfov_rad);
+  out.near = c.znear * o.scale;
+  if (c.zfar > 0) out.far = std::max(c.zfar * o.scale, out.near * 2);
+  out.gltf_object.clear();
+  return out;
 }
 
 } // namespace snell::render

@@ -27,4 +27,10 @@ std::vector<ObjectPart> gltf_parts(const scene::Object& o, const gltf::Model& mo
 // The glTF material's parameters (kind, factors, maps, texture transform) for an object at `model`.
 gpu::ObjectGpu gltf_material_gpu(const gltf::Material& m, const glm::mat4& model, bool alpha_to_coverage);
 
+// The scene camera a glTF camera of object o gives (camera.gltf_object):
+// its position, view direction (-Z) and up (+Y) through the object's and
+// the camera node's transforms, its field of view, near and far (base's
+// far when the glTF's is infinite).
+scene::Camera scene_camera_from_gltf(const scene::Object& o, const gltf::Camera& c, const scene::Camera& base);
+
 } // namespace snell::render

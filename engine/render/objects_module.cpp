@@ -110,6 +110,7 @@ ObjectsModule::ObjectsModule(const vk::Context& ctx, Executor& executor, const s
         fail(e.kind(), "{}: objects.{} ('{}'): {}", origin, i, o.name, e.what());
       }
       for (const auto& w : model.warnings) warnings_.push_back(fmt::format("objects.{}: {}", i, w));
+      if (!model.cameras.empty()) cameras_.emplace_back(o, model.cameras.front());
       std::map<std::pair<int, bool>, uint32_t> image_slots;
       auto slot = [&](int image, bool srgb) {
         const auto key = std::make_pair(image, srgb);
@@ -164,6 +165,12 @@ ObjectsModule::ObjectsModule(const vk::Context& ctx, Executor& executor, const s
 }
 
 ObjectsModule::~ObjectsModule() = default;
+
+std::optional<scene::Camera> ObjectsModule::gltf_camera(const std::string& name, const scene::Camera& base) const {
+  for (const auto& [o, c] : cameras_)
+    if (o.name == name) return scene_camera_from_gltf(o, c, base);
+  return std::nullopt;
+}
 
 passes::ObjectInputs ObjectsModule::import(graph::Graph& g) const {
   passes::ObjectInputs o;

@@ -9,6 +9,7 @@
 #include "engine/render/executor.hpp"
 #include "engine/scene/scene.hpp"
 #include "engine/vk/memory.hpp"
+#include "engine/gltf/gltf_model.hpp"
 #include "passes/objects_pass.hpp"
 
 #include <memory>
@@ -47,6 +48,8 @@ public:
   static constexpr uint32_t kPrefilterSamples = 256;
   static constexpr uint32_t kBrdfTableSize = 32;
   const vk::Image& prefiltered() const { return prefiltered_; }
+  // The scene camera from the first camera of the glTF object named `name`, if it has one.
+  std::optional<scene::Camera> gltf_camera(const std::string& name, const scene::Camera& base) const;
   // What loading the scene's glTF models reported (unsupported extensions, skipped primitives).
   const std::vector<std::string>& warnings() const { return warnings_; }
 
@@ -61,6 +64,7 @@ private:
   std::vector<glm::dvec3> blend_centres_;  // world-space centre of each blended draw
   std::unique_ptr<passes::ObjectsPass> opaque_pass_, blend_pass_;
   std::vector<std::string> warnings_;
+  std::vector<std::pair<scene::Object, gltf::Camera>> cameras_;  // each glTF object's first camera
 };
 
 // Builds the GGX-prefiltered cube of `environment` (a cube sampled in

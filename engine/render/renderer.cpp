@@ -63,6 +63,11 @@ Renderer::Renderer(const vk::Context& ctx, const scene::Scene& scene, VkFormat d
   if (ObjectsModule::needed(scene_)) {
     objects_ = std::make_unique<ObjectsModule>(ctx, executor_, scene_, environment_, cube, linear_clamp_.get(), samples());
     warnings_.insert(warnings_.end(), objects_->warnings().begin(), objects_->warnings().end());
+    if (const auto& name = scene_.camera.gltf_object; !name.empty()) {
+      const auto cam = objects_->gltf_camera(name, scene_.camera);
+      if (!cam) bad_input("{}: camera.gltf_object = \"{}\": the model has no camera", scene_.source.string(), name);
+      scene_.camera = *cam;
+    }
   }
 
   uniforms_ = vk::Buffer(ctx, sizeof(gpu::FrameUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, vk::MemoryUse::Upload,

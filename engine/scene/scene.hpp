@@ -22,6 +22,9 @@ struct Camera {
   double fov_y_deg = 60;  // vertical field of view
   double near = 0.1;
   double far = 5000;
+  // The name of a gltf object whose model's first camera replaces this one
+  // (position, target, up, field of view, near and far); "" none.
+  std::string gltf_object;
 };
 
 struct Environment {

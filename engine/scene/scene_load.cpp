@@ -178,6 +178,12 @@ void check_cross_fields(const Scene& s, const std::string& ctx) {
   if (s.environment.type == Environment::Type::Exr && s.environment.path.empty())
     bad_input("{}: environment.type = \"exr\" needs environment.path (an EXR file)", ctx);
   for (size_t i = 0; i < s.objects.size(); ++i) check_object(s, i, ctx);
+  if (!c.gltf_object.empty()) {
+    bool found = false;
+    for (const Object& o : s.objects) found = found || (o.name == c.gltf_object && o.shape == Object::Shape::Gltf);
+    if (!found)
+      bad_input("{}: camera.gltf_object = \"{}\" is not the name of an object of shape \"gltf\"", ctx, c.gltf_object);
+  }
 }
 } // namespace
 

@@ -270,6 +270,8 @@ std::vector<Field<Scene>> build_scene_fields() {
       row("camera.fov_y_deg", &S::camera, &C::fov_y_deg, open(0, 180), "vertical field of view (deg)"),
       row("camera.near", &S::camera, &C::near, gt(0), "near clip distance (m)"),
       row("camera.far", &S::camera, &C::far, gt(0), "far clip distance (m); > camera.near"),
+      row("camera.gltf_object", &S::camera, &C::gltf_object, string(),
+          "name of a gltf object whose model's first camera replaces this one; \"\" none"),
 
       enum_row("environment.type", &S::environment, &E::type, kEnvTypes,
                "exr: lat-long or cube image at environment.path; sky: analytic sky + sun"),

@@ -19,6 +19,6 @@ gtest_discover_tests(snell_profile_tests PROPERTIES LABELS "gpu;render" ENVIRONM
                      RUN_SERIAL TRUE DISCOVERY_TIMEOUT 60)
 
 # CPU only: the environment parameterizations' direction <-> texel maps.
-add_executable(snell_env_param_tests env_param_test.cpp ibl_test.cpp)
+add_executable(snell_env_param_tests env_param_test.cpp ibl_test.cpp gltf_camera_test.cpp)
 target_link_libraries(snell_env_param_tests PRIVATE snell_render GTest::gtest_main)
 gtest_discover_tests(snell_env_param_tests PROPERTIES LABELS "render")

@@ -94,6 +94,21 @@ TEST_F(GltfGpuTest, ValidSampleModelsRender) {
   }
 }
 
+// camera.gltf_object: the model's own camera (Cameras.gltf looks at its plane).
+TEST_F(GltfGpuTest, TheModelsCameraSeesTheModel) {
+  const fs::path file = dir_ / "assimp/cameras/Cameras.gltf";
+  const std::vector<std::string> base = {"water.model=none", "objects.0.shape=gltf", "objects.0.path=" + file.string(),
+                                         "objects.0.name=cams", "camera.gltf_object=cams"};
+  const auto img = render(base);
+  EXPECT_TRUE(rgb_stats(img).finite);
+  // The plane fills the middle of the camera's view.
+  const auto centre = [](const image::FloatImage& im) { return glm::dvec3(im.at(32, 18, 0), im.at(32, 18, 1), im.at(32, 18, 2)); };
+  render::Renderer r(ctx(), default_scene(64, 36, {"water.model=none"}));
+  const auto sky = r.capture(0.0).radiance;
+  EXPECT_GT(changed_fraction(img, sky), 0.1);
+  EXPECT_GT(glm::length(centre(img) - centre(sky)), 1e-3);
+}
+
 TEST_F(GltfGpuTest, BrokenSampleModelsAreRefusedOrRenderFinite) {
   size_t refused = 0, rendered = 0;
   for (const char* sub : {"assimp/IndexOutOfRange", "assimp/BoxWithInfinites-glTF-Binary",

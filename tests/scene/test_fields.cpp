@@ -95,6 +95,8 @@ TEST(SceneFields, EveryFieldIsSettableBySetAndByFile) {
   const std::filesystem::path base = "/scene/dir";
   for (const Field<Scene>& f : scene_fields()) {
     SCOPED_TRACE(f.path);
+    // Needs an object list to name (tests/scene/test_objects.cpp: CameraFromAGltfObject).
+    if (f.path == "camera.gltf_object") continue;
     const json def = f.get(defaults);
     bool done = false;
     for (const json& v : candidates(f, def)) {

@@ -241,6 +241,23 @@ TEST(SceneObjects, RoundTripsThroughSceneToJson) {
   EXPECT_EQ(again.objects[1].material.alpha, 0.5);
 }
 
+TEST(SceneObjects, CameraFromAGltfObject) {
+  const std::vector<std::string> gltf = {"objects.0.shape=gltf", "objects.0.path=/m/cams.gltf", "objects.0.name=cams"};
+  auto with = [&](std::vector<std::string> extra) {
+    extra.insert(extra.begin(), gltf.begin(), gltf.end());
+    return extra;
+  };
+  EXPECT_EQ(load_scene_json(json::object(), "c.json", with({"camera.gltf_object=cams"})).camera.gltf_object, "cams");
+  json doc = json::parse(R"({"camera": {"gltf_object": "cams"}, "objects": [{"name": "cams", "shape": "gltf", "path": "/m/c.glb"}]})");
+  EXPECT_EQ(load_scene_json(doc, "c.json").camera.gltf_object, "cams");
+  expect_contains(error_of([&] { load_scene_json(json::object(), "c.json", with({"camera.gltf_object=other"})); }),
+                  {"c.json", "camera.gltf_object = \"other\"", "gltf"});
+  expect_contains(error_of([] {
+                    load_scene_json(json::object(), "c.json", {"objects.0.name=ball", "camera.gltf_object=ball"});
+                  }),
+                  {"camera.gltf_object = \"ball\"", "shape \"gltf\""});
+}
+
 TEST(SceneWater, ModelNoneTurnsTheWaterOff) {
   EXPECT_TRUE(load_scene_json(json::object(), "w.json").water.enabled);
   const Scene s = load_scene_json(json::object(), "w.json", {"water.model=none"});
