@@ -1,55 +1,29 @@
 #include "engine/render/renderer.hpp"
-#include "engine/render/scene_limits.hpp"
 #include "engine/core/error.hpp"
 #include "engine/image/exr_read.hpp"
 #include "engine/render/camera.hpp"
 #include "engine/render/env_cube.hpp"
-#include "engine/render/graph_import.hpp"
-#include "engine/render/view.hpp"
-#include "engine/render/objects_module.hpp"
-
-#include <functional>
 #include "engine/render/external_states.hpp"
 #include "engine/render/frame_uniforms.hpp"
-#include "engine/render/ocean_cascades.hpp"
+#include "engine/render/graph_import.hpp"
+#include "engine/render/objects_module.hpp"
+#include "engine/render/scene_limits.hpp"
 #include "engine/render/upload.hpp"
+#include "engine/render/view.hpp"
+#include "engine/render/water_module.hpp"
 #include "passes/background_pass.hpp"
 #include "passes/capture_pass.hpp"
 #include "passes/render_targets.hpp"
 #include "passes/tonemap_pass.hpp"
-#include "passes/water_grid_pass.hpp"
-#include "passes/water_surface_pass.hpp"
-#include "passes/water_waves_pass.hpp"
-#include "shaders/shared/waves.h"
-#include "water/gerstner.hpp"
-#include "water/phase.hpp"
-#include "water/grid_mesh.hpp"
-#include "water/projected_grid.hpp"
 
 #include <algorithm>
-#include <chrono>
-#include <cmath>
 #include <cstring>
+#include <functional>
 
 namespace snell::render {
 namespace {
 
-constexpr uint32_t kSurfaceResolution = 512;  // sines / Gerstner surface images
 constexpr uint32_t kSkyCubeSize = 128;
-
-// The scene's waves as the CPU reference model sees them. Scene directions
-// are compass-style (0 = +Z, 90 = +X); water::make_wave measures from +X.
-std::vector<water::WaveComponent> scene_waves(const scene::Water& w) {
-  std::vector<water::WaveComponent> out;
-  for (const auto& s : w.waves) {
-    auto c = water::make_wave(s.amplitude_m, s.wavelength_m, 90.0 - s.direction_deg, s.steepness);
-    if (s.speed_mps > 0) c.phase_rate = -s.speed_mps * c.wavenumber;  // travels along D (see make_wave)
-    out.push_back(c);
-  }
-  return out;
-}
-
-double snap(double v, double step) { return std::floor(v / step) * step; }
 
 } // namespace
 
@@ -78,71 +52,7 @@ Renderer::Renderer(const vk::Context& ctx, const scene::Scene& scene, VkFormat d
                          vk::MemoryUse::Readback, "capture_readback");
   background_pass_ = std::make_unique<passes::BackgroundPass>(ctx, samples());
   tonemap_pass_ = std::make_unique<passes::TonemapPass>(ctx, display_format);
-  if (!scene_.water.enabled) return;
-  const bool fft = scene_.water.model == scene::Water::Model::Fft;
-  if (fft) setup_ocean();
-  else setup_waves();
-  const uint32_t cascades = fft ? uint32_t(oceans_.size()) : 1u;
-  grid_pass_ = std::make_unique<passes::WaterGridPass>(ctx, cascades, fft);
-  const auto& tq = scene_.techniques;
-  passes::WaterFresnel fresnel;
-  fresnel.model = tq.fresnel == scene::Techniques::Fresnel::Exact ? passes::WaterFresnel::Model::Exact
-                  : tq.fresnel == scene::Techniques::Fresnel::Cg  ? passes::WaterFresnel::Model::Cg
-                                                                  : passes::WaterFresnel::Model::Schlick;
-  fresnel.cg_bias = float(tq.cg_bias);
-  fresnel.cg_scale = float(tq.cg_scale);
-  fresnel.cg_power = float(tq.cg_power);
-  surface_pass_ =
-      std::make_unique<passes::WaterSurfacePass>(ctx, cascades, fft, fresnel, uint32_t(scene_.environment.parameterization), samples());
-  grid_dims_ = water::grid_dims_for_viewport(width_, height_, scene_.water.grid_spacing_px);
-  const auto indices = water::grid_triangle_indices(grid_dims_);
-  grid_index_count_ = uint32_t(indices.size());
-  grid_indices_ = vk::Buffer(ctx, indices.size() * sizeof(uint32_t), VK_BUFFER_USAGE_INDEX_BUFFER_BIT,
-                             vk::MemoryUse::Upload, "water_grid_indices");
-  std::memcpy(grid_indices_.mapped(), indices.data(), indices.size() * sizeof(uint32_t));
-}
-
-void Renderer::setup_waves() {
-  if (scene_.water.waves.size() > SNELL_MAX_WAVES)
-    bad_input("{}: water.waves has {} entries; at most {} are supported", scene_.source.string(),
-              scene_.water.waves.size(), SNELL_MAX_WAVES);
-  waves_ = vk::Buffer(ctx_, sizeof(gpu::WaveSet), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, vk::MemoryUse::Upload, "waves");
-  const bool gerstner = scene_.water.model == scene::Water::Model::Gerstner;
-  waves_pass_ = std::make_unique<passes::WaterWavesPass>(ctx_, uint32_t(scene_.water.waves.size()), gerstner);
-  waves_cpu_ = scene_waves(scene_.water);
-  if (gerstner) {
-    auto lim = water::limit_steepness(waves_cpu_);
-    if (!lim.warning.empty()) warnings_.push_back(lim.warning);
-    waves_cpu_ = lim.waves;
-  }
-  // Displacement bounds of the wave set, for the projected grid's range.
-  double amp = 0, horizontal = 0;
-  for (auto& w : waves_cpu_) {
-    amp += std::abs(w.amplitude_m);
-    if (gerstner) horizontal += std::abs(w.steepness * w.amplitude_m);
-  }
-  volume_ = {scene_.water.height_m, amp, amp, horizontal};
-  double lambda_min = 1e9;
-  for (auto& w : scene_.water.waves) lambda_min = std::min(lambda_min, w.wavelength_m);
-  if (scene_.water.waves.empty()) lambda_min = 1.0;
-  // At least 4 texels per shortest wavelength, at most 2 km across.
-  surface_size_m_ = std::clamp(kSurfaceResolution * lambda_min / 4.0, 16.0, 2000.0);
-}
-
-void Renderer::setup_ocean() {
-  const std::string origin = scene_.source.string();
-  // The first Ocean validates the scene's water fields and names them in errors.
-  auto base = ocean_params(scene_.water);
-  double variance = 0;
-  for (const auto& c : plan_cascades(base, scene_.water.cascades)) {
-    oceans_.push_back(std::make_unique<Ocean>(ctx_, executor_, c.params, origin, c.band));
-    for (const auto& h : oceans_.back()->reference_grid().h0) variance += 2.0 * std::norm(h);
-  }
-  // Bounds for the projected grid: 4.5 standard deviations of the summed
-  // height (a Gaussian field over ~1e5 samples stays inside), times the
-  // choppiness horizontally.
-  const double bound = 4.5 * std::sqrt(variance);
-  volume_ = {scene_.water.height_m, bound, bound, bound * std::abs(scene_.water.choppiness)};
+  if (WaterModule::needed(scene_)) water_ = std::make_unique<WaterModule>(ctx, executor_, scene_, samples(), warnings_);
 }
 
 Renderer::~Renderer() = default;
@@ -205,19 +115,6 @@ CubeFaces Renderer::upload_environment() {
 
 VkSampleCountFlagBits Renderer::samples() const { return VkSampleCountFlagBits(scene_.render.msaa); }
 
-void Renderer::update_waves(double t) {
-  gpu::WaveSet set{};
-  const auto& waves = waves_cpu_;
-  const bool gerstner = scene_.water.model == scene::Water::Model::Gerstner;
-  set.count = glm::ivec4(int(waves.size()), gerstner ? 1 : 0, 0, 0);
-  for (size_t i = 0; i < waves.size(); ++i) {
-    const auto& w = waves[i];
-    set.waves[i].dir_k = glm::vec4(float(w.direction.x), float(w.direction.y), float(w.wavenumber), float(w.amplitude_m));
-    set.waves[i].phase = glm::vec4(water::phase_f32(w.phase_rate, t), float(w.steepness), 0, 0);
-  }
-  std::memcpy(waves_.mapped(), &set, sizeof(set));
-}
-
 FrameGraph Renderer::build_frame(double t, bool capture, const std::optional<DisplayTarget>& display) {
   using graph::ImageDesc;
   FrameGraph f;
@@ -234,7 +131,7 @@ FrameGraph Renderer::build_frame(double t, bool capture, const std::optional<Dis
   view.camera = camera_matrices(scene_.camera, double(width_) / double(height_));
   view.width = width_;
   view.height = height_;
-  view.may_see_underside = scene_.water.enabled && scene_.camera.position.y <= volume_.height_m + volume_.up_m;
+  view.may_see_underside = water_ && scene_.camera.position.y <= water_->volume().height_m + water_->volume().up_m;
   view.under_water = scene_.water.enabled && scene_.camera.position.y < scene_.water.height_m;
   const passes::ViewInputs vin{view_uniforms_h, width_, height_};
 
@@ -256,33 +153,14 @@ FrameGraph Renderer::build_frame(double t, bool capture, const std::optional<Dis
     const auto o = objects_->add_opaque(g, in, vin, *target, *depth);
     target = o.hdr, depth = o.depth;
   }
-  if (scene_.water.enabled) {
-    const auto& cam = view.camera;
-    const auto grid = water::build_projected_grid(cam.view_proj, cam.position, volume_);
-    view.grid = water::to_gpu(grid, volume_, cam.position, grid_dims_);
-    f.water.drawn = grid.visible;
-    f.water.grid_on_screen = grid.visible ? water::on_screen_fraction(grid, cam.view_proj, volume_.height_m, 64) : 0.0;
-    // Nothing is declared when the frustum misses the water volume.
-    if (grid.visible) {
-      std::vector<passes::SurfaceImages> surfaces;
-      if (!oceans_.empty()) {
-        for (const auto& o : oceans_) surfaces.push_back(o->add(g, t));
-      } else {
-        const glm::dvec2 cam_xz(scene_.camera.position.x, scene_.camera.position.z);
-        const double texel = surface_size_m_ / kSurfaceResolution;
-        const glm::dvec2 centre{snap(cam_xz.x, texel), snap(cam_xz.y, texel)};
-        update_waves(t);
-        const auto waves = import_owned(g, "waves", waves_, kHostWritten, {});
-        surfaces.push_back(waves_pass_->add(g, waves, kSurfaceResolution, surface_size_m_, centre));
-      }
-      for (const auto& s : surfaces) layout.cascades.push_back({s.size_m, s.centre, s.tiles});
-      const auto grid_indices = import_owned(g, "water_grid_indices", grid_indices_, kHostWritten, {});
-      const passes::WaterSurfacePass::Grid mesh{grid_pass_->add(g, in, vin, surfaces, grid_dims_), grid_indices,
-                                                grid_index_count_};
+  if (water_) {
+    const auto w = water_->add(g, in, vin, view, scene_.camera, t, layout, [&] {
       geometry_targets();
-      const auto water = surface_pass_->add(g, in, vin, surfaces, mesh, *target, *depth);
-      target = water.hdr, depth = water.depth;
-    }
+      return std::pair(*target, *depth);
+    });
+    f.water.drawn = w.drawn;
+    f.water.grid_on_screen = w.grid_on_screen;
+    if (w.hdr) target = w.hdr, depth = w.depth;
   }
   // The background behind whatever was drawn, or everywhere; then blended
   // objects over it all. The last of them resolves the samples into hdr.

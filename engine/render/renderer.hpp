@@ -1,18 +1,16 @@
 #pragma once
-// Renderer: everything a scene needs on the GPU, built once per scene
-// (pipelines, environment cube, wave buffer), and the per-frame render graph
-// built from the passes in passes/. Only what the scene needs is declared: a
-// scene without water declares no water passes.
+// Renderer: everything a scene needs on the GPU, built once per scene (the
+// environment, the background and tone-map passes, and the techniques the
+// scene needs: objects_module.hpp, water_module.hpp), and the per-frame render
+// graph they declare. Only what the scene needs is declared: a scene without
+// water declares no water passes, one without objects no object passes.
 #include "engine/image/float_image.hpp"
 #include "engine/render/env_cube.hpp"
 #include "engine/render/env_param.hpp"
 #include "engine/render/executor.hpp"
 #include "engine/render/frame_submit.hpp"
-#include "engine/render/ocean.hpp"
 #include "engine/scene/scene.hpp"
 #include "engine/vk/pipeline.hpp"
-#include "water/projected_grid.hpp"
-#include "water/sines.hpp"
 
 #include <glm/vec2.hpp>
 #include <memory>
@@ -22,16 +20,14 @@
 #include <vector>
 
 namespace snell::passes {
-class WaterWavesPass;
 class BackgroundPass;
-class WaterSurfacePass;
-class WaterGridPass;
 class TonemapPass;
 }
 
 namespace snell::render {
 
 class ObjectsModule;
+class WaterModule;
 
 struct DisplayTarget {
   VkImage image;
@@ -92,9 +88,6 @@ public:
 private:
   CubeFaces upload_environment();  // returns the cube as uploaded (the objects' irradiance reads it)
   VkSampleCountFlagBits samples() const;  // render.msaa
-  void setup_waves();   // sines / Gerstner
-  void setup_ocean();   // FFT cascades
-  void update_waves(double t);
 
   const vk::Context& ctx_;
   scene::Scene scene_;
@@ -105,21 +98,13 @@ private:
   vk::Image env_map_;  // environment.parameterization's map (1x1 when it is the cube)
   vk::UniqueSampler env_map_sampler_;
   glm::dvec3 env_mean_{0};
-  vk::Buffer uniforms_, view_uniforms_, waves_, readback_;
-  std::vector<water::WaveComponent> waves_cpu_;  // sines / Gerstner, steepness-limited, per scene
-  std::unique_ptr<passes::WaterWavesPass> waves_pass_;
-  std::vector<std::unique_ptr<Ocean>> oceans_;  // FFT: one per cascade
+  vk::Buffer uniforms_, view_uniforms_, readback_;
   std::unique_ptr<passes::BackgroundPass> background_pass_;
-  std::unique_ptr<passes::WaterGridPass> grid_pass_;
-  std::unique_ptr<passes::WaterSurfacePass> surface_pass_;
-  glm::ivec2 grid_dims_{0};
-  vk::Buffer grid_indices_;  // the grid's triangle list, written once (host-visible)
-  uint32_t grid_index_count_ = 0;
   std::unique_ptr<passes::TonemapPass> tonemap_pass_;
-  std::unique_ptr<ObjectsModule> objects_;  // only when the scene has objects
+  // The techniques, each only when the scene needs it.
+  std::unique_ptr<ObjectsModule> objects_;
+  std::unique_ptr<WaterModule> water_;
   std::vector<std::string> warnings_;
-  water::WaterVolume volume_{};
-  double surface_size_m_ = 0;
 };
 
 } // namespace snell::render

@@ -1,0 +1,155 @@
+#include "engine/render/water_module.hpp"
+#include "engine/core/error.hpp"
+#include "engine/render/external_states.hpp"
+#include "engine/render/graph_import.hpp"
+#include "engine/render/ocean_cascades.hpp"
+#include "passes/water_grid_pass.hpp"
+#include "passes/water_surface_pass.hpp"
+#include "passes/water_waves_pass.hpp"
+#include "shaders/shared/waves.h"
+#include "water/gerstner.hpp"
+#include "water/grid_mesh.hpp"
+#include "water/phase.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+namespace snell::render {
+namespace {
+
+constexpr uint32_t kSurfaceResolution = 512;  // sines / Gerstner surface images
+
+// The scene's waves as the CPU reference model sees them. Scene directions
+// are compass-style (0 = +Z, 90 = +X); water::make_wave measures from +X.
+std::vector<water::WaveComponent> scene_waves(const scene::Water& w) {
+  std::vector<water::WaveComponent> out;
+  for (const auto& s : w.waves) {
+    auto c = water::make_wave(s.amplitude_m, s.wavelength_m, 90.0 - s.direction_deg, s.steepness);
+    if (s.speed_mps > 0) c.phase_rate = -s.speed_mps * c.wavenumber;  // travels along D (see make_wave)
+    out.push_back(c);
+  }
+  return out;
+}
+
+double snap(double v, double step) { return std::floor(v / step) * step; }
+
+} // namespace
+
+WaterModule::WaterModule(const vk::Context& ctx, Executor& executor, const scene::Scene& scene_,
+                         VkSampleCountFlagBits samples, std::vector<std::string>& warnings)
+    : ctx_(ctx), gerstner_(scene_.water.model == scene::Water::Model::Gerstner) {
+  const bool fft = scene_.water.model == scene::Water::Model::Fft;
+  if (fft) setup_ocean(executor, scene_);
+  else setup_waves(scene_, warnings);
+  const uint32_t cascades = fft ? uint32_t(oceans_.size()) : 1u;
+  grid_pass_ = std::make_unique<passes::WaterGridPass>(ctx, cascades, fft);
+  const auto& tq = scene_.techniques;
+  passes::WaterFresnel fresnel;
+  fresnel.model = tq.fresnel == scene::Techniques::Fresnel::Exact ? passes::WaterFresnel::Model::Exact
+                  : tq.fresnel == scene::Techniques::Fresnel::Cg  ? passes::WaterFresnel::Model::Cg
+                                                                  : passes::WaterFresnel::Model::Schlick;
+  fresnel.cg_bias = float(tq.cg_bias);
+  fresnel.cg_scale = float(tq.cg_scale);
+  fresnel.cg_power = float(tq.cg_power);
+  surface_pass_ =
+      std::make_unique<passes::WaterSurfacePass>(ctx, cascades, fft, fresnel, uint32_t(scene_.environment.parameterization), samples);
+  grid_dims_ = water::grid_dims_for_viewport(uint32_t(scene_.render.width), uint32_t(scene_.render.height),
+                                              scene_.water.grid_spacing_px);
+  const auto indices = water::grid_triangle_indices(grid_dims_);
+  grid_index_count_ = uint32_t(indices.size());
+  grid_indices_ = vk::Buffer(ctx_, indices.size() * sizeof(uint32_t), VK_BUFFER_USAGE_INDEX_BUFFER_BIT,
+                             vk::MemoryUse::Upload, "water_grid_indices");
+  std::memcpy(grid_indices_.mapped(), indices.data(), indices.size() * sizeof(uint32_t));
+}
+
+WaterModule::~WaterModule() = default;
+
+void WaterModule::setup_waves(const scene::Scene& scene_, std::vector<std::string>& warnings_) {
+  if (scene_.water.waves.size() > SNELL_MAX_WAVES)
+    bad_input("{}: water.waves has {} entries; at most {} are supported", scene_.source.string(),
+              scene_.water.waves.size(), SNELL_MAX_WAVES);
+  waves_ = vk::Buffer(ctx_, sizeof(gpu::WaveSet), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, vk::MemoryUse::Upload, "waves");
+  const bool gerstner = scene_.water.model == scene::Water::Model::Gerstner;
+  waves_pass_ = std::make_unique<passes::WaterWavesPass>(ctx_, uint32_t(scene_.water.waves.size()), gerstner);
+  waves_cpu_ = scene_waves(scene_.water);
+  if (gerstner) {
+    auto lim = water::limit_steepness(waves_cpu_);
+    if (!lim.warning.empty()) warnings_.push_back(lim.warning);
+    waves_cpu_ = lim.waves;
+  }
+  // Displacement bounds of the wave set, for the projected grid's range.
+  double amp = 0, horizontal = 0;
+  for (auto& w : waves_cpu_) {
+    amp += std::abs(w.amplitude_m);
+    if (gerstner) horizontal += std::abs(w.steepness * w.amplitude_m);
+  }
+  volume_ = {scene_.water.height_m, amp, amp, horizontal};
+  double lambda_min = 1e9;
+  for (auto& w : scene_.water.waves) lambda_min = std::min(lambda_min, w.wavelength_m);
+  if (scene_.water.waves.empty()) lambda_min = 1.0;
+  // At least 4 texels per shortest wavelength, at most 2 km across.
+  surface_size_m_ = std::clamp(kSurfaceResolution * lambda_min / 4.0, 16.0, 2000.0);
+}
+
+void WaterModule::setup_ocean(Executor& executor_, const scene::Scene& scene_) {
+  const std::string origin = scene_.source.string();
+  // The first Ocean validates the scene's water fields and names them in errors.
+  auto base = ocean_params(scene_.water);
+  double variance = 0;
+  for (const auto& c : plan_cascades(base, scene_.water.cascades)) {
+    oceans_.push_back(std::make_unique<Ocean>(ctx_, executor_, c.params, origin, c.band));
+    for (const auto& h : oceans_.back()->reference_grid().h0) variance += 2.0 * std::norm(h);
+  }
+  // Bounds for the projected grid: 4.5 standard deviations of the summed
+  // height (a Gaussian field over ~1e5 samples stays inside), times the
+  // choppiness horizontally.
+  const double bound = 4.5 * std::sqrt(variance);
+  volume_ = {scene_.water.height_m, bound, bound, bound * std::abs(scene_.water.choppiness)};
+}
+
+void WaterModule::update_waves(double t) {
+  gpu::WaveSet set{};
+  const auto& waves = waves_cpu_;
+  set.count = glm::ivec4(int(waves.size()), gerstner_ ? 1 : 0, 0, 0);
+  for (size_t i = 0; i < waves.size(); ++i) {
+    const auto& w = waves[i];
+    set.waves[i].dir_k = glm::vec4(float(w.direction.x), float(w.direction.y), float(w.wavenumber), float(w.amplitude_m));
+    set.waves[i].phase = glm::vec4(water::phase_f32(w.phase_rate, t), float(w.steepness), 0, 0);
+  }
+  std::memcpy(waves_.mapped(), &set, sizeof(set));
+}
+
+
+WaterModule::Output WaterModule::add(graph::Graph& g, const passes::SceneInputs& in, const passes::ViewInputs& vin,
+                                     View& view, const scene::Camera& camera, double t, FrameLayout& layout,
+                                     const std::function<std::pair<graph::ImageHandle, graph::ImageHandle>()>& targets) {
+  Output out;
+  const auto& cam = view.camera;
+  const auto grid = water::build_projected_grid(cam.view_proj, cam.position, volume_);
+  view.grid = water::to_gpu(grid, volume_, cam.position, grid_dims_);
+  out.drawn = grid.visible;
+  out.grid_on_screen = grid.visible ? water::on_screen_fraction(grid, cam.view_proj, volume_.height_m, 64) : 0.0;
+  if (!grid.visible) return out;  // nothing is declared when the frustum misses the water volume
+  std::vector<passes::SurfaceImages> surfaces;
+  if (!oceans_.empty()) {
+    for (const auto& o : oceans_) surfaces.push_back(o->add(g, t));
+  } else {
+    const glm::dvec2 cam_xz(camera.position.x, camera.position.z);
+    const double texel = surface_size_m_ / kSurfaceResolution;
+    const glm::dvec2 centre{snap(cam_xz.x, texel), snap(cam_xz.y, texel)};
+    update_waves(t);
+    const auto waves = import_owned(g, "waves", waves_, kHostWritten, {});
+    surfaces.push_back(waves_pass_->add(g, waves, kSurfaceResolution, surface_size_m_, centre));
+  }
+  for (const auto& s : surfaces) layout.cascades.push_back({s.size_m, s.centre, s.tiles});
+  const auto grid_indices = import_owned(g, "water_grid_indices", grid_indices_, kHostWritten, {});
+  const passes::WaterSurfacePass::Grid mesh{grid_pass_->add(g, in, vin, surfaces, grid_dims_), grid_indices,
+                                            grid_index_count_};
+  const auto [target, depth] = targets();
+  const auto water = surface_pass_->add(g, in, vin, surfaces, mesh, target, depth);
+  out.hdr = water.hdr, out.depth = water.depth;
+  return out;
+}
+
+} // namespace snell::render

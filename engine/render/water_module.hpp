@@ -1,0 +1,74 @@
+#pragma once
+// The water technique: asked whether a scene needs it (water.enabled), it
+// builds the scene's wave model once (sines / Gerstner wave sets, or the FFT
+// ocean's cascades), the projected grid's passes and the surface pass, and
+// each frame declares them for a view: nothing at all when the view's
+// frustum misses the water volume. A scene without water builds none of it.
+#include "engine/render/executor.hpp"
+#include "engine/render/frame_uniforms.hpp"
+#include "engine/render/ocean.hpp"
+#include "engine/render/view.hpp"
+#include "engine/scene/scene.hpp"
+#include "passes/scene_inputs.hpp"
+#include "water/projected_grid.hpp"
+#include "water/sines.hpp"
+
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace snell::passes {
+class WaterWavesPass;
+class WaterGridPass;
+class WaterSurfacePass;
+}
+
+namespace snell::render {
+
+class WaterModule {
+public:
+  static bool needed(const scene::Scene& s) { return s.water.enabled; }
+  // warnings: where the wave set was limited (Gerstner steepness).
+  WaterModule(const vk::Context& ctx, Executor& executor, const scene::Scene& scene, VkSampleCountFlagBits samples,
+              std::vector<std::string>& warnings);
+  ~WaterModule();
+
+  // The volume the displaced surface stays inside (mean height, reach up, down, sideways).
+  const water::WaterVolume& volume() const { return volume_; }
+
+  struct Output {
+    bool drawn = false;           // the projected grid met the water volume
+    double grid_on_screen = 0;    // fraction of its vertices that land on screen (64x64 sample)
+    std::optional<graph::ImageHandle> hdr, depth;  // the targets after the water drew (when drawn)
+  };
+  // Declares the water for `view` at time t: projects the grid (into
+  // view.grid), adds the cascades to `layout` and, when the grid is visible,
+  // draws into the geometry targets that `targets` creates or returns.
+  Output add(graph::Graph& g, const passes::SceneInputs& in, const passes::ViewInputs& vin, View& view,
+             const scene::Camera& camera, double t, FrameLayout& layout,
+             const std::function<std::pair<graph::ImageHandle, graph::ImageHandle>()>& targets);
+
+private:
+  void setup_waves(const scene::Scene& scene, std::vector<std::string>& warnings);  // sines / Gerstner
+  void setup_ocean(Executor& executor, const scene::Scene& scene);                 // FFT cascades
+  void update_waves(double t);
+
+  const vk::Context& ctx_;
+  bool gerstner_ = false;
+  vk::Buffer waves_;
+  std::vector<water::WaveComponent> waves_cpu_;  // sines / Gerstner, steepness-limited, per scene
+  std::unique_ptr<passes::WaterWavesPass> waves_pass_;
+  std::vector<std::unique_ptr<Ocean>> oceans_;  // FFT: one per cascade
+  std::unique_ptr<passes::WaterGridPass> grid_pass_;
+  std::unique_ptr<passes::WaterSurfacePass> surface_pass_;
+  glm::ivec2 grid_dims_{0};
+  vk::Buffer grid_indices_;  // the grid's triangle list, written once (host-visible)
+  uint32_t grid_index_count_ = 0;
+  water::WaterVolume volume_{};
+  double surface_size_m_ = 0;
+};
+
+} // namespace snell::render
