@@ -19,6 +19,9 @@
 
 #include <algorithm>
 #include <cstring>
+#include <limits>
+
+#include <glm/common.hpp>
 
 namespace snell::render {
 namespace {
@@ -88,15 +91,19 @@ ObjectsModule::ObjectsModule(const vk::Context& ctx, Executor& executor, const s
   std::vector<objects::Vertex> vertices;
   std::vector<uint32_t> indices;
   std::vector<gpu::ObjectGpu> gpu;
-  auto add_part = [&](ObjectPart&& part, const glm::dvec3& centre) {
+  auto add_part = [&](ObjectPart&& part) {
     const auto& m = part.mesh;
     if (m.indices.empty()) return;
+    // The part's world-space centre (of its bounds), for the draw orders.
+    glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
+    for (const auto& v : m.vertices) lo = glm::min(lo, v.position), hi = glm::max(hi, v.position);
+    const glm::dvec3 centre(part.gpu.model * glm::vec4((lo + hi) * 0.5f, 1.0f));
     gpu.push_back(part.gpu);
     const passes::ObjectDraw d{uint32_t(indices.size()), uint32_t(m.indices.size()), int32_t(vertices.size()),
                                uint32_t(gpu.size() - 1), {part.gpu.kind.x, part.gpu.kind.z}, part.textures};
     const bool blended = d.key.second == SNELL_ALPHA_BLEND || d.key.second == SNELL_ALPHA_ADDITIVE;
     (blended ? blend_draws_ : opaque_draws_).push_back(d);
-    if (blended) blend_centres_.push_back(centre);
+    (blended ? blend_centres_ : opaque_centres_).push_back(centre);
     vertices.insert(vertices.end(), m.vertices.begin(), m.vertices.end());
     indices.insert(indices.end(), m.indices.begin(), m.indices.end());
   };
@@ -118,14 +125,14 @@ ObjectsModule::ObjectsModule(const vk::Context& ctx, Executor& executor, const s
         return image_slots[key] = upload_texture(model.images.at(size_t(image)), srgb,
                                                  fmt::format("{} image {}", o.path, image));
       };
-      for (ObjectPart& part : gltf_parts(o, model, slot)) add_part(std::move(part), o.position);
+      for (ObjectPart& part : gltf_parts(o, model, slot)) add_part(std::move(part));
       continue;
     }
     ObjectPart part;
     part.mesh = mesh_of(o, origin, i);
     part.gpu = objects::object_gpu(o);
     if (part.gpu.texture.x > 1.5f) part.textures[0] = file_slot(o.material.texture);
-    add_part(std::move(part), o.position);
+    add_part(std::move(part));
   }
   vertices_ = host_buffer(ctx, vertices, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, "object_vertices");
   indices_ = host_buffer(ctx, indices, VK_BUFFER_USAGE_INDEX_BUFFER_BIT, "object_indices");
@@ -189,9 +196,13 @@ passes::ObjectInputs ObjectsModule::import(graph::Graph& g) const {
 }
 
 ObjectsModule::Output ObjectsModule::add_opaque(graph::Graph& g, const passes::SceneInputs& in,
-                                                const passes::ViewInputs& view, graph::ImageHandle hdr,
-                                                graph::ImageHandle depth) const {
-  const auto out = opaque_pass_->add(g, in, view, import(g), opaque_draws_, hdr, depth);
+                                                const passes::ViewInputs& view, const glm::dvec3& eye,
+                                                graph::ImageHandle hdr, graph::ImageHandle depth) const {
+  // Front to back, so that the depth test rejects hidden pixels before they are shaded.
+  std::vector<passes::ObjectDraw> ordered;
+  const auto order = objects::back_to_front(opaque_centres_, eye);
+  for (auto it = order.rbegin(); it != order.rend(); ++it) ordered.push_back(opaque_draws_[*it]);
+  const auto out = opaque_pass_->add(g, in, view, import(g), ordered, hdr, depth);
   return {out.hdr, out.depth};
 }
 

@@ -32,9 +32,9 @@ public:
     graph::ImageHandle hdr, depth;
   };
   // Draws the objects that are not blended into hdr (the geometry's target)
-  // and depth (cleared when there are none).
+  // and depth (cleared when there are none), front to back from `eye`.
   Output add_opaque(graph::Graph& g, const passes::SceneInputs& in, const passes::ViewInputs& view,
-                    graph::ImageHandle hdr, graph::ImageHandle depth) const;
+                    const glm::dvec3& eye, graph::ImageHandle hdr, graph::ImageHandle depth) const;
   bool has_blended() const { return !blend_draws_.empty(); }
   // The blended objects over everything, back to front from `eye`; resolves
   // into resolve_into when given. Returns the final HDR image.
@@ -61,7 +61,7 @@ private:
   std::vector<vk::Image> textures_;  // [0] is a 1x1 white stand-in for unused slots
   vk::UniqueSampler trilinear_, texture_sampler_;
   std::vector<passes::ObjectDraw> opaque_draws_, blend_draws_;
-  std::vector<glm::dvec3> blend_centres_;  // world-space centre of each blended draw
+  std::vector<glm::dvec3> opaque_centres_, blend_centres_;  // world-space centre of each draw
   std::unique_ptr<passes::ObjectsPass> opaque_pass_, blend_pass_;
   std::vector<std::string> warnings_;
   std::vector<std::pair<scene::Object, gltf::Camera>> cameras_;  // each glTF object's first camera

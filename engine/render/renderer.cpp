@@ -150,7 +150,7 @@ FrameGraph Renderer::build_frame(double t, bool capture, const std::optional<Dis
   };
   if (objects_) {
     geometry_targets();
-    const auto o = objects_->add_opaque(g, in, vin, *target, *depth);
+    const auto o = objects_->add_opaque(g, in, vin, view.camera.position, *target, *depth);
     target = o.hdr, depth = o.depth;
   }
   if (water_) {
