@@ -88,12 +88,7 @@ graph::ImageHandle BackgroundPass::add_behind(graph::Graph& g, const SceneInputs
   if (resolve_into) resolved = pass.write(*resolve_into, Access::ResolveWrite);
   pass.execute([this, in, view, hdr, depth, resolved](const graph::PassResources& r, VkCommandBuffer cmd) {
     // Resolving: the samples need not be stored when nothing reads them later.
-    const ColorTarget color{r.view(hdr), VK_ATTACHMENT_LOAD_OP_LOAD, {},
-                            resolved ? r.view(*resolved) : VK_NULL_HANDLE,
-                            resolved ? r.attachment_use(hdr).store() : VK_ATTACHMENT_STORE_OP_STORE};
-    begin_rendering(cmd, view.width, view.height, color,
-                    {r.view(depth), VK_ATTACHMENT_LOAD_OP_LOAD, 0.0f, VK_ATTACHMENT_STORE_OP_NONE,
-                     VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL});
+    begin_rendering_over(cmd, r, view.width, view.height, hdr, depth, resolved);
     draw(cmd, behind_pipeline_, r, in, view);
   });
   return resolved ? *resolved : hdr;

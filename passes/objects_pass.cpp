@@ -123,10 +123,7 @@ ObjectsPass::Output ObjectsPass::add(graph::Graph& g, const SceneInputs& in, con
                                      std::optional<graph::ImageHandle> resolve_into) const {
   const bool opaque = stage_ == Stage::Opaque;
   auto pass = g.add_pass(opaque ? "objects_opaque" : "objects_blend", graph::QueueType::Graphics);
-  pass.read(in.uniforms, Access::UniformBufferRead);
-  pass.read(view.uniforms, Access::UniformBufferRead);
-  pass.read(in.environment, Access::SampledFragment);
-  pass.read(in.env_map, Access::SampledFragment);
+  read_scene(pass, in, view);
   pass.read(o.objects, Access::StorageBufferReadVertex);
   pass.read(o.vertices, Access::VertexBuffer);
   pass.read(o.indices, Access::IndexBuffer);
@@ -151,12 +148,7 @@ ObjectsPass::Output ObjectsPass::add(graph::Graph& g, const SceneInputs& in, con
       begin_rendering(cmd, view.width, view.height, {r.view(hdr), c.load(VK_ATTACHMENT_LOAD_OP_DONT_CARE), {}},
                       {r.view(depth), z.load(VK_ATTACHMENT_LOAD_OP_CLEAR), 0.0f, z.store()});
     } else {
-      const ColorTarget color{r.view(hdr), VK_ATTACHMENT_LOAD_OP_LOAD, {},
-                              resolved ? r.view(*resolved) : VK_NULL_HANDLE,
-                              resolved ? r.attachment_use(hdr).store() : VK_ATTACHMENT_STORE_OP_STORE};
-      begin_rendering(cmd, view.width, view.height, color,
-                      {r.view(depth), VK_ATTACHMENT_LOAD_OP_LOAD, 0.0f, VK_ATTACHMENT_STORE_OP_NONE,
-                       VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL});
+      begin_rendering_over(cmd, r, view.width, view.height, hdr, depth, resolved);
     }
     draw(r, cmd, in, view, o, draws);
     vkCmdEndRendering(cmd);

@@ -37,4 +37,13 @@ void begin_rendering(VkCommandBuffer cmd, uint32_t w, uint32_t h, const ColorTar
   vkCmdSetScissor(cmd, 0, 1, &sc);
 }
 
+void begin_rendering_over(VkCommandBuffer cmd, const graph::PassResources& r, uint32_t w, uint32_t h,
+                          graph::ImageHandle hdr, graph::ImageHandle depth, std::optional<graph::ImageHandle> resolved) {
+  const ColorTarget color{r.view(hdr), VK_ATTACHMENT_LOAD_OP_LOAD, {}, resolved ? r.view(*resolved) : VK_NULL_HANDLE,
+                          resolved ? r.attachment_use(hdr).store() : VK_ATTACHMENT_STORE_OP_STORE};
+  begin_rendering(cmd, w, h, color,
+                  {r.view(depth), VK_ATTACHMENT_LOAD_OP_LOAD, 0.0f, VK_ATTACHMENT_STORE_OP_NONE,
+                   VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL});
+}
+
 } // namespace snell::passes

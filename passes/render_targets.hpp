@@ -3,6 +3,8 @@
 // and scissor that the graphics passes share.
 #include <vulkan/vulkan.h>
 
+#include <optional>
+
 #include "engine/graph/graph.hpp"
 #include "passes/scene_inputs.hpp"
 
@@ -33,5 +35,12 @@ struct DepthTarget {
   VkImageLayout layout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;  // as the graph's access declares it
 };
 void begin_rendering(VkCommandBuffer cmd, uint32_t w, uint32_t h, const ColorTarget& color, const DepthTarget& depth = {});
+
+// Drawing over what earlier passes drew (the background behind, blended
+// objects in front): colour loaded, depth loaded and only tested (read-only
+// layout, not stored); with `resolved`, the samples are averaged into it at
+// the end and stored only if a later pass reads them.
+void begin_rendering_over(VkCommandBuffer cmd, const graph::PassResources& r, uint32_t w, uint32_t h,
+                          graph::ImageHandle hdr, graph::ImageHandle depth, std::optional<graph::ImageHandle> resolved);
 
 } // namespace snell::passes

@@ -23,4 +23,13 @@ struct ViewInputs {
   uint32_t width = 0, height = 0;
 };
 
+// The reads every pass that shades for a view declares: the frame and view
+// constants, the environment cube and the parameterization's map.
+inline void read_scene(graph::PassBuilder& pass, const SceneInputs& in, const ViewInputs& view) {
+  pass.read(in.uniforms, graph::Access::UniformBufferRead);
+  pass.read(view.uniforms, graph::Access::UniformBufferRead);
+  pass.read(in.environment, graph::Access::SampledFragment);
+  pass.read(in.env_map, graph::Access::SampledFragment);
+}
+
 } // namespace snell::passes

@@ -50,10 +50,7 @@ WaterSurfacePass::Output WaterSurfacePass::add(graph::Graph& g, const SceneInput
   if (surfaces.size() != cascades_)
     fail(ErrorKind::Internal, "water_surface: built for {} cascades, given {}", cascades_, surfaces.size());
   auto pass = g.add_pass("water_surface", graph::QueueType::Graphics);
-  pass.read(in.uniforms, Access::UniformBufferRead);
-  pass.read(view.uniforms, Access::UniformBufferRead);
-  pass.read(in.environment, Access::SampledFragment);
-  pass.read(in.env_map, Access::SampledFragment);
+  read_scene(pass, in, view);
   pass.read(grid.vertices, Access::StorageBufferReadVertex);
   pass.read(grid.indices, Access::IndexBuffer);
   for (const auto& s : surfaces) pass.read(s.normal, Access::SampledFragment);
