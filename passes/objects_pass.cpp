@@ -70,10 +70,10 @@ ObjectsPass::ObjectsPass(const vk::Context& ctx, Stage stage, uint32_t fresnel, 
 }
 
 void ObjectsPass::push(const graph::PassResources& r, VkCommandBuffer cmd, const SceneInputs& in,
-                       const ViewInputs& view, const ObjectInputs& o, const std::array<uint32_t, 5>& textures) const {
+                       const ViewInputs& view, const ObjectInputs& o, const ObjectDraw& dr) const {
   vk::PushDescriptors d;
   for (uint32_t k = 0; k < 5; ++k)
-    d.sampled(SNELL_TEXTURES_BINDING + k, r.view(o.textures.at(textures[k])), o.texture_sampler);
+    d.sampled(SNELL_TEXTURES_BINDING + k, r.view(o.textures.at(dr.textures[k])), o.samplers.at(dr.samplers[k]));
   d
       .uniform_buffer(0, r.buffer(in.uniforms))
       .uniform_buffer(SNELL_VIEW_BINDING, r.buffer(view.uniforms))
@@ -92,12 +92,12 @@ void ObjectsPass::draw(const graph::PassResources& r, VkCommandBuffer cmd, const
   const VkDeviceSize offset = 0;
   vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &offset);
   vkCmdBindIndexBuffer(cmd, r.buffer(o.indices), 0, VK_INDEX_TYPE_UINT32);
-  std::array<uint32_t, 5> pushed{};  // the texture slots bound now
+  ObjectDraw pushed{};  // whose textures and samplers are bound now
   push(r, cmd, in, view, o, pushed);
   const vk::Pipeline* bound = nullptr;
   auto issue = [&](const ObjectDraw& dr, const vk::Pipeline& p) {
     if (&p != bound) vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.pipeline), bound = &p;
-    if (dr.textures != pushed) push(r, cmd, in, view, o, pushed = dr.textures);
+    if (dr.textures != pushed.textures || dr.samplers != pushed.samplers) push(r, cmd, in, view, o, pushed = dr);
     vkCmdDrawIndexed(cmd, dr.index_count, 1, dr.first_index, dr.vertex_offset, dr.object);
   };
   if (stage_ == Stage::Opaque) {

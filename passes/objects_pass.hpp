@@ -34,8 +34,8 @@ struct ObjectInputs {
   graph::ImageHandle prefiltered;
   graph::ImageHandle brdf_lut;
   std::vector<graph::ImageHandle> textures;  // by slot; [0] a white stand-in for objects without one
+  std::vector<VkSampler> samplers;           // by ObjectDraw::samplers key; [0] linear, repeat
   VkSampler prefiltered_sampler = VK_NULL_HANDLE;  // trilinear
-  VkSampler texture_sampler = VK_NULL_HANDLE;
 };
 
 // The pipeline a draw uses: material kind (SNELL_MAT_*) and alpha handling (SNELL_ALPHA_*).
@@ -49,6 +49,7 @@ struct ObjectDraw {
   // Slots in ObjectInputs::textures: base colour, metal-rough, normal,
   // occlusion, emissive (bindings SNELL_TEXTURES_BINDING.. + 4); 0 = white.
   std::array<uint32_t, 5> textures{};
+  std::array<uint32_t, 5> samplers{};  // keys into ObjectInputs::samplers
 };
 
 class ObjectsPass {
@@ -71,7 +72,7 @@ private:
   void draw(const graph::PassResources& r, VkCommandBuffer cmd, const SceneInputs& in, const ViewInputs& view,
             const ObjectInputs& o, const std::vector<ObjectDraw>& draws) const;
   void push(const graph::PassResources& r, VkCommandBuffer cmd, const SceneInputs& in, const ViewInputs& view,
-            const ObjectInputs& o, const std::array<uint32_t, 5>& textures) const;
+            const ObjectInputs& o, const ObjectDraw& d) const;
   const vk::Context& ctx_;
   Stage stage_;
   std::vector<std::pair<ObjectPipelineKey, vk::Pipeline>> pipelines_;

@@ -56,6 +56,22 @@ TextureRef texture_ref(const tinygltf::Model& m, int index, int texcoord, const 
   if (texcoord != 0) warnings.push_back(fmt::format("{}: TEXCOORD_{} is not read; TEXCOORD_0 is used", ctx, texcoord));
   t.image = source;
   t.texcoord = texcoord;
+  if (const int si = m.textures[size_t(index)].sampler; si >= 0) {
+    if (size_t(si) >= m.samplers.size())
+      bad_input("{}: texture {} names sampler {}, which does not exist ({} in the file)", ctx, index, si, m.samplers.size());
+    const tinygltf::Sampler& sm = m.samplers[size_t(si)];
+    auto wrap = [&](int mode, const char* axis) {
+      switch (mode) {
+      case TINYGLTF_TEXTURE_WRAP_REPEAT: return TextureRef::Wrap::Repeat;
+      case TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE: return TextureRef::Wrap::Clamp;
+      case TINYGLTF_TEXTURE_WRAP_MIRRORED_REPEAT: return TextureRef::Wrap::Mirror;
+      default: bad_input("{}: sampler {} wrap{} = {} is not a glTF wrap mode", ctx, si, axis, mode);
+      }
+    };
+    t.wrap_u = wrap(sm.wrapS, "S");
+    t.wrap_v = wrap(sm.wrapT, "T");
+    t.nearest = sm.magFilter == TINYGLTF_TEXTURE_FILTER_NEAREST;
+  }
   if (const tinygltf::Value* tt = extension(ext, "KHR_texture_transform")) {
     const std::string c = ctx + " KHR_texture_transform";
     if (const auto* o = member(*tt, "offset"); o && o->IsArray() && o->ArrayLen() == 2)

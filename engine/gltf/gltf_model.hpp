@@ -32,6 +32,9 @@ struct TextureRef {
   // KHR_texture_transform: uv' = offset + R(rotation) S(scale) uv.
   glm::vec2 offset{0.0f}, scale{1.0f};
   float rotation = 0.0f;
+  // The texture's sampler: wrap in u and v, and magnification.
+  enum class Wrap { Repeat, Clamp, Mirror } wrap_u = Wrap::Repeat, wrap_v = Wrap::Repeat;
+  bool nearest = false;  // magFilter NEAREST
   bool valid() const { return image >= 0; }
 };
 

@@ -12,6 +12,10 @@
 
 namespace snell::render {
 
+uint32_t sampler_key(const gltf::TextureRef& t) {
+  return uint32_t(t.wrap_u) + 3 * uint32_t(t.wrap_v) + 9 * (t.nearest ? 1u : 0u);
+}
+
 gpu::ObjectGpu gltf_material_gpu(const gltf::Material& m, const glm::mat4& model, bool alpha_to_coverage) {
   using A = gltf::Material::AlphaMode;
   gpu::ObjectGpu g{};
@@ -57,7 +61,10 @@ std::vector<ObjectPart> gltf_parts(const scene::Object& o, const gltf::Model& mo
       const gltf::TextureRef* refs[5] = {&m.base_color_tex, &m.metal_rough_tex, &m.normal_tex, &m.occlusion_tex,
                                          &m.emissive_tex};
       const bool srgb[5] = {true, false, false, false, true};
-      for (int k = 0; k < 5; ++k) part.textures[size_t(k)] = refs[k]->valid() ? slot(refs[k]->image, srgb[k]) : 0;
+      for (int k = 0; k < 5; ++k) {
+        part.textures[size_t(k)] = refs[k]->valid() ? slot(refs[k]->image, srgb[k]) : 0;
+        part.samplers[size_t(k)] = refs[k]->valid() ? sampler_key(*refs[k]) : 0;
+      }
     }
     parts.push_back(std::move(part));
   }

@@ -18,7 +18,11 @@ struct ObjectPart {
   objects::Mesh mesh;
   gpu::ObjectGpu gpu{};
   std::array<uint32_t, 5> textures{};  // base colour, metal-rough, normal, occlusion, emissive; 0 = white
+  std::array<uint32_t, 5> samplers{};  // their samplers (sampler_key()); 0 = linear, repeat
 };
+
+// A sampler for a texture reference: 1 + wrap_u + 3 wrap_v + 9 nearest (0: linear repeat, the default).
+uint32_t sampler_key(const gltf::TextureRef& t);
 
 // slot(image, srgb): the texture slot of the model's image, uploaded sRGB or linear.
 std::vector<ObjectPart> gltf_parts(const scene::Object& o, const gltf::Model& model,

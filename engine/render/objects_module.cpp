@@ -100,7 +100,8 @@ ObjectsModule::ObjectsModule(const vk::Context& ctx, Executor& executor, const s
     const glm::dvec3 centre(part.gpu.model * glm::vec4((lo + hi) * 0.5f, 1.0f));
     gpu.push_back(part.gpu);
     const passes::ObjectDraw d{uint32_t(indices.size()), uint32_t(m.indices.size()), int32_t(vertices.size()),
-                               uint32_t(gpu.size() - 1), {part.gpu.kind.x, part.gpu.kind.z}, part.textures};
+                               uint32_t(gpu.size() - 1), {part.gpu.kind.x, part.gpu.kind.z}, part.textures,
+                               part.samplers};
     const bool blended = d.key.second == SNELL_ALPHA_BLEND || d.key.second == SNELL_ALPHA_ADDITIVE;
     (blended ? blend_draws_ : opaque_draws_).push_back(d);
     (blended ? blend_centres_ : opaque_centres_).push_back(centre);
@@ -152,7 +153,13 @@ ObjectsModule::ObjectsModule(const vk::Context& ctx, Executor& executor, const s
   brdf_lut_ = vk::Image(ctx, lut, "brdf_lut");
   upload_image(ctx, executor, brdf_lut_, table.data(), table.size() * sizeof(float), kSampledInFragment);
   trilinear_ = vk::make_sampler(ctx, "prefiltered trilinear", VK_FILTER_LINEAR, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE);
-  texture_sampler_ = vk::make_sampler(ctx, "object textures", VK_FILTER_LINEAR, VK_SAMPLER_ADDRESS_MODE_REPEAT);
+  // Every combination of glTF's wrap modes and magnification (sampler_key).
+  const VkSamplerAddressMode modes[3] = {VK_SAMPLER_ADDRESS_MODE_REPEAT, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE,
+                                         VK_SAMPLER_ADDRESS_MODE_MIRRORED_REPEAT};
+  for (uint32_t key = 0; key < 18; ++key)
+    texture_samplers_.push_back(vk::make_sampler(ctx, fmt::format("object texture {}", key),
+                                                 key >= 9 ? VK_FILTER_NEAREST : VK_FILTER_LINEAR, modes[(key / 3) % 3],
+                                                 VK_LOD_CLAMP_NONE, modes[key % 3]));
   const auto& tq = scene.techniques;
   auto keys_of = [](const std::vector<passes::ObjectDraw>& draws) {
     std::vector<passes::ObjectPipelineKey> keys;
@@ -191,7 +198,7 @@ passes::ObjectInputs ObjectsModule::import(graph::Graph& g) const {
     o.textures.push_back(import_owned(g, fmt::format("object_texture{}", i), textures_[i], kSampledInFragment,
                                       kSampledInFragment));
   o.prefiltered_sampler = trilinear_.get();
-  o.texture_sampler = texture_sampler_.get();
+  for (const auto& sm : texture_samplers_) o.samplers.push_back(sm.get());
   return o;
 }
 

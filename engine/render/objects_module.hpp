@@ -59,7 +59,8 @@ private:
   vk::Buffer vertices_, indices_, objects_, ibl_;
   vk::Image prefiltered_, brdf_lut_;
   std::vector<vk::Image> textures_;  // [0] is a 1x1 white stand-in for unused slots
-  vk::UniqueSampler trilinear_, texture_sampler_;
+  vk::UniqueSampler trilinear_;
+  std::vector<vk::UniqueSampler> texture_samplers_;  // by gltf_objects' sampler_key
   std::vector<passes::ObjectDraw> opaque_draws_, blend_draws_;
   std::vector<glm::dvec3> opaque_centres_, blend_centres_;  // world-space centre of each draw
   std::unique_ptr<passes::ObjectsPass> opaque_pass_, blend_pass_;

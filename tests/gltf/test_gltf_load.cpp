@@ -95,6 +95,45 @@ TEST(GltfLoad, BadReferencesNameTheFileAndTheObject) {
   EXPECT_FALSE(std::filesystem::exists("/tmp/snell_pwned")) << "a URI was expanded by a shell";
 }
 
+TEST(GltfLoad, MaterialTexturesAndTheirSamplers) {
+  json d = triangle_doc();
+  d["meshes"][0]["primitives"][0]["material"] = 0;
+  d["materials"] = json::parse(R"([{"pbrMetallicRoughness": {"baseColorTexture": {"index": 0,
+      "extensions": {"KHR_texture_transform": {"offset": [0.5, 0], "rotation": 1.5, "scale": [2, 3]}}},
+      "roughnessFactor": 0.25, "metallicFactor": 0.5}, "alphaMode": "MASK", "alphaCutoff": 0.3,
+      "extensions": {"KHR_materials_ior": {"ior": 1.7}, "KHR_materials_transmission": {"transmissionFactor": 0.8}}}])");
+  d["textures"] = json::parse(R"([{"source": 0, "sampler": 0}])");
+  d["samplers"] = json::parse(R"([{"wrapS": 33071, "wrapT": 33648, "magFilter": 9728}])");
+  d["images"] = json::parse(R"([{"uri": "data:image/png;base64,iVBORw0KGgoAAAANSUhEUgAAAAEAAAABCAYAAAAfFcSJAAAADUlEQVR4nGP43+DwHwAHAAK/K9fH4gAAAABJRU5ErkJggg=="}])");
+  d["extensionsUsed"] = {"KHR_texture_transform", "KHR_materials_ior", "KHR_materials_transmission"};
+  const Model m = load(d);
+  ASSERT_EQ(m.materials.size(), 1u);
+  const Material& mat = m.materials[0];
+  EXPECT_EQ(mat.roughness, 0.25f);
+  EXPECT_EQ(mat.metallic, 0.5f);
+  EXPECT_EQ(mat.alpha_mode, Material::AlphaMode::Mask);
+  EXPECT_NEAR(mat.alpha_cutoff, 0.3f, 1e-6);
+  EXPECT_NEAR(mat.ior, 1.7f, 1e-6);
+  EXPECT_NEAR(mat.transmission, 0.8f, 1e-6);
+  ASSERT_TRUE(mat.base_color_tex.valid());
+  EXPECT_EQ(mat.base_color_tex.wrap_u, TextureRef::Wrap::Clamp);
+  EXPECT_EQ(mat.base_color_tex.wrap_v, TextureRef::Wrap::Mirror);
+  EXPECT_TRUE(mat.base_color_tex.nearest);
+  EXPECT_EQ(mat.base_color_tex.offset, glm::vec2(0.5f, 0.0f));
+  EXPECT_EQ(mat.base_color_tex.scale, glm::vec2(2.0f, 3.0f));
+  EXPECT_NEAR(mat.base_color_tex.rotation, 1.5f, 1e-6);
+  ASSERT_EQ(m.images.at(0).width, 1u);
+  EXPECT_EQ(m.images[0].rgba, (std::vector<uint8_t>{255, 128, 64, 255}));
+  EXPECT_TRUE(m.warnings.empty()) << m.warnings.front();
+  // A sampler that does not exist, a wrap mode that is not glTF's.
+  json bad = d;
+  bad["textures"][0]["sampler"] = 3;
+  EXPECT_NE(error_of(bad).find("sampler 3"), std::string::npos) << error_of(bad);
+  bad = d;
+  bad["samplers"][0]["wrapS"] = 1234;
+  EXPECT_NE(error_of(bad).find("t.gltf"), std::string::npos) << error_of(bad);
+}
+
 TEST(GltfLoad, StripsAreExpandedKeepingTheWinding) {
   json d = triangle_doc();
   std::vector<uint8_t> bytes(48);
