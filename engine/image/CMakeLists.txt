@@ -8,6 +8,7 @@ add_library(snell_image STATIC
   exr_write.cpp
   png_write.cpp
   ldr_read.cpp
+  mip_chain.cpp
   jpeg_decode.cpp
   tonemap.cpp)
 target_include_directories(snell_image PRIVATE ${STB_INCLUDE_DIR})

@@ -12,6 +12,7 @@
 
 #include <map>
 #include "engine/image/ldr_read.hpp"
+#include "engine/image/mip_chain.hpp"
 
 #include <fmt/format.h>
 #include <glm/geometric.hpp>
@@ -75,10 +76,15 @@ ObjectsModule::ObjectsModule(const vk::Context& ctx, Executor& executor, const s
   auto upload_texture = [&](const image::Rgba8Image& img, bool srgb, const std::string& name) {
     if (textures_.size() >= SNELL_MAX_TEXTURES)
       bad_input("{}: more than {} textures in one scene ({})", origin, SNELL_MAX_TEXTURES, name);
-    vk::ImageSpec spec{srgb ? VK_FORMAT_R8G8B8A8_SRGB : VK_FORMAT_R8G8B8A8_UNORM, img.width, img.height, 1, 1,
-                       VK_SAMPLE_COUNT_1_BIT, false, VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT};
+    // With its mip chain, filtered on the CPU (sRGB colour as linear light).
+    const std::vector<image::Rgba8Image> chain = image::mip_chain(img, srgb);
+    std::vector<std::vector<uint8_t>> levels;
+    for (const auto& l : chain) levels.push_back(l.rgba);
+    vk::ImageSpec spec{srgb ? VK_FORMAT_R8G8B8A8_SRGB : VK_FORMAT_R8G8B8A8_UNORM, img.width, img.height, 1,
+                       uint32_t(chain.size()), VK_SAMPLE_COUNT_1_BIT, false,
+                       VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT};
     textures_.emplace_back(ctx, spec, name);
-    upload_image(ctx, executor, textures_.back(), img.rgba.data(), img.rgba.size(), kSampledInFragment);
+    upload_image_levels(ctx, executor, textures_.back(), levels, kSampledInFragment);
     return uint32_t(textures_.size() - 1);
   };
   upload_texture(image::Rgba8Image{1, 1, {white, white + 4}}, false, "texture_white");

@@ -9,8 +9,9 @@
 //   the covered fraction f of the samples. The spec leaves the mapping to the
 //   implementation as long as it is monotonic: f must not fall along the ramp
 //   and stays within one sample (1/4, + 0.03) of alpha. Lavapipe covers
-//   ceil(4 alpha) samples (measured: alpha 0.239 -> 1/4, 0.262 -> 2/4), which
-//   is asserted exactly there.
+//   ceil(4 alpha) samples away from the steps (measured: alpha 0.239 -> 1/4,
+//   0.262 -> 2/4; but 0.774 -> 3/4, its last step sits a little above 3/4),
+//   which is asserted there.
 #include "engine/image/png_write.hpp"
 #include "engine/render/renderer.hpp"
 #include "tests/render/constant_env.hpp"
@@ -85,18 +86,20 @@ TEST_F(TransparencyGpuTest, AdditivePaneAddsItsLight) {
   EXPECT_LT(max_abs(render_centre(join(glow, behind)) - (under + added)), 1e-4);
 }
 
-// A 64 x 1 white texture whose alpha rises from 0 to 1 across u.
+// A 16 x 1 white texture whose alpha rises from 0 to 1 across u. It is
+// magnified on the pane (16 texels over about 43 pixels), so only its first
+// mip level is sampled.
 class Ramp {
 public:
   Ramp() : path_(std::filesystem::temp_directory_path() / ("snell_ramp_" + std::to_string(::getpid()) + ".png")) {
-    std::vector<uint8_t> rgba(64 * 4, 255);
-    for (int x = 0; x < 64; ++x) rgba[x * 4 + 3] = uint8_t(std::lround(255.0 * x / 63.0));
-    image::write_png_srgb8(path_, 64, 1, rgba);
+    std::vector<uint8_t> rgba(16 * 4, 255);
+    for (int x = 0; x < 16; ++x) rgba[x * 4 + 3] = uint8_t(std::lround(255.0 * x / 15.0));
+    image::write_png_srgb8(path_, 16, 1, rgba);
   }
   ~Ramp() { std::filesystem::remove(path_); }
   std::string path() const { return path_.string(); }
   // The texture's alpha at u (bilinear between texel centres), inside (0.05, 0.95).
-  static double alpha(double u) { return std::clamp((u * 64 - 0.5) / 63, 0.0, 1.0); }
+  static double alpha(double u) { return std::clamp((u * 16 - 0.5) / 15, 0.0, 1.0); }
 
 private:
   std::filesystem::path path_;
@@ -160,9 +163,10 @@ TEST_F(TransparencyGpuTest, AlphaToCoverageCoversTheAlphaFractionOfSamples) {
       const double f = (p[ch] - kL[ch]) / (c[ch] - kL[ch]), a = Ramp::alpha(*u);
       worst = std::max(worst, std::abs(f - a));
       EXPECT_NEAR(f, a, 0.25 + 0.03) << "u " << *u << " at " << x << "," << y;
-      // Away from the steps (8-bit alpha, bilinear weights), lavapipe's rule.
-      if (lavapipe && std::abs(a * 4 - std::round(a * 4)) > 0.02)
-        EXPECT_NEAR(f, std::ceil(a * 4) / 4, 1e-3) << "alpha " << a << " at " << x << "," << y;
+      // Away from the steps, lavapipe's rule: its steps sit at each quarter or
+      // just above it (measured: alpha 0.774 still covers 3 samples, 0.798 all 4).
+      if (lavapipe && std::abs(a * 4 - std::round(a * 4)) > 0.15)
+        EXPECT_NEAR(f, std::ceil(a * 4) / 4, 1e-3) << "alpha " << a << " u " << *u << " at " << x << "," << y;
       if (last_u >= 0 && *u > last_u) EXPECT_GE(f, last_f - 1e-4) << "coverage fell along the ramp at x " << x;
       last_f = f, last_u = *u;
       ++tested;
