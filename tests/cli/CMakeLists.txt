@@ -127,3 +127,13 @@ endif()
 add_test(NAME cli.render_outputs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render_outputs.sh ${SNELL_BIN} ${SCENE} ${TMP}/render)
 add_test(NAME cli.no_overwrite COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/no_overwrite.sh ${SNELL_BIN} ${SCENE} ${TMP}/keep)
 set_tests_properties(cli.render_outputs cli.no_overwrite PROPERTIES LABELS "cli;gpu" ENVIRONMENT "XDG_RUNTIME_DIR=/tmp")
+
+# glTF objects: a missing or broken model exits 2 naming the object, the file and what is wrong.
+file(WRITE ${TMP}/cycle.gltf "{\"asset\": {\"version\": \"2.0\"}, \"scene\": 0, \"scenes\": [{\"nodes\": [0]}],\n \"nodes\": [{\"children\": [1]}, {\"children\": [0]}]}\n")
+snell_cli_test(gltf_missing 2 "objects.0 \\('m'\\): .*nowhere.glb: glTF file not found" ${SNELL_BIN} render ${SCENE}
+               --out ${TMP}/gltf_missing --set objects.0.shape=gltf --set objects.0.name=m
+               --set objects.0.path=${TMP}/nowhere.glb)
+snell_cli_test(gltf_cycle 2 "cycle.gltf: node 0: is its own ancestor" ${SNELL_BIN} render ${SCENE}
+               --out ${TMP}/gltf_cycle --set objects.0.shape=gltf --set objects.0.path=${TMP}/cycle.gltf)
+snell_cli_test(objects_bad_size 2 "objects.0.size has 2 numbers; a box takes 3" ${SNELL_BIN} render ${SCENE}
+               --out ${TMP}/bad_size --set objects.0.shape=box --set "objects.0.size=[1,2]")
