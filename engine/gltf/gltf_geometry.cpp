@@ -3,6 +3,7 @@
 
 #include "engine/core/error.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include <glm/geometric.hpp>
@@ -67,8 +68,9 @@ void make_tangents(objects::Mesh& mesh) {
 } // namespace
 
 std::optional<objects::Mesh> primitive_mesh(const tinygltf::Model& m, const tinygltf::Primitive& p,
-                                            const glm::dmat4& world, const std::string& ctx, uint64_t& vertex_budget,
+                                            const glm::dmat4& world, const std::string& ctx, Budget& budget,
                                             std::string* skipped) {
+  uint64_t& vertex_budget = budget.vertices;
   if (p.mode != TINYGLTF_MODE_TRIANGLES && p.mode != TINYGLTF_MODE_TRIANGLE_STRIP &&
       p.mode != TINYGLTF_MODE_TRIANGLE_FAN) {
     if (p.mode < 0 || p.mode > TINYGLTF_MODE_TRIANGLE_FAN) bad_input("{}: mode {} is not a glTF primitive mode", ctx, p.mode);
@@ -103,7 +105,12 @@ std::optional<objects::Mesh> primitive_mesh(const tinygltf::Model& m, const tiny
     idx.resize(n);
     for (uint32_t i = 0; i < uint32_t(n); ++i) idx[i] = i;
   }
+  // A strip or fan of n indices makes 3 (n - 2) corners: checked before they are made.
+  const uint64_t corners = p.mode == TINYGLTF_MODE_TRIANGLES ? idx.size() : 3 * uint64_t(std::max<size_t>(idx.size(), 2) - 2);
+  if (corners > budget.indices)
+    bad_input("{}: {} triangle corners take the model over snell's limit of indices", ctx, corners);
   const std::vector<uint32_t> tris = triangle_list(idx, p.mode);
+  budget.indices -= tris.size();
 
   objects::Mesh mesh;
   const bool flat = normals.empty();  // the spec: flat normals when none are given

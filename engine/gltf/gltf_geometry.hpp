@@ -19,10 +19,15 @@ struct Primitive;
 
 namespace snell::gltf::detail {
 
+// What the model may still hold; each primitive takes its share.
+struct Budget {
+  uint64_t vertices = 0, indices = 0;
+};
+
 // Empty optional: a primitive snell does not draw (points, lines), with the
-// reason in *skipped. vertex_budget: vertices still allowed; reduced.
+// reason in *skipped. Over the budget is an error naming the primitive.
 std::optional<objects::Mesh> primitive_mesh(const tinygltf::Model& m, const tinygltf::Primitive& p,
-                                            const glm::dmat4& world, const std::string& ctx, uint64_t& vertex_budget,
+                                            const glm::dmat4& world, const std::string& ctx, Budget& budget,
                                             std::string* skipped);
 
 } // namespace snell::gltf::detail

@@ -209,7 +209,7 @@ glm::dmat4 local_matrix(const tinygltf::Node& n, const std::string& ctx) {
 class Walker {
 public:
   Walker(const tinygltf::Model& g, const std::string& origin, const Limits& limits, Model& out)
-      : g_(g), origin_(origin), limits_(limits), out_(out), vertex_budget_(limits.max_vertices),
+      : g_(g), origin_(origin), limits_(limits), out_(out), budget_{limits.max_vertices, limits.max_indices},
         on_path_(g.nodes.size(), false) {}
 
   void node(int index, const glm::dmat4& parent, uint32_t depth) {
@@ -246,7 +246,7 @@ private:
       if (mat < -1 || (mat >= 0 && size_t(mat) >= g_.materials.size()))
         bad_input("{}: material {} does not exist ({} in the file)", pc, mat, g_.materials.size());
       std::string skipped;
-      auto m = detail::primitive_mesh(g_, prims[p], world, pc, vertex_budget_, &skipped);
+      auto m = detail::primitive_mesh(g_, prims[p], world, pc, budget_, &skipped);
       if (!m) {
         warn(skipped);
         continue;
@@ -277,7 +277,7 @@ private:
   const std::string& origin_;
   const Limits& limits_;
   Model& out_;
-  uint64_t vertex_budget_;
+  detail::Budget budget_;
   uint64_t visits_ = 0;
   std::vector<bool> on_path_;
 };

@@ -22,6 +22,7 @@ struct Limits {
   uint64_t max_file_bytes = uint64_t(256) << 20;   // the model file, and each buffer or image file it names
   uint64_t max_total_bytes = uint64_t(1) << 30;    // everything read and decoded
   uint64_t max_vertices = uint64_t(1) << 24;       // over all primitives, after expansion to triangle lists
+  uint64_t max_indices = uint64_t(3) << 25;        // triangle corners over all primitives (about 100 million)
   uint64_t max_node_visits = uint64_t(1) << 16;    // node instances in the hierarchy (shared subtrees count each time)
   uint32_t max_depth = 64;                         // node nesting
 };

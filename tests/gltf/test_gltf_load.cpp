@@ -134,6 +134,27 @@ TEST(GltfLoad, MaterialTexturesAndTheirSamplers) {
   EXPECT_NE(error_of(bad).find("t.gltf"), std::string::npos) << error_of(bad);
 }
 
+TEST(GltfLoad, VertexAndIndexBudgetsAreNamed) {
+  const json d = triangle_doc();
+  const std::string text = d.dump();
+  Limits few;
+  few.max_vertices = 2;
+  try {
+    load_gltf_memory(reinterpret_cast<const uint8_t*>(text.data()), text.size(), false, "t.gltf", {}, few);
+    ADD_FAILURE() << "3 vertices loaded under a limit of 2";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("limit of vertices"), std::string::npos) << e.what();
+  }
+  Limits corners;
+  corners.max_indices = 2;
+  try {
+    load_gltf_memory(reinterpret_cast<const uint8_t*>(text.data()), text.size(), false, "t.gltf", {}, corners);
+    ADD_FAILURE() << "3 corners loaded under a limit of 2";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("limit of indices"), std::string::npos) << e.what();
+  }
+}
+
 TEST(GltfLoad, StripsAreExpandedKeepingTheWinding) {
   json d = triangle_doc();
   std::vector<uint8_t> bytes(48);
