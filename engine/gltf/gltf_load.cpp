@@ -303,10 +303,9 @@ Model convert(const tinygltf::Model& g, const std::string& origin, const Limits&
       img = {uint32_t(im.width), uint32_t(im.height), im.image};
     out.images.push_back(std::move(img));  // empty: not decoded (a texture using it is skipped)
   }
-  for (auto* mat : {&out.materials})
-    for (auto& m : *mat)
-      for (TextureRef* t : {&m.base_color_tex, &m.metal_rough_tex, &m.normal_tex, &m.occlusion_tex, &m.emissive_tex})
-        if (t->valid() && out.images[size_t(t->image)].rgba.empty()) *t = TextureRef{};
+  for (auto& m : out.materials)  // a texture whose image was not decoded is dropped
+    for (TextureRef* t : {&m.base_color_tex, &m.metal_rough_tex, &m.normal_tex, &m.occlusion_tex, &m.emissive_tex})
+      if (t->valid() && out.images[size_t(t->image)].rgba.empty()) *t = TextureRef{};
 
   std::vector<int> roots;
   if (!g.scenes.empty()) {

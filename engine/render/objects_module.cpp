@@ -60,8 +60,7 @@ vk::Image prefilter_environment(const vk::Context& ctx, Executor& executor, cons
   const auto src = import_owned(g, "environment", environment, kSampledInFragment, kSampledInFragment);
   const auto dst = import_owned(g, "environment_prefiltered", out, {}, kSampledInFragment, true);
   pass.add(g, src, sampler, dst, size, mips, samples);
-  auto compiled = g.compile();
-  ctx.submit_and_wait([&](VkCommandBuffer cmd) { executor.record(g, compiled, cmd); });
+  run_once(ctx, executor, g);
   return out;
 }
 
@@ -78,8 +77,8 @@ ObjectsModule::ObjectsModule(const vk::Context& ctx, Executor& executor, const s
       bad_input("{}: more than {} textures in one scene ({})", origin, SNELL_MAX_TEXTURES, name);
     // With its mip chain, filtered on the CPU (sRGB colour as linear light).
     const std::vector<image::Rgba8Image> chain = image::mip_chain(img, srgb);
-    std::vector<std::vector<uint8_t>> levels;
-    for (const auto& l : chain) levels.push_back(l.rgba);
+    std::vector<std::span<const uint8_t>> levels;
+    for (const auto& l : chain) levels.emplace_back(l.rgba);
     vk::ImageSpec spec{srgb ? VK_FORMAT_R8G8B8A8_SRGB : VK_FORMAT_R8G8B8A8_UNORM, img.width, img.height, 1,
                        uint32_t(chain.size()), VK_SAMPLE_COUNT_1_BIT, false,
                        VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT};
@@ -215,17 +214,19 @@ ObjectsModule::Output ObjectsModule::add_opaque(graph::Graph& g, const passes::S
   std::vector<passes::ObjectDraw> ordered;
   const auto order = objects::back_to_front(opaque_centres_, eye);
   for (auto it = order.rbegin(); it != order.rend(); ++it) ordered.push_back(opaque_draws_[*it]);
-  const auto out = opaque_pass_->add(g, in, view, import(g), ordered, hdr, depth);
-  return {out.hdr, out.depth};
+  passes::ObjectInputs inputs = import(g);  // once per frame: the blended objects read the same
+  const auto out = opaque_pass_->add(g, in, view, inputs, ordered, hdr, depth);
+  return {out.hdr, out.depth, std::move(inputs)};
 }
 
 graph::ImageHandle ObjectsModule::add_blended(graph::Graph& g, const passes::SceneInputs& in,
                                               const passes::ViewInputs& view, const glm::dvec3& eye,
-                                              graph::ImageHandle hdr, graph::ImageHandle depth,
+                                              const passes::ObjectInputs& inputs, graph::ImageHandle hdr,
+                                              graph::ImageHandle depth,
                                               std::optional<graph::ImageHandle> resolve_into) const {
   std::vector<passes::ObjectDraw> ordered;
   for (const size_t i : objects::back_to_front(blend_centres_, eye)) ordered.push_back(blend_draws_[i]);
-  return blend_pass_->add(g, in, view, import(g), ordered, hdr, depth, resolve_into).hdr;
+  return blend_pass_->add(g, in, view, inputs, ordered, hdr, depth, resolve_into).hdr;
 }
 
 } // namespace snell::render

@@ -30,17 +30,19 @@ public:
 
   struct Output {
     graph::ImageHandle hdr, depth;
+    passes::ObjectInputs inputs;  // the module's resources as this frame imported them
   };
   // Draws the objects that are not blended into hdr (the geometry's target)
   // and depth (cleared when there are none), front to back from `eye`.
   Output add_opaque(graph::Graph& g, const passes::SceneInputs& in, const passes::ViewInputs& view,
                     const glm::dvec3& eye, graph::ImageHandle hdr, graph::ImageHandle depth) const;
   bool has_blended() const { return !blend_draws_.empty(); }
-  // The blended objects over everything, back to front from `eye`; resolves
+  // The blended objects over everything, back to front from `eye`, testing
+  // depth and reading what add_opaque imported (Output::inputs); resolves
   // into resolve_into when given. Returns the final HDR image.
   graph::ImageHandle add_blended(graph::Graph& g, const passes::SceneInputs& in, const passes::ViewInputs& view,
-                                 const glm::dvec3& eye, graph::ImageHandle hdr, graph::ImageHandle depth,
-                                 std::optional<graph::ImageHandle> resolve_into) const;
+                                 const glm::dvec3& eye, const passes::ObjectInputs& inputs, graph::ImageHandle hdr,
+                                 graph::ImageHandle depth, std::optional<graph::ImageHandle> resolve_into) const;
 
   // The prefiltered cube's mips (mip m: roughness m / (mips - 1)) and its face size.
   static constexpr uint32_t kPrefilterMips = 5;

@@ -187,8 +187,7 @@ OceanSurface read_surface_images(const vk::Context& ctx, Executor& executor, gra
   auto nrm_h = import_owned(g, "ocean_normal_readback", nrm, {}, kHostRead, true);
   passes::add_capture_pass(g, surface.displacement, disp_h, n, n);
   passes::add_capture_pass(g, surface.normal, nrm_h, n, n);
-  auto compiled = g.compile();
-  ctx.submit_and_wait([&](VkCommandBuffer cmd) { executor.record(g, compiled, cmd); });
+  run_once(ctx, executor, g);
   disp.invalidate();
   nrm.invalidate();
 

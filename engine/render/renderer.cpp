@@ -142,6 +142,7 @@ FrameGraph Renderer::build_frame(double t, bool capture, const std::optional<Dis
   // the background, drawn last, resolves into hdr.
   const bool msaa = samples() != VK_SAMPLE_COUNT_1_BIT;
   std::optional<graph::ImageHandle> target, depth;  // the geometry's, created by the first to draw
+  passes::ObjectInputs object_inputs;               // the objects' resources, imported once this frame
   auto geometry_targets = [&] {
     if (!target) {
       target = msaa ? passes::BackgroundPass::create_msaa_target(g, vin, samples()) : hdr;
@@ -150,8 +151,9 @@ FrameGraph Renderer::build_frame(double t, bool capture, const std::optional<Dis
   };
   if (objects_) {
     geometry_targets();
-    const auto o = objects_->add_opaque(g, in, vin, view.camera.position, *target, *depth);
+    auto o = objects_->add_opaque(g, in, vin, view.camera.position, *target, *depth);
     target = o.hdr, depth = o.depth;
+    object_inputs = std::move(o.inputs);
   }
   if (water_) {
     const auto w = water_->add(g, in, vin, view, scene_.camera, t, layout, [&] {
@@ -168,7 +170,7 @@ FrameGraph Renderer::build_frame(double t, bool capture, const std::optional<Dis
   const auto resolve = [&](bool last) { return msaa && last ? std::optional(hdr) : std::nullopt; };
   if (target) {
     const auto behind = background_pass_->add_behind(g, in, vin, *target, *depth, resolve(!blended));
-    hdr = blended ? objects_->add_blended(g, in, vin, view.camera.position, behind, *depth, resolve(true)) : behind;
+    hdr = blended ? objects_->add_blended(g, in, vin, view.camera.position, object_inputs, behind, *depth, resolve(true)) : behind;
   } else {
     hdr = background_pass_->add(g, in, vin, hdr);
   }

@@ -135,24 +135,21 @@ TEST(GltfLoad, MaterialTexturesAndTheirSamplers) {
 }
 
 TEST(GltfLoad, VertexAndIndexBudgetsAreNamed) {
-  const json d = triangle_doc();
-  const std::string text = d.dump();
+  const std::string text = triangle_doc().dump();
+  auto message_under = [&](const Limits& limits) {
+    try {
+      load_gltf_memory(reinterpret_cast<const uint8_t*>(text.data()), text.size(), false, "t.gltf", {}, limits);
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string("(loaded)");
+  };
   Limits few;
-  few.max_vertices = 2;
-  try {
-    load_gltf_memory(reinterpret_cast<const uint8_t*>(text.data()), text.size(), false, "t.gltf", {}, few);
-    ADD_FAILURE() << "3 vertices loaded under a limit of 2";
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("limit of vertices"), std::string::npos) << e.what();
-  }
+  few.max_vertices = 2;  // the triangle has 3
+  EXPECT_NE(message_under(few).find("limit of vertices"), std::string::npos) << message_under(few);
   Limits corners;
-  corners.max_indices = 2;
-  try {
-    load_gltf_memory(reinterpret_cast<const uint8_t*>(text.data()), text.size(), false, "t.gltf", {}, corners);
-    ADD_FAILURE() << "3 corners loaded under a limit of 2";
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("limit of indices"), std::string::npos) << e.what();
-  }
+  corners.max_indices = 2;  // and 3 corners
+  EXPECT_NE(message_under(corners).find("limit of indices"), std::string::npos) << message_under(corners);
 }
 
 TEST(GltfLoad, StripsAreExpandedKeepingTheWinding) {

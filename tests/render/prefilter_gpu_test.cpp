@@ -85,8 +85,7 @@ TEST_F(PrefilterGpuTest, EachMipIsTheGgxLobeIntegralOfItsRoughness) {
       region.imageExtent = {size, size, 1};
       vkCmdCopyImageToBuffer(cmd, r.image(img), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, r.buffer(buf), 1, &region);
     });
-    auto compiled = g.compile();
-    ctx().submit_and_wait([&](VkCommandBuffer cmd) { executor.record(g, compiled, cmd); });
+    render::run_once(ctx(), executor, g);
     rb.invalidate();
     const auto* half = static_cast<const uint16_t*>(rb.mapped());
     // A spread of texels on every face (all of them on the small mips).
