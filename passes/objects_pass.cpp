@@ -64,6 +64,7 @@ ObjectsPass::ObjectsPass(const vk::Context& ctx, Stage stage, uint32_t fresnel, 
     d.additive = alpha == SNELL_ALPHA_ADDITIVE;
     d.alpha_to_coverage = alpha == SNELL_ALPHA_COVERAGE;
     d.cull = VK_CULL_MODE_NONE;  // planes and cards are seen from both sides
+    d.dynamic_front_face = true;  // mirrored views reverse the winding
     d.specialization = {fresnel, env_param, uint32_t(kind), uint32_t(alpha)};
     pipelines_.emplace_back(key, vk::make_graphics_pipeline(ctx, fmt::format("objects kind {} alpha {}", kind, alpha), d));
   }
@@ -150,10 +151,37 @@ ObjectsPass::Output ObjectsPass::add(graph::Graph& g, const SceneInputs& in, con
     } else {
       begin_rendering_over(cmd, r, view.width, view.height, hdr, depth, resolved);
     }
+    set_front_face(cmd, view);
     draw(r, cmd, in, view, o, draws);
     vkCmdEndRendering(cmd);
   });
   return {resolved ? *resolved : hdr, depth};
+}
+
+graph::ImageHandle ObjectsPass::add_reflection(graph::Graph& g, const SceneInputs& in, const ViewInputs& view,
+                                              const ObjectInputs& o, const std::vector<ObjectDraw>& draws,
+                                              graph::ImageHandle target, graph::ImageHandle depth) const {
+  if (stage_ != Stage::Opaque) fail(ErrorKind::Internal, "water_reflection: drawn by a blend-stage objects pass");
+  auto pass = g.add_pass("water_reflection", graph::QueueType::Graphics);
+  read_scene(pass, in, view);
+  pass.read(o.objects, Access::StorageBufferReadVertex);
+  pass.read(o.vertices, Access::VertexBuffer);
+  pass.read(o.indices, Access::IndexBuffer);
+  pass.read(o.ibl, Access::UniformBufferRead);
+  pass.read(o.prefiltered, Access::SampledFragment);
+  pass.read(o.brdf_lut, Access::SampledFragment);
+  for (const auto& t : o.textures) pass.read(t, Access::SampledFragment);
+  target = pass.write(target, Access::ColorAttachmentWrite);
+  depth = pass.write(depth, Access::DepthStencilWrite);
+  pass.execute([this, in, view, o, draws, target, depth](const graph::PassResources& r, VkCommandBuffer cmd) {
+    // Transparent where no object is: alpha is the coverage the water's composite reads.
+    begin_rendering(cmd, view.width, view.height, {r.view(target), VK_ATTACHMENT_LOAD_OP_CLEAR, {{0, 0, 0, 0}}},
+                    {r.view(depth), VK_ATTACHMENT_LOAD_OP_CLEAR, 0.0f, VK_ATTACHMENT_STORE_OP_DONT_CARE});
+    set_front_face(cmd, view);
+    if (!draws.empty()) draw(r, cmd, in, view, o, draws);
+    vkCmdEndRendering(cmd);
+  });
+  return target;
 }
 
 } // namespace snell::passes

@@ -12,7 +12,9 @@
 //   additive objects, in the order given (back to front), depth test on and
 //   depth writes off, and resolves the samples when the target is
 //   multisampled.
-// Both read the frame and view constants, the environment cube and map, the
+// - water_reflection (engine/render/water_reflection.hpp) draws the opaque
+//   objects again from the camera mirrored in the water, single-sample.
+// All three read the frame and view constants, the environment cube and map, the
 // prefiltered cube, the BRDF table, the IBL constants, the textures, the
 // objects buffer, the vertex and index buffers.
 #include "engine/vk/pipeline.hpp"
@@ -67,6 +69,13 @@ public:
   Output add(graph::Graph& g, const SceneInputs& in, const ViewInputs& view, const ObjectInputs& objects,
              const std::vector<ObjectDraw>& draws, graph::ImageHandle hdr, graph::ImageHandle depth,
              std::optional<graph::ImageHandle> resolve_into = {}) const;
+
+  // water_reflection (an Opaque-stage pass whose pipelines are single-sample):
+  // the draws seen from a mirrored view into `target`, cleared to transparent
+  // first so that its alpha is the objects' coverage, with its own depth.
+  graph::ImageHandle add_reflection(graph::Graph& g, const SceneInputs& in, const ViewInputs& view,
+                                    const ObjectInputs& objects, const std::vector<ObjectDraw>& draws,
+                                    graph::ImageHandle target, graph::ImageHandle depth) const;
 
 private:
   void draw(const graph::PassResources& r, VkCommandBuffer cmd, const SceneInputs& in, const ViewInputs& view,

@@ -36,6 +36,10 @@ struct DepthTarget {
 };
 void begin_rendering(VkCommandBuffer cmd, uint32_t w, uint32_t h, const ColorTarget& color, const DepthTarget& depth = {});
 
+// The front face for the view (pipelines with a dynamic front face): counter-
+// clockwise, or clockwise for a mirrored view, whose winding is reversed.
+void set_front_face(VkCommandBuffer cmd, const ViewInputs& view);
+
 // Drawing over what earlier passes drew (the background behind, blended
 // objects in front): colour loaded, depth loaded and only tested (read-only
 // layout, not stored); with `resolved`, the samples are averaged into it at

@@ -21,6 +21,9 @@ struct SceneInputs {
 struct ViewInputs {
   graph::BufferHandle uniforms;
   uint32_t width = 0, height = 0;
+  // A reflection's view (engine/render/mirror.hpp): its transform has
+  // determinant -1, so counter-clockwise triangles arrive clockwise.
+  bool mirrored = false;
 };
 
 // The reads every pass that shades for a view declares: the frame and view

@@ -1,8 +1,10 @@
 #version 460
-// Water shading: Fresnel between the light from the water body (a constant
-// stand-in until refraction targets exist) and the reflected environment plus
-// the sun's specular highlight:
-//   (1 - F) * refr + F * (env + sun)
+// Water shading, the seed's composite: Fresnel between the light from the
+// water body (a constant stand-in until refraction targets exist) and the
+// reflection: the objects' planar reflection where it covers (local, from the
+// water_reflection pass), the environment plus the sun's highlight elsewhere:
+//   (1 - F) * refr + F * (local.rgb * local.a + (1 - local.a) * (env + sun))
+// local is stored premultiplied (rgb = local.rgb * local.a).
 // F from above is the scene's techniques.fresnel (kFresnel); from below it is
 // exact, with total internal reflection.
 #extension GL_GOOGLE_include_directive : require
@@ -27,6 +29,10 @@ layout(constant_id = 5) const float kCgPower = 5.0;
 const float kWaterIor = 1.333;  // n_water / n_air
 // environment.parameterization for reflections: 0 cube, 1 sphere, 2 dual-paraboloid, 3 latlong.
 layout(constant_id = 6) const int kEnvParam = 0;
+// The planar reflection of the objects (a scene with objects and water.reflection.enabled).
+layout(constant_id = 7) const bool kLocalReflection = false;
+layout(constant_id = 8) const float kRipple = 0.03;  // lookup offset (screen fraction) per unit slope
+layout(binding = 6) uniform sampler2D local_reflection;
 
 vec3 reflected_environment(vec3 dir) {
   if (kEnvParam == 0) return environment_radiance(env_cube, dir);
@@ -57,6 +63,7 @@ void main() {
   float solid_angle = 2.0 * PI * (1.0 - frame.sun_color.w);
   vec3 dir;
   float w;  // weight of the light arriving along dir
+  float local_weight = 0.0;  // 1 where the planar reflection applies (seen from above)
   // view.camera_pos.w is uniform: above every crest the driver skips this side whole.
   if (view.camera_pos.w > 0.5 && view.camera_pos.y < world_pos.y) {
     // Seen from below: light comes down through Snell's window; outside it the
@@ -73,10 +80,19 @@ void main() {
     dir = reflect(-v, n);
     dir.y = abs(dir.y);  // light reflected downward would hit the water again: take the mirror direction
     w = fresnel_from_above(clamp(dot(n, v), 0.0, 1.0));
+    local_weight = 1.0;
   }
   vec3 env = reflected_environment(dir);
   // Sun: a normalised Phong lobe around dir carrying the disk's irradiance.
   float lobe = pow(max(dot(dir, frame.sun_dir.xyz), 0.0), shininess) * (shininess + 2.0) / (2.0 * PI);
   vec3 sun = frame.sun_color.rgb * frame.sun_dir.w * solid_angle * lobe;
-  radiance = vec4((1.0 - w) * refr + w * (env + sun), 1.0);
+  vec3 reflected = env + sun;
+  if (kLocalReflection) {
+    // The mirrored view put each reflected point where the flat mirror shows
+    // it, at this pixel; the slope moves the lookup (the seed's ripple).
+    vec2 uv = gl_FragCoord.xy * view.viewport.zw + kRipple * n.xz;
+    vec4 local = textureLod(local_reflection, uv, 0.0) * local_weight;
+    reflected = local.rgb + (1.0 - local.a) * reflected;
+  }
+  radiance = vec4((1.0 - w) * refr + w * reflected, 1.0);
 }

@@ -7,6 +7,7 @@
 #include "engine/render/graph_import.hpp"
 #include "engine/render/ibl.hpp"
 #include "engine/render/upload.hpp"
+#include "engine/render/water_reflection.hpp"
 #include "engine/render/gltf_objects.hpp"
 #include "engine/gltf/gltf_model.hpp"
 
@@ -181,6 +182,16 @@ ObjectsModule::ObjectsModule(const vk::Context& ctx, Executor& executor, const s
   opaque_pass_ = std::make_unique<passes::ObjectsPass>(ctx, Stage::Opaque, fresnel, param, samples, opaque_keys);
   if (!blend_draws_.empty())
     blend_pass_ = std::make_unique<passes::ObjectsPass>(ctx, Stage::Blend, fresnel, param, samples, keys_of(blend_draws_));
+  if (water_reflection_needed(scene)) {
+    // One sample: alpha-to-coverage has no samples to cover, so it is tested
+    // as a mask at the object's cutoff and writes alpha 1.
+    reflection_draws_ = opaque_draws_;
+    for (auto& d : reflection_draws_)
+      if (d.key.second == SNELL_ALPHA_COVERAGE) d.key.second = SNELL_ALPHA_MASK;
+    auto keys = keys_of(reflection_draws_);
+    if (keys.empty()) keys.push_back({SNELL_MAT_OPAQUE, SNELL_ALPHA_OPAQUE});
+    reflection_pass_ = std::make_unique<passes::ObjectsPass>(ctx, Stage::Opaque, fresnel, param, VK_SAMPLE_COUNT_1_BIT, keys);
+  }
 }
 
 ObjectsModule::~ObjectsModule() = default;
@@ -217,6 +228,19 @@ ObjectsModule::Output ObjectsModule::add_opaque(graph::Graph& g, const passes::S
   passes::ObjectInputs inputs = import(g);  // once per frame: the blended objects read the same
   const auto out = opaque_pass_->add(g, in, view, inputs, ordered, hdr, depth);
   return {out.hdr, out.depth, std::move(inputs)};
+}
+
+graph::ImageHandle ObjectsModule::add_reflection(graph::Graph& g, const passes::SceneInputs& in,
+                                                 const passes::ViewInputs& view, const glm::dvec3& eye,
+                                                 const passes::ObjectInputs& inputs, graph::ImageHandle target,
+                                                 graph::ImageHandle depth, bool draw) const {
+  if (!reflection_pass_) fail(ErrorKind::Internal, "water_reflection: the objects were built for a scene without one");
+  std::vector<passes::ObjectDraw> ordered;
+  if (draw) {
+    const auto order = objects::back_to_front(opaque_centres_, eye);
+    for (auto it = order.rbegin(); it != order.rend(); ++it) ordered.push_back(reflection_draws_[*it]);
+  }
+  return reflection_pass_->add_reflection(g, in, view, inputs, ordered, target, depth);
 }
 
 graph::ImageHandle ObjectsModule::add_blended(graph::Graph& g, const passes::SceneInputs& in,

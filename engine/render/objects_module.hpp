@@ -44,6 +44,15 @@ public:
                                  const glm::dvec3& eye, const passes::ObjectInputs& inputs, graph::ImageHandle hdr,
                                  graph::ImageHandle depth, std::optional<graph::ImageHandle> resolve_into) const;
 
+  // water_reflection: the objects that are not blended, seen from a mirrored
+  // view (single-sample; alpha-to-coverage drawn as a mask, so that the
+  // target's alpha is coverage) front to back from `eye`, into `target`.
+  // Only when built for a scene with a water reflection (water_reflection.hpp);
+  // with draw = false the target is only cleared (nothing is in front of the mirror).
+  graph::ImageHandle add_reflection(graph::Graph& g, const passes::SceneInputs& in, const passes::ViewInputs& view,
+                                    const glm::dvec3& eye, const passes::ObjectInputs& inputs, graph::ImageHandle target,
+                                    graph::ImageHandle depth, bool draw) const;
+
   // The prefiltered cube's mips (mip m: roughness m / (mips - 1)) and its face size.
   static constexpr uint32_t kPrefilterMips = 5;
   static constexpr uint32_t kPrefilterMaxSize = 128;
@@ -65,7 +74,8 @@ private:
   std::vector<vk::UniqueSampler> texture_samplers_;  // by gltf_objects' sampler_key
   std::vector<passes::ObjectDraw> opaque_draws_, blend_draws_;
   std::vector<glm::dvec3> opaque_centres_, blend_centres_;  // world-space centre of each draw
-  std::unique_ptr<passes::ObjectsPass> opaque_pass_, blend_pass_;
+  std::unique_ptr<passes::ObjectsPass> opaque_pass_, blend_pass_, reflection_pass_;
+  std::vector<passes::ObjectDraw> reflection_draws_;  // opaque_draws_ with coverage drawn as a mask
   std::vector<std::string> warnings_;
   std::vector<std::pair<scene::Object, gltf::Camera>> cameras_;  // each glTF object's first camera
 };

@@ -11,6 +11,7 @@
 #include "engine/render/upload.hpp"
 #include "engine/render/view.hpp"
 #include "engine/render/water_module.hpp"
+#include "engine/render/water_reflection.hpp"
 #include "passes/background_pass.hpp"
 #include "passes/capture_pass.hpp"
 #include "passes/render_targets.hpp"
@@ -53,6 +54,7 @@ Renderer::Renderer(const vk::Context& ctx, const scene::Scene& scene, VkFormat d
   background_pass_ = std::make_unique<passes::BackgroundPass>(ctx, samples());
   tonemap_pass_ = std::make_unique<passes::TonemapPass>(ctx, display_format);
   if (WaterModule::needed(scene_)) water_ = std::make_unique<WaterModule>(ctx, executor_, scene_, samples(), warnings_);
+  if (water_reflection_needed(scene_)) water_reflection_ = std::make_unique<WaterReflection>(ctx, scene_);
 }
 
 Renderer::~Renderer() = default;
@@ -156,10 +158,15 @@ FrameGraph Renderer::build_frame(double t, bool capture, const std::optional<Dis
     object_inputs = std::move(o.inputs);
   }
   if (water_) {
-    const auto w = water_->add(g, in, vin, view, scene_.camera, t, layout, [&] {
+    const auto geometry = [&] {
       geometry_targets();
       return std::pair(*target, *depth);
-    });
+    };
+    const auto local = [&]() -> std::optional<graph::ImageHandle> {
+      return water_reflection_->add(g, in, *objects_, object_inputs, view);
+    };
+    const auto w = water_->add(g, in, vin, view, scene_.camera, t, layout, geometry,
+                               water_reflection_ ? std::function(local) : nullptr);
     f.water.drawn = w.drawn;
     f.water.grid_on_screen = w.grid_on_screen;
     if (w.hdr) target = w.hdr, depth = w.depth;

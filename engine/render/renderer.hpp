@@ -28,6 +28,7 @@ namespace snell::render {
 
 class ObjectsModule;
 class WaterModule;
+class WaterReflection;
 
 struct DisplayTarget {
   VkImage image;
@@ -104,6 +105,7 @@ private:
   // The techniques, each only when the scene needs it.
   std::unique_ptr<ObjectsModule> objects_;
   std::unique_ptr<WaterModule> water_;
+  std::unique_ptr<WaterReflection> water_reflection_;
   std::vector<std::string> warnings_;
 };
 

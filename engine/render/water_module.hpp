@@ -46,10 +46,13 @@ public:
   };
   // Declares the water for `view` at time t: projects the grid (into
   // view.grid), adds the cascades to `layout` and, when the grid is visible,
-  // draws into the geometry targets that `targets` creates or returns.
+  // draws into the geometry targets that `targets` creates or returns,
+  // compositing the planar reflection that `local_reflection` declares (only
+  // called then, and only when the scene has one: water_reflection.hpp).
   Output add(graph::Graph& g, const passes::SceneInputs& in, const passes::ViewInputs& vin, View& view,
              const scene::Camera& camera, double t, FrameLayout& layout,
-             const std::function<std::pair<graph::ImageHandle, graph::ImageHandle>()>& targets);
+             const std::function<std::pair<graph::ImageHandle, graph::ImageHandle>()>& targets,
+             const std::function<std::optional<graph::ImageHandle>()>& local_reflection = {});
 
 private:
   void setup_waves(const scene::Scene& scene, std::vector<std::string>& warnings);  // sines / Gerstner

@@ -76,6 +76,11 @@ struct Water {
   int cascades = 1;
   double grid_spacing_px = 8;  // projected grid: pixels between neighbouring vertices on screen
   bool enabled = true;
+  // The planar reflection of the objects in the mean water plane (the
+  // composite's local.rgb, local.a): only drawn when the scene has objects.
+  bool reflection_enabled = true;
+  double reflection_resolution = 0.5;  // its target's size as a fraction of the frame's
+  double reflection_ripple = 0.03;     // lookup offset (fraction of the screen) per unit of surface slope
 };
 
 // What an object is made of (the glass and transparency fields are parsed and

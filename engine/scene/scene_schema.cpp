@@ -319,6 +319,12 @@ std::vector<Field<Scene>> build_scene_fields() {
       row("water.grid_spacing_px", &S::water, &W::grid_spacing_px, closed(1, 64),
           "projected grid: about this many pixels between neighbouring vertices on screen"),
       row("water.enabled", &S::water, &W::enabled, boolean(), "draw the water surface"),
+      row("water.reflection.enabled", &S::water, &W::reflection_enabled, boolean(),
+          "reflect the objects in the water (a planar reflection, drawn only when the scene has objects)"),
+      row("water.reflection.resolution", &S::water, &W::reflection_resolution, closed(0.125, 1),
+          "planar reflection: its target's size as a fraction of the frame's"),
+      row("water.reflection.ripple", &S::water, &W::reflection_ripple, closed(0, 1),
+          "planar reflection: lookup offset (fraction of the screen) per unit of surface slope"),
 
       enum_row("techniques.fresnel", &S::techniques, &T::fresnel, kFresnels,
                "water reflectance from above: schlick, exact (Fresnel equations) or cg "

@@ -40,6 +40,9 @@ struct GraphicsPipelineDesc {
   VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
   VkPrimitiveTopology topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
   VkCullModeFlags cull = VK_CULL_MODE_NONE;
+  // The front face is set per view (vkCmdSetFrontFace): a mirrored view
+  // reverses every triangle's winding (passes/render_targets.hpp set_front_face).
+  bool dynamic_front_face = false;
   bool depth_test = false;
   bool depth_write = false;
   VkCompareOp depth_compare = VK_COMPARE_OP_GREATER_OR_EQUAL; // reversed-Z

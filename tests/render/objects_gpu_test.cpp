@@ -163,7 +163,7 @@ TEST_F(ObjectsGpuTest, ASceneWithoutObjectsSchedulesTodaysPasses) {
   render::Renderer with(ctx(), default_scene(64, 36, {"objects.0.position=[0,1,0]"}));
   EXPECT_EQ(pass_names(with.capture(0.0)),
             (std::vector<std::string>{"objects_opaque", "water_waves", "water_waves_copy", "water_grid",
-                                      "water_surface", "background", "capture"}));
+                                      "water_reflection", "water_surface", "background", "capture"}));
   render::Renderer dry(ctx(), default_scene(64, 36, {"objects.0.position=[0,1,0]", "water.model=none"}));
   EXPECT_EQ(pass_names(dry.capture(0.0)), (std::vector<std::string>{"objects_opaque", "background", "capture"}));
 }
