@@ -18,6 +18,22 @@ namespace snell::passes {
 
 using graph::Access;
 
+namespace {
+
+// What every objects pass reads: the scene and view, and the objects' resources.
+void read_objects(graph::PassBuilder& pass, const SceneInputs& in, const ViewInputs& view, const ObjectInputs& o) {
+  read_scene(pass, in, view);
+  pass.read(o.objects, Access::StorageBufferReadVertex);
+  pass.read(o.vertices, Access::VertexBuffer);
+  pass.read(o.indices, Access::IndexBuffer);
+  pass.read(o.ibl, Access::UniformBufferRead);
+  pass.read(o.prefiltered, Access::SampledFragment);
+  pass.read(o.brdf_lut, Access::SampledFragment);
+  for (const auto& t : o.textures) pass.read(t, Access::SampledFragment);
+}
+
+} // namespace
+
 ObjectsPass::ObjectsPass(const vk::Context& ctx, Stage stage, uint32_t fresnel, uint32_t env_param,
                          VkSampleCountFlagBits samples, const std::vector<ObjectPipelineKey>& keys)
     : ctx_(ctx), stage_(stage) {
@@ -124,14 +140,7 @@ ObjectsPass::Output ObjectsPass::add(graph::Graph& g, const SceneInputs& in, con
                                      std::optional<graph::ImageHandle> resolve_into) const {
   const bool opaque = stage_ == Stage::Opaque;
   auto pass = g.add_pass(opaque ? "objects_opaque" : "objects_blend", graph::QueueType::Graphics);
-  read_scene(pass, in, view);
-  pass.read(o.objects, Access::StorageBufferReadVertex);
-  pass.read(o.vertices, Access::VertexBuffer);
-  pass.read(o.indices, Access::IndexBuffer);
-  pass.read(o.ibl, Access::UniformBufferRead);
-  pass.read(o.prefiltered, Access::SampledFragment);
-  pass.read(o.brdf_lut, Access::SampledFragment);
-  for (const auto& t : o.textures) pass.read(t, Access::SampledFragment);
+  read_objects(pass, in, view, o);
   std::optional<graph::ImageHandle> resolved;
   if (opaque) {
     hdr = pass.write(hdr, Access::ColorAttachmentWrite);
@@ -163,14 +172,7 @@ graph::ImageHandle ObjectsPass::add_reflection(graph::Graph& g, const SceneInput
                                               graph::ImageHandle target, graph::ImageHandle depth) const {
   if (stage_ != Stage::Opaque) fail(ErrorKind::Internal, "water_reflection: drawn by a blend-stage objects pass");
   auto pass = g.add_pass("water_reflection", graph::QueueType::Graphics);
-  read_scene(pass, in, view);
-  pass.read(o.objects, Access::StorageBufferReadVertex);
-  pass.read(o.vertices, Access::VertexBuffer);
-  pass.read(o.indices, Access::IndexBuffer);
-  pass.read(o.ibl, Access::UniformBufferRead);
-  pass.read(o.prefiltered, Access::SampledFragment);
-  pass.read(o.brdf_lut, Access::SampledFragment);
-  for (const auto& t : o.textures) pass.read(t, Access::SampledFragment);
+  read_objects(pass, in, view, o);
   target = pass.write(target, Access::ColorAttachmentWrite);
   depth = pass.write(depth, Access::DepthStencilWrite);
   pass.execute([this, in, view, o, draws, target, depth](const graph::PassResources& r, VkCommandBuffer cmd) {

@@ -13,6 +13,7 @@
 #include "engine/render/renderer.hpp"
 #include "tests/render/constant_env.hpp"
 #include "tests/render/ggx_reference.hpp"
+#include "tests/render/ray_sphere.hpp"
 #include "tests/render/render_test_util.hpp"
 #include "tests/support/vulkan_fixture.hpp"
 
@@ -24,14 +25,6 @@ namespace {
 
 constexpr int kW = 48, kH = 48;
 const glm::dvec3 kL(0.6, 0.8, 1.0);
-
-std::optional<double> hit_sphere(const glm::dvec3& o, const glm::dvec3& d, const glm::dvec3& c, double r) {
-  const glm::dvec3 oc = o - c;
-  const double b = glm::dot(oc, d), q = glm::dot(oc, oc) - r * r, disc = b * b - q;
-  if (disc < 0) return std::nullopt;
-  const double t = -b - std::sqrt(disc);
-  return t > 0 ? std::optional(t) : std::nullopt;
-}
 
 class ObjectsGpuTest : public VulkanTest {};
 

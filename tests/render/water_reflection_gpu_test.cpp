@@ -18,6 +18,7 @@
 #include "engine/render/renderer.hpp"
 #include "tests/render/constant_env.hpp"
 #include "tests/render/ggx_reference.hpp"
+#include "tests/render/ray_sphere.hpp"
 #include "tests/render/render_test_util.hpp"
 #include "tests/support/vulkan_fixture.hpp"
 
@@ -30,14 +31,6 @@ namespace {
 
 constexpr int kW = 64, kH = 64;
 const glm::dvec3 kL(0.6, 0.8, 1.0);
-
-std::optional<double> hit_sphere(const glm::dvec3& o, const glm::dvec3& d, const glm::dvec3& c, double r) {
-  const glm::dvec3 oc = o - c;
-  const double b = glm::dot(oc, d), q = glm::dot(oc, oc) - r * r, disc = b * b - q;
-  if (disc < 0) return std::nullopt;
-  const double t = -b - std::sqrt(disc);
-  return t > 0 ? std::optional(t) : std::nullopt;
-}
 
 std::vector<std::string> passes_of(const render::FrameCapture& f) {
   std::vector<std::string> out;
