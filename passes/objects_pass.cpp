@@ -35,7 +35,8 @@ void read_objects(graph::PassBuilder& pass, const SceneInputs& in, const ViewInp
 } // namespace
 
 ObjectsPass::ObjectsPass(const vk::Context& ctx, Stage stage, uint32_t fresnel, uint32_t env_param,
-                         VkSampleCountFlagBits samples, const std::vector<ObjectPipelineKey>& keys)
+                         VkSampleCountFlagBits samples, const std::vector<ObjectPipelineKey>& keys,
+                         bool distance_alpha)
     : ctx_(ctx), stage_(stage) {
   for (const ObjectPipelineKey& key : keys) {
     const auto [kind, alpha] = key;
@@ -79,9 +80,9 @@ ObjectsPass::ObjectsPass(const vk::Context& ctx, Stage stage, uint32_t fresnel, 
     d.blend = blended;
     d.additive = alpha == SNELL_ALPHA_ADDITIVE;
     d.alpha_to_coverage = alpha == SNELL_ALPHA_COVERAGE;
-    d.cull = VK_CULL_MODE_NONE;  // planes and cards are seen from both sides
+    d.dynamic_cull_mode = true;   // per draw: ObjectDraw::double_sided
     d.dynamic_front_face = true;  // mirrored views reverse the winding
-    d.specialization = {fresnel, env_param, uint32_t(kind), uint32_t(alpha)};
+    d.specialization = {fresnel, env_param, uint32_t(kind), uint32_t(alpha), distance_alpha ? 1u : 0u};
     pipelines_.emplace_back(key, vk::make_graphics_pipeline(ctx, fmt::format("objects kind {} alpha {}", kind, alpha), d));
   }
 }
@@ -112,8 +113,11 @@ void ObjectsPass::draw(const graph::PassResources& r, VkCommandBuffer cmd, const
   ObjectDraw pushed{};  // whose textures and samplers are bound now
   push(r, cmd, in, view, o, pushed);
   const vk::Pipeline* bound = nullptr;
+  std::optional<VkCullModeFlags> culling;
   auto issue = [&](const ObjectDraw& dr, const vk::Pipeline& p) {
     if (&p != bound) vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.pipeline), bound = &p;
+    const VkCullModeFlags cull = stage_ == Stage::Blend || dr.double_sided ? VK_CULL_MODE_NONE : VK_CULL_MODE_BACK_BIT;
+    if (culling != cull) vkCmdSetCullMode(cmd, cull), culling = cull;
     if (dr.textures != pushed.textures || dr.samplers != pushed.samplers) push(r, cmd, in, view, o, pushed = dr);
     vkCmdDrawIndexed(cmd, dr.index_count, 1, dr.first_index, dr.vertex_offset, dr.object);
   };
@@ -167,17 +171,19 @@ ObjectsPass::Output ObjectsPass::add(graph::Graph& g, const SceneInputs& in, con
   return {resolved ? *resolved : hdr, depth};
 }
 
-graph::ImageHandle ObjectsPass::add_reflection(graph::Graph& g, const SceneInputs& in, const ViewInputs& view,
-                                              const ObjectInputs& o, const std::vector<ObjectDraw>& draws,
-                                              graph::ImageHandle target, graph::ImageHandle depth) const {
-  if (stage_ != Stage::Opaque) fail(ErrorKind::Internal, "water_reflection: drawn by a blend-stage objects pass");
-  auto pass = g.add_pass("water_reflection", graph::QueueType::Graphics);
+graph::ImageHandle ObjectsPass::add_water_view(graph::Graph& g, const std::string& name, float clear_alpha,
+                                              const SceneInputs& in, const ViewInputs& view, const ObjectInputs& o,
+                                              const std::vector<ObjectDraw>& draws, graph::ImageHandle target,
+                                              graph::ImageHandle depth) const {
+  if (stage_ != Stage::Opaque) fail(ErrorKind::Internal, "{}: drawn by a blend-stage objects pass", name);
+  auto pass = g.add_pass(name, graph::QueueType::Graphics);
   read_objects(pass, in, view, o);
   target = pass.write(target, Access::ColorAttachmentWrite);
   depth = pass.write(depth, Access::DepthStencilWrite);
-  pass.execute([this, in, view, o, draws, target, depth](const graph::PassResources& r, VkCommandBuffer cmd) {
-    // Transparent where no object is: alpha is the coverage the water's composite reads.
-    begin_rendering(cmd, view.width, view.height, {r.view(target), VK_ATTACHMENT_LOAD_OP_CLEAR, {{0, 0, 0, 0}}},
+  pass.execute([this, in, view, o, draws, target, depth, clear_alpha](const graph::PassResources& r,
+                                                                      VkCommandBuffer cmd) {
+    begin_rendering(cmd, view.width, view.height,
+                    {r.view(target), VK_ATTACHMENT_LOAD_OP_CLEAR, {{0.0f, 0.0f, 0.0f, clear_alpha}}},
                     {r.view(depth), VK_ATTACHMENT_LOAD_OP_CLEAR, 0.0f, VK_ATTACHMENT_STORE_OP_DONT_CARE});
     set_front_face(cmd, view);
     if (!draws.empty()) draw(r, cmd, in, view, o, draws);

@@ -12,8 +12,9 @@
 //   additive objects, in the order given (back to front), depth test on and
 //   depth writes off, and resolves the samples when the target is
 //   multisampled.
-// - water_reflection (engine/render/water_reflection.hpp) draws the opaque
-//   objects again from the camera mirrored in the water, single-sample.
+// - water_reflection and water_refraction (engine/render/water_views.hpp)
+//   draw the opaque objects again, single-sample, from the camera mirrored in
+//   the water and from the camera with its near plane on the water.
 // All three read the frame and view constants, the environment cube and map, the
 // prefiltered cube, the BRDF table, the IBL constants, the textures, the
 // objects buffer, the vertex and index buffers.
@@ -21,6 +22,7 @@
 #include "passes/scene_inputs.hpp"
 
 #include <array>
+#include <string>
 #include <optional>
 #include <utility>
 #include <vector>
@@ -52,6 +54,10 @@ struct ObjectDraw {
   // occlusion, emissive (bindings SNELL_TEXTURES_BINDING.. + 4); 0 = white.
   std::array<uint32_t, 5> textures{};
   std::array<uint32_t, 5> samplers{};  // keys into ObjectInputs::samplers
+  // Seen from both sides (planes, glTF doubleSided): not culled. Closed and
+  // single-sided meshes cull back faces in the opaque stages; blended draws
+  // never cull (their far side shows through).
+  bool double_sided = true;
 };
 
 class ObjectsPass {
@@ -59,8 +65,9 @@ public:
   enum class Stage { Opaque, Blend };
   // fresnel: techniques.fresnel for metals (0 schlick, 1 exact, 2 cg); env_param as WaterSurfacePass.
   // keys: the pipelines to build (for Blend, alpha handling blend or additive only).
+  // distance_alpha: alpha is the distance from the camera (water_refraction).
   ObjectsPass(const vk::Context& ctx, Stage stage, uint32_t fresnel, uint32_t env_param, VkSampleCountFlagBits samples,
-              const std::vector<ObjectPipelineKey>& keys);
+              const std::vector<ObjectPipelineKey>& keys, bool distance_alpha = false);
   struct Output {
     graph::ImageHandle hdr, depth;
   };
@@ -70,12 +77,13 @@ public:
              const std::vector<ObjectDraw>& draws, graph::ImageHandle hdr, graph::ImageHandle depth,
              std::optional<graph::ImageHandle> resolve_into = {}) const;
 
-  // water_reflection (an Opaque-stage pass whose pipelines are single-sample):
-  // the draws seen from a mirrored view into `target`, cleared to transparent
-  // first so that its alpha is the objects' coverage, with its own depth.
-  graph::ImageHandle add_reflection(graph::Graph& g, const SceneInputs& in, const ViewInputs& view,
-                                    const ObjectInputs& objects, const std::vector<ObjectDraw>& draws,
-                                    graph::ImageHandle target, graph::ImageHandle depth) const;
+  // water_reflection or water_refraction (`name`; an Opaque-stage pass with
+  // single-sample pipelines): the draws seen from `view` into `target`,
+  // cleared first to (0, 0, 0, clear_alpha), with their own depth.
+  graph::ImageHandle add_water_view(graph::Graph& g, const std::string& name, float clear_alpha, const SceneInputs& in,
+                                    const ViewInputs& view, const ObjectInputs& objects,
+                                    const std::vector<ObjectDraw>& draws, graph::ImageHandle target,
+                                    graph::ImageHandle depth) const;
 
 private:
   void draw(const graph::PassResources& r, VkCommandBuffer cmd, const SceneInputs& in, const ViewInputs& view,

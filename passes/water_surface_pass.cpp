@@ -17,7 +17,7 @@ using graph::Access;
 
 WaterSurfacePass::WaterSurfacePass(const vk::Context& ctx, uint32_t cascades, bool tiles, const WaterFresnel& fresnel,
                                    uint32_t env_param, VkSampleCountFlagBits samples,
-                                   const WaterLocalReflection& local)
+                                   const WaterComposite& composite)
     : pipeline_([&] {
         vk::GraphicsPipelineDesc d;
         d.vertex_spirv = snell_spv_water_surface_vert;
@@ -29,6 +29,7 @@ WaterSurfacePass::WaterSurfacePass(const vk::Context& ctx, uint32_t cascades, bo
                       {3, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT, SNELL_MAX_CASCADES},
                       {4, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
                       {6, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
+                      {7, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
                       {SNELL_VIEW_BINDING, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, vf}};
         d.color_formats = {BackgroundPass::kHdrFormat};
         d.depth_format = kSceneDepthFormat;
@@ -42,36 +43,41 @@ WaterSurfacePass::WaterSurfacePass(const vk::Context& ctx, uint32_t cascades, bo
                             std::bit_cast<uint32_t>(fresnel.cg_scale),
                             std::bit_cast<uint32_t>(fresnel.cg_power),
                             env_param,
-                            local.enabled ? 1u : 0u,
-                            std::bit_cast<uint32_t>(local.ripple)};
+                            composite.local_reflection ? 1u : 0u,
+                            std::bit_cast<uint32_t>(composite.reflection_ripple),
+                            composite.refraction ? 1u : 0u,
+                            std::bit_cast<uint32_t>(composite.refraction_ripple)};
         return vk::make_graphics_pipeline(ctx, "water_surface", d);
       }()),
-      ctx_(ctx), cascades_(cascades), local_(local.enabled) {}
+      ctx_(ctx), cascades_(cascades), composite_(composite) {}
 
 WaterSurfacePass::Output WaterSurfacePass::add(graph::Graph& g, const SceneInputs& in, const ViewInputs& view,
                                                const std::vector<SurfaceImages>& surfaces, const Grid& grid,
                                                graph::ImageHandle hdr, graph::ImageHandle depth,
-                                               std::optional<graph::ImageHandle> local_reflection) const {
+                                               const WaterViews& views) const {
   if (surfaces.size() != cascades_)
     fail(ErrorKind::Internal, "water_surface: built for {} cascades, given {}", cascades_, surfaces.size());
-  if (local_reflection.has_value() != local_)
-    fail(ErrorKind::Internal, "water_surface: built {} a local reflection, given {}", local_ ? "with" : "without",
-         local_reflection ? "one" : "none");
+  if (views.reflection.has_value() != composite_.local_reflection ||
+      views.refraction.has_value() != composite_.refraction)
+    fail(ErrorKind::Internal, "water_surface: built for reflection {} refraction {}, given {} and {}",
+         composite_.local_reflection, composite_.refraction, views.reflection.has_value(), views.refraction.has_value());
   auto pass = g.add_pass("water_surface", graph::QueueType::Graphics);
   read_scene(pass, in, view);
   pass.read(grid.vertices, Access::StorageBufferReadVertex);
   pass.read(grid.indices, Access::IndexBuffer);
   for (const auto& s : surfaces) pass.read(s.normal, Access::SampledFragment);
-  if (local_reflection) pass.read(*local_reflection, Access::SampledFragment);
-  // Without one, binding 6 holds the environment map, which the shader never reads there.
-  const graph::ImageHandle local = local_reflection ? *local_reflection : in.env_map;
+  for (const auto& v : {views.reflection, views.refraction})
+    if (v) pass.read(*v, Access::SampledFragment);
+  // Without a view its binding holds the environment map, which the shader never reads there.
+  const graph::ImageHandle local = views.reflection.value_or(in.env_map);
+  const graph::ImageHandle below = views.refraction.value_or(in.env_map);
   // Over what an earlier pass drew (objects: a written version of the
   // targets), the water loads both and depth-tests against it.
   const bool over = hdr.version > 0;
   if (over) pass.read(depth, Access::DepthStencilWrite);  // load: keeps the objects' depth
   hdr = pass.write(hdr, over ? Access::ColorAttachmentReadWrite : Access::ColorAttachmentWrite);
   depth = pass.write(depth, Access::DepthStencilWrite);
-  pass.execute([this, in, view, surfaces, grid, hdr, depth, local](const graph::PassResources& r, VkCommandBuffer cmd) {
+  pass.execute([this, in, view, surfaces, grid, hdr, depth, local, below](const graph::PassResources& r, VkCommandBuffer cmd) {
     // Pixels without water are written by the background pass, behind this
     // one: as the first to draw, it neither clears nor loads colour.
     const auto c = r.attachment_use(hdr), z = r.attachment_use(depth);
@@ -84,6 +90,7 @@ WaterSurfacePass::Output WaterSurfacePass::add(graph::Graph& g, const SceneInput
         .sampled(1, r.view(in.environment), in.linear_clamp)
         .sampled(4, r.view(in.env_map), in.env_map_sampler)
         .sampled(6, r.view(local), in.linear_clamp)
+        .sampled(7, r.view(below), in.linear_clamp)
         .storage_buffer(2, r.buffer(grid.vertices));
     // Elements past the scene's cascades repeat the last; the shader reads only kCascades of them.
     for (uint32_t i = 0; i < SNELL_MAX_CASCADES; ++i) {

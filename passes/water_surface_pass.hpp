@@ -1,7 +1,8 @@
 #pragma once
 // water_surface (graphics): the projected water grid, its displaced vertices
 // from the water_grid pass drawn through a triangle index buffer, shaded with
-// the seed's composite: Fresnel between the water body and the reflection
+// the seed's composite: Fresnel between the refraction (the objects under
+// the water, absorbed on their way, else the water body) and the reflection
 // (the objects' planar reflection where it covers, the environment plus the
 // sun elsewhere). Reads the frame
 // constants, the environment, the grid vertices, the index buffer and the
@@ -25,12 +26,19 @@ struct WaterFresnel {
   float cg_bias = 0.02f, cg_scale = 0.98f, cg_power = 5.0f;
 };
 
-// The planar reflection of the objects (engine/render/water_reflection.hpp):
-// whether the composite has it (a specialization constant: without it the
-// shader reads no local reflection) and its lookup's ripple scale.
-struct WaterLocalReflection {
-  bool enabled = false;
-  float ripple = 0.0f;
+// The composite's views of the objects (engine/render/water_views.hpp):
+// whether it has each (specialization constants: without one the shader
+// reads nothing for it) and the ripple scale of each lookup.
+struct WaterComposite {
+  bool local_reflection = false;
+  float reflection_ripple = 0.0f;
+  bool refraction = false;
+  float refraction_ripple = 0.0f;
+};
+
+// The targets given to add(), exactly those the pass was built with.
+struct WaterViews {
+  std::optional<graph::ImageHandle> reflection, refraction;
 };
 
 class WaterSurfacePass {
@@ -39,7 +47,7 @@ public:
   // env_param: the map reflections sample (0 the cube, 1 sphere, 2 dual-paraboloid, 3 latlong; SceneInputs::env_map).
   WaterSurfacePass(const vk::Context& ctx, uint32_t cascades, bool tiles, const WaterFresnel& fresnel = {},
                    uint32_t env_param = 0, VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT,
-                   const WaterLocalReflection& local = {});
+                   const WaterComposite& composite = {});
   struct Grid {
     graph::BufferHandle vertices;  // gpu::GridVertex per grid vertex (water_grid)
     graph::BufferHandle indices;   // uint32 triangle list (water::grid_triangle_indices)
@@ -53,17 +61,16 @@ public:
   // scene depth (render_targets.hpp); the pass clears it if it is the first
   // to draw, and stores it if a later pass reads it. When hdr was written
   // earlier in the graph (objects), the pass loads colour and depth and draws
-  // over them, depth-tested. local_reflection: the water_reflection target,
-  // given exactly when the pass was built with WaterLocalReflection::enabled.
+  // over them, depth-tested.
   Output add(graph::Graph& g, const SceneInputs& in, const ViewInputs& view,
              const std::vector<SurfaceImages>& surfaces, const Grid& grid, graph::ImageHandle hdr,
-             graph::ImageHandle depth, std::optional<graph::ImageHandle> local_reflection = {}) const;
+             graph::ImageHandle depth, const WaterViews& views = {}) const;
 
 private:
   vk::Pipeline pipeline_;
   const vk::Context& ctx_;
   uint32_t cascades_;
-  bool local_;
+  WaterComposite composite_;
 };
 
 } // namespace snell::passes

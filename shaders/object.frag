@@ -34,6 +34,12 @@ layout(constant_id = 2) const int kKind = SNELL_MAT_OPAQUE;
 // SNELL_ALPHA_*: opaque, mask (discard), coverage (the pipeline's alpha to coverage), blend, additive.
 layout(constant_id = 3) const int kAlpha = SNELL_ALPHA_OPAQUE;
 
+// water_refraction: alpha is the length of water the light crosses (m), for
+// the water's absorption, plus the camera's distance to the water surface:
+// the distance from the camera, plus the depth under the mean water plane
+// that the sky's light comes down through. The water shader subtracts its own
+// distance from the camera.
+layout(constant_id = 4) const bool kDistanceAlpha = false;
 layout(location = 0) in vec3 world_pos;
 layout(location = 1) in vec3 world_normal;
 layout(location = 2) in vec2 uv;
@@ -132,4 +138,5 @@ void main() {
   else if (kAlpha == SNELL_ALPHA_ADDITIVE) radiance = vec4(color * alpha, 0.0);   // adds, covers nothing
   else if (kAlpha == SNELL_ALPHA_COVERAGE) radiance = vec4(color, alpha);         // alpha -> sample mask
   else radiance = vec4(color, 1.0);
+  if (kDistanceAlpha) radiance.a = length(view.camera_pos.xyz - world_pos) + max(frame.water.x - world_pos.y, 0.0);
 }

@@ -1,10 +1,15 @@
 #version 460
-// Water shading, the seed's composite: Fresnel between the light from the
-// water body (a constant stand-in until refraction targets exist) and the
-// reflection: the objects' planar reflection where it covers (local, from the
-// water_reflection pass), the environment plus the sun's highlight elsewhere:
+// Water shading, the seed's composite: Fresnel between the refraction and the
+// reflection:
 //   (1 - F) * refr + F * (local.rgb * local.a + (1 - local.a) * (env + sun))
-// local is stored premultiplied (rgb = local.rgb * local.a).
+// - refr: the objects under the water (the water_refraction pass), each
+//   pixel's light attenuated by Beer-Lambert over the water it crossed, down
+//   to the object and up to the surface, T = exp(-absorption d), with the
+//   water body's light scattered up over the rest: refr = obj T + body (1 - T);
+//   the water body alone where no object is below.
+// - local: the objects' planar reflection (the water_reflection pass), stored
+//   premultiplied (rgb = local.rgb * local.a); env + sun elsewhere.
+// Both lookups are at this pixel, shifted by the surface slope.
 // F from above is the scene's techniques.fresnel (kFresnel); from below it is
 // exact, with total internal reflection.
 #extension GL_GOOGLE_include_directive : require
@@ -33,6 +38,11 @@ layout(constant_id = 6) const int kEnvParam = 0;
 layout(constant_id = 7) const bool kLocalReflection = false;
 layout(constant_id = 8) const float kRipple = 0.03;  // lookup offset (screen fraction) per unit slope
 layout(binding = 6) uniform sampler2D local_reflection;
+// The refraction of the objects under the water (a scene with objects below it and water.refraction.enabled).
+layout(constant_id = 9) const bool kRefraction = false;
+layout(constant_id = 10) const float kRefractionRipple = 0.03;
+layout(binding = 7) uniform sampler2D refraction_tex;  // rgb radiance, a: distance from the camera (m)
+const float kNothingBelow = 0.5e6;                      // water_views.hpp kNothing / 2
 
 vec3 reflected_environment(vec3 dir) {
   if (kEnvParam == 0) return environment_radiance(env_cube, dir);
@@ -93,6 +103,14 @@ void main() {
     vec2 uv = gl_FragCoord.xy * view.viewport.zw + kRipple * n.xz;
     vec4 local = textureLod(local_reflection, uv, 0.0) * local_weight;
     reflected = local.rgb + (1.0 - local.a) * reflected;
+  }
+  if (kRefraction) {
+    vec2 uv = gl_FragCoord.xy * view.viewport.zw - kRefractionRipple * n.xz;
+    vec4 below = textureLod(refraction_tex, uv, 0.0);
+    // Seen from above only; past kNothingBelow (no object, or its filtered edge) the water body.
+    float d = max(below.a - length(view.camera_pos.xyz - world_pos), 0.0);
+    vec3 t = (below.a < kNothingBelow ? local_weight : 0.0) * exp(-frame.water_absorption.rgb * d);
+    refr = below.rgb * t + refr * (1.0 - t);
   }
   radiance = vec4((1.0 - w) * refr + w * reflected, 1.0);
 }

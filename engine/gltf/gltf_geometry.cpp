@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_inverse.hpp>
@@ -175,6 +176,11 @@ std::optional<objects::Mesh> primitive_mesh(const tinygltf::Model& m, const tiny
     tt = glm::length(tt) > 0 ? glm::normalize(tt) : glm::dvec3(1, 0, 0);
     v.tangent = glm::vec4(glm::vec3(tt), float(v.tangent.w * flip));
   }
+  // glTF 2.0, 3.7.2.1: under a transform with a negative determinant the
+  // front faces wind clockwise. Baked into model space, they are turned back
+  // to counter-clockwise, the one winding the renderer culls by.
+  if (flip < 0)
+    for (size_t i = 0; i + 2 < mesh.indices.size(); i += 3) std::swap(mesh.indices[i + 1], mesh.indices[i + 2]);
   return mesh;
 }
 

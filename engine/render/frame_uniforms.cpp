@@ -29,6 +29,7 @@ gpu::FrameUniforms make_frame_uniforms(const scene::Scene& s, const FrameLayout&
   // F0 of water at normal incidence, ((n - 1) / (n + 1))^2 for n = 1.333: 0.020373.
   const double n_water = 1.333, f0 = std::pow((n_water - 1.0) / (n_water + 1.0), 2.0);
   u.water_color = glm::vec4(glm::vec3(albedo * l.env_mean * env.intensity), float(f0));
+  u.water_absorption = glm::vec4(glm::vec3(s.water.absorption), 0.0f);
   return u;
 }
 

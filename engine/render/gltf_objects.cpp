@@ -53,6 +53,8 @@ std::vector<ObjectPart> gltf_parts(const scene::Object& o, const gltf::Model& mo
   for (const gltf::Primitive& p : model.primitives) {
     ObjectPart part;
     part.mesh = p.mesh;
+    // A geometric property of the model, kept under a scene material too.
+    part.double_sided = (p.material >= 0 ? model.materials[size_t(p.material)] : fallback).double_sided;
     if (scene_material) {
       part.gpu = objects::object_gpu(o);
     } else {

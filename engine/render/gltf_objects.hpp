@@ -19,6 +19,7 @@ struct ObjectPart {
   gpu::ObjectGpu gpu{};
   std::array<uint32_t, 5> textures{};  // base colour, metal-rough, normal, occlusion, emissive; 0 = white
   std::array<uint32_t, 5> samplers{};  // their samplers (sampler_key()); 0 = linear, repeat
+  bool double_sided = true;            // not culled: planes, glTF doubleSided materials
 };
 
 // A sampler for a texture reference: 1 + wrap_u + 3 wrap_v + 9 nearest (0: linear repeat, the default).

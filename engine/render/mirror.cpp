@@ -45,22 +45,32 @@ std::optional<glm::dmat4> oblique_projection(const glm::dmat4& proj, const glm::
   return out;
 }
 
-std::optional<CameraMatrices> mirrored_camera(const CameraMatrices& cam, const Plane& mirror) {
-  const glm::dmat4 r = reflection_matrix(mirror);
-  CameraMatrices m;
-  m.view = cam.view * r;
-  m.position = glm::dvec3(r * glm::dvec4(cam.position, 1.0));
-  m.forward = glm::dvec3(r * glm::dvec4(cam.forward, 0.0));
-  // The mirror plane in the mirrored camera's view space: planes transform by
-  // the inverse transpose.
-  const glm::dvec4 world_plane(mirror.normal, -mirror.offset);
+namespace {
+
+// cam with its projection clipped obliquely at `keep` (in front kept), for its own view matrix.
+std::optional<CameraMatrices> clip_at(CameraMatrices m, const Plane& keep) {
+  // The plane in the camera's view space: planes transform by the inverse transpose.
+  const glm::dvec4 world_plane(keep.normal, -keep.offset);
   const glm::dvec4 c = glm::transpose(glm::inverse(m.view)) * world_plane;
-  if (!(c.w < 0.0)) return std::nullopt;  // the mirrored eye is in front: the real one is behind the mirror
-  const auto proj = oblique_projection(cam.proj, c);
+  if (!(c.w < 0.0)) return std::nullopt;  // the eye is on the kept side: an oblique near plane cannot hold it
+  const auto proj = oblique_projection(m.proj, c);
   if (!proj) return std::nullopt;
   m.proj = *proj;
   m.view_proj = m.proj * m.view;
   return m;
 }
+
+} // namespace
+
+std::optional<CameraMatrices> mirrored_camera(const CameraMatrices& cam, const Plane& mirror) {
+  const glm::dmat4 r = reflection_matrix(mirror);
+  CameraMatrices m = cam;
+  m.view = cam.view * r;
+  m.position = glm::dvec3(r * glm::dvec4(cam.position, 1.0));
+  m.forward = glm::dvec3(r * glm::dvec4(cam.forward, 0.0));
+  return clip_at(m, mirror);  // the mirrored eye is behind the mirror when the real one is in front
+}
+
+std::optional<CameraMatrices> clipped_camera(const CameraMatrices& cam, const Plane& keep) { return clip_at(cam, keep); }
 
 } // namespace snell::render

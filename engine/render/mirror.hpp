@@ -39,4 +39,10 @@ std::optional<glm::dmat4> oblique_projection(const glm::dmat4& proj, const glm::
 // behind it, or looking away from its front).
 std::optional<CameraMatrices> mirrored_camera(const CameraMatrices& cam, const Plane& mirror);
 
+// The camera unmoved, its near plane on `keep` so that only what lies in
+// front of that plane is drawn (the water's refraction: the scene below the
+// surface, for a camera above it). Empty when the camera is itself in front
+// of the plane or the frustum holds nothing there.
+std::optional<CameraMatrices> clipped_camera(const CameraMatrices& cam, const Plane& keep);
+
 } // namespace snell::render

@@ -7,7 +7,6 @@
 #include "engine/render/graph_import.hpp"
 #include "engine/render/ibl.hpp"
 #include "engine/render/upload.hpp"
-#include "engine/render/water_reflection.hpp"
 #include "engine/render/gltf_objects.hpp"
 #include "engine/gltf/gltf_model.hpp"
 
@@ -104,10 +103,18 @@ ObjectsModule::ObjectsModule(const vk::Context& ctx, Executor& executor, const s
     glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
     for (const auto& v : m.vertices) lo = glm::min(lo, v.position), hi = glm::max(hi, v.position);
     const glm::dvec3 centre(part.gpu.model * glm::vec4((lo + hi) * 0.5f, 1.0f));
+    const bool blended_part = part.gpu.kind.z == SNELL_ALPHA_BLEND || part.gpu.kind.z == SNELL_ALPHA_ADDITIVE;
+    for (int c = 0; c < 8 && !blended_part; ++c) {  // the bounds' corners in the world
+      const glm::vec3 corner(c & 1 ? hi.x : lo.x, c & 2 ? hi.y : lo.y, c & 4 ? hi.z : lo.z);
+      const double y = (part.gpu.model * glm::vec4(corner, 1.0f)).y;
+      const bool first = opaque_draws_.empty() && c == 0;
+      lowest_y_ = first ? y : std::min(lowest_y_, y);
+      highest_y_ = first ? y : std::max(highest_y_, y);
+    }
     gpu.push_back(part.gpu);
     const passes::ObjectDraw d{uint32_t(indices.size()), uint32_t(m.indices.size()), int32_t(vertices.size()),
                                uint32_t(gpu.size() - 1), {part.gpu.kind.x, part.gpu.kind.z}, part.textures,
-                               part.samplers};
+                               part.samplers, part.double_sided};
     const bool blended = d.key.second == SNELL_ALPHA_BLEND || d.key.second == SNELL_ALPHA_ADDITIVE;
     (blended ? blend_draws_ : opaque_draws_).push_back(d);
     (blended ? blend_centres_ : opaque_centres_).push_back(centre);
@@ -137,6 +144,7 @@ ObjectsModule::ObjectsModule(const vk::Context& ctx, Executor& executor, const s
     }
     ObjectPart part;
     part.mesh = mesh_of(o, origin, i);
+    part.double_sided = o.shape == scene::Object::Shape::Plane;  // spheres and boxes are closed
     part.gpu = objects::object_gpu(o);
     if (part.gpu.texture.x > 1.5f) part.textures[0] = file_slot(o.material.texture);
     add_part(std::move(part));
@@ -182,16 +190,19 @@ ObjectsModule::ObjectsModule(const vk::Context& ctx, Executor& executor, const s
   opaque_pass_ = std::make_unique<passes::ObjectsPass>(ctx, Stage::Opaque, fresnel, param, samples, opaque_keys);
   if (!blend_draws_.empty())
     blend_pass_ = std::make_unique<passes::ObjectsPass>(ctx, Stage::Blend, fresnel, param, samples, keys_of(blend_draws_));
-  if (water_reflection_needed(scene)) {
-    // One sample: alpha-to-coverage has no samples to cover, so it is tested
-    // as a mask at the object's cutoff and writes alpha 1.
-    reflection_draws_ = opaque_draws_;
-    for (auto& d : reflection_draws_)
-      if (d.key.second == SNELL_ALPHA_COVERAGE) d.key.second = SNELL_ALPHA_MASK;
-    auto keys = keys_of(reflection_draws_);
-    if (keys.empty()) keys.push_back({SNELL_MAT_OPAQUE, SNELL_ALPHA_OPAQUE});
-    reflection_pass_ = std::make_unique<passes::ObjectsPass>(ctx, Stage::Opaque, fresnel, param, VK_SAMPLE_COUNT_1_BIT, keys);
-  }
+  // The water's views: one sample, so alpha-to-coverage has no samples to
+  // cover and is tested as a mask at the object's cutoff, writing alpha 1.
+  water_view_draws_ = opaque_draws_;
+  for (auto& d : water_view_draws_)
+    if (d.key.second == SNELL_ALPHA_COVERAGE) d.key.second = SNELL_ALPHA_MASK;
+  const auto& w = scene.water;
+  const bool wanted[2] = {w.enabled && w.reflection_enabled && !opaque_draws_.empty() && highest_y_ > w.height_m,
+                          w.enabled && w.refraction_enabled && !opaque_draws_.empty() && lowest_y_ < w.height_m};
+  for (int k = 0; k < 2; ++k)
+    if (wanted[k])
+      water_view_passes_[k] = std::make_unique<passes::ObjectsPass>(ctx, Stage::Opaque, fresnel, param,
+                                                                    VK_SAMPLE_COUNT_1_BIT, keys_of(water_view_draws_),
+                                                                    WaterViewKind(k) == WaterViewKind::Refraction);
 }
 
 ObjectsModule::~ObjectsModule() = default;
@@ -230,17 +241,22 @@ ObjectsModule::Output ObjectsModule::add_opaque(graph::Graph& g, const passes::S
   return {out.hdr, out.depth, std::move(inputs)};
 }
 
-graph::ImageHandle ObjectsModule::add_reflection(graph::Graph& g, const passes::SceneInputs& in,
+bool ObjectsModule::draws(WaterViewKind kind) const { return water_view_passes_[int(kind)] != nullptr; }
+
+graph::ImageHandle ObjectsModule::add_water_view(WaterViewKind kind, graph::Graph& g, const passes::SceneInputs& in,
                                                  const passes::ViewInputs& view, const glm::dvec3& eye,
                                                  const passes::ObjectInputs& inputs, graph::ImageHandle target,
                                                  graph::ImageHandle depth, bool draw) const {
-  if (!reflection_pass_) fail(ErrorKind::Internal, "water_reflection: the objects were built for a scene without one");
+  const auto& pass = water_view_passes_[int(kind)];
+  const bool reflection = kind == WaterViewKind::Reflection;
+  if (!pass) fail(ErrorKind::Internal, "{}: the objects were built without it", reflection ? "water_reflection" : "water_refraction");
   std::vector<passes::ObjectDraw> ordered;
   if (draw) {
     const auto order = objects::back_to_front(opaque_centres_, eye);
-    for (auto it = order.rbegin(); it != order.rend(); ++it) ordered.push_back(reflection_draws_[*it]);
+    for (auto it = order.rbegin(); it != order.rend(); ++it) ordered.push_back(water_view_draws_[*it]);
   }
-  return reflection_pass_->add_reflection(g, in, view, inputs, ordered, target, depth);
+  return pass->add_water_view(g, reflection ? "water_reflection" : "water_refraction",
+                              reflection ? 0.0f : WaterView::kNothing, in, view, inputs, ordered, target, depth);
 }
 
 graph::ImageHandle ObjectsModule::add_blended(graph::Graph& g, const passes::SceneInputs& in,

@@ -7,6 +7,7 @@
 // without objects builds none of it.
 #include "engine/render/env_cube.hpp"
 #include "engine/render/executor.hpp"
+#include "engine/render/water_views.hpp"
 #include "engine/scene/scene.hpp"
 #include "engine/vk/memory.hpp"
 #include "engine/gltf/gltf_model.hpp"
@@ -44,13 +45,17 @@ public:
                                  const glm::dvec3& eye, const passes::ObjectInputs& inputs, graph::ImageHandle hdr,
                                  graph::ImageHandle depth, std::optional<graph::ImageHandle> resolve_into) const;
 
-  // water_reflection: the objects that are not blended, seen from a mirrored
-  // view (single-sample; alpha-to-coverage drawn as a mask, so that the
-  // target's alpha is coverage) front to back from `eye`, into `target`.
-  // Only when built for a scene with a water reflection (water_reflection.hpp);
-  // with draw = false the target is only cleared (nothing is in front of the mirror).
-  graph::ImageHandle add_reflection(graph::Graph& g, const passes::SceneInputs& in, const passes::ViewInputs& view,
-                                    const glm::dvec3& eye, const passes::ObjectInputs& inputs, graph::ImageHandle target,
+  // Whether the water's view of this kind has anything to draw and the scene
+  // switches it on (water_views.hpp): an object that is not blended reaches
+  // above the mean water plane (reflection) or below it (refraction).
+  bool draws(WaterViewKind kind) const;
+  // water_reflection / water_refraction: the objects that are not blended,
+  // seen from `view` (single-sample; alpha-to-coverage drawn as a mask) front
+  // to back from `eye`, into `target`. With draw = false the target is only
+  // cleared (the view has nothing in front of its near plane).
+  graph::ImageHandle add_water_view(WaterViewKind kind, graph::Graph& g, const passes::SceneInputs& in,
+                                    const passes::ViewInputs& view, const glm::dvec3& eye,
+                                    const passes::ObjectInputs& inputs, graph::ImageHandle target,
                                     graph::ImageHandle depth, bool draw) const;
 
   // The prefiltered cube's mips (mip m: roughness m / (mips - 1)) and its face size.
@@ -74,8 +79,11 @@ private:
   std::vector<vk::UniqueSampler> texture_samplers_;  // by gltf_objects' sampler_key
   std::vector<passes::ObjectDraw> opaque_draws_, blend_draws_;
   std::vector<glm::dvec3> opaque_centres_, blend_centres_;  // world-space centre of each draw
-  std::unique_ptr<passes::ObjectsPass> opaque_pass_, blend_pass_, reflection_pass_;
-  std::vector<passes::ObjectDraw> reflection_draws_;  // opaque_draws_ with coverage drawn as a mask
+  std::unique_ptr<passes::ObjectsPass> opaque_pass_, blend_pass_;
+  // The water's views, by WaterViewKind, each only when draws() says so.
+  std::unique_ptr<passes::ObjectsPass> water_view_passes_[2];
+  std::vector<passes::ObjectDraw> water_view_draws_;  // opaque_draws_ with coverage drawn as a mask
+  double lowest_y_ = 0, highest_y_ = 0;               // world-space extent of the objects that are not blended
   std::vector<std::string> warnings_;
   std::vector<std::pair<scene::Object, gltf::Camera>> cameras_;  // each glTF object's first camera
 };

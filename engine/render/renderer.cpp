@@ -11,7 +11,7 @@
 #include "engine/render/upload.hpp"
 #include "engine/render/view.hpp"
 #include "engine/render/water_module.hpp"
-#include "engine/render/water_reflection.hpp"
+#include "engine/render/water_views.hpp"
 #include "passes/background_pass.hpp"
 #include "passes/capture_pass.hpp"
 #include "passes/render_targets.hpp"
@@ -53,8 +53,15 @@ Renderer::Renderer(const vk::Context& ctx, const scene::Scene& scene, VkFormat d
                          vk::MemoryUse::Readback, "capture_readback");
   background_pass_ = std::make_unique<passes::BackgroundPass>(ctx, samples());
   tonemap_pass_ = std::make_unique<passes::TonemapPass>(ctx, display_format);
-  if (WaterModule::needed(scene_)) water_ = std::make_unique<WaterModule>(ctx, executor_, scene_, samples(), warnings_);
-  if (water_reflection_needed(scene_)) water_reflection_ = std::make_unique<WaterReflection>(ctx, scene_);
+  if (WaterModule::needed(scene_)) {
+    // The water's views of the objects, each when an object is on its side of the water.
+    if (objects_ && objects_->draws(WaterViewKind::Reflection))
+      water_reflection_ = std::make_unique<WaterView>(ctx, scene_, WaterViewKind::Reflection);
+    if (objects_ && objects_->draws(WaterViewKind::Refraction))
+      water_refraction_ = std::make_unique<WaterView>(ctx, scene_, WaterViewKind::Refraction);
+    water_ = std::make_unique<WaterModule>(ctx, executor_, scene_, samples(), warnings_, water_reflection_ != nullptr,
+                                           water_refraction_ != nullptr);
+  }
 }
 
 Renderer::~Renderer() = default;
@@ -162,11 +169,13 @@ FrameGraph Renderer::build_frame(double t, bool capture, const std::optional<Dis
       geometry_targets();
       return std::pair(*target, *depth);
     };
-    const auto local = [&]() -> std::optional<graph::ImageHandle> {
-      return water_reflection_->add(g, in, *objects_, object_inputs, view);
+    const auto views = [&] {
+      passes::WaterViews v;
+      for (auto [w, out] : {std::pair(water_reflection_.get(), &v.reflection), std::pair(water_refraction_.get(), &v.refraction)})
+        if (w) *out = w->add(g, in, *objects_, object_inputs, view);
+      return v;
     };
-    const auto w = water_->add(g, in, vin, view, scene_.camera, t, layout, geometry,
-                               water_reflection_ ? std::function(local) : nullptr);
+    const auto w = water_->add(g, in, vin, view, scene_.camera, t, layout, geometry, views);
     f.water.drawn = w.drawn;
     f.water.grid_on_screen = w.grid_on_screen;
     if (w.hdr) target = w.hdr, depth = w.depth;

@@ -28,7 +28,7 @@ namespace snell::render {
 
 class ObjectsModule;
 class WaterModule;
-class WaterReflection;
+class WaterView;
 
 struct DisplayTarget {
   VkImage image;
@@ -105,7 +105,7 @@ private:
   // The techniques, each only when the scene needs it.
   std::unique_ptr<ObjectsModule> objects_;
   std::unique_ptr<WaterModule> water_;
-  std::unique_ptr<WaterReflection> water_reflection_;
+  std::unique_ptr<WaterView> water_reflection_, water_refraction_;  // the objects seen by the water
   std::vector<std::string> warnings_;
 };
 

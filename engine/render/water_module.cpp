@@ -5,7 +5,6 @@
 #include "engine/render/ocean_cascades.hpp"
 #include "passes/water_grid_pass.hpp"
 #include "passes/water_surface_pass.hpp"
-#include "engine/render/water_reflection.hpp"
 #include "passes/water_waves_pass.hpp"
 #include "shaders/shared/waves.h"
 #include "water/gerstner.hpp"
@@ -38,7 +37,8 @@ double snap(double v, double step) { return std::floor(v / step) * step; }
 } // namespace
 
 WaterModule::WaterModule(const vk::Context& ctx, Executor& executor, const scene::Scene& scene_,
-                         VkSampleCountFlagBits samples, std::vector<std::string>& warnings)
+                         VkSampleCountFlagBits samples, std::vector<std::string>& warnings, bool reflection,
+                         bool refraction)
     : ctx_(ctx), gerstner_(scene_.water.model == scene::Water::Model::Gerstner) {
   const bool fft = scene_.water.model == scene::Water::Model::Fft;
   if (fft) setup_ocean(executor, scene_);
@@ -55,8 +55,8 @@ WaterModule::WaterModule(const vk::Context& ctx, Executor& executor, const scene
   fresnel.cg_power = float(tq.cg_power);
   surface_pass_ =
       std::make_unique<passes::WaterSurfacePass>(ctx, cascades, fft, fresnel, uint32_t(scene_.environment.parameterization), samples,
-                                                 passes::WaterLocalReflection{water_reflection_needed(scene_),
-                                                                              float(scene_.water.reflection_ripple)});
+                                                 passes::WaterComposite{reflection, float(scene_.water.reflection_ripple),
+                                                                        refraction, float(scene_.water.refraction_ripple)});
   grid_dims_ = water::grid_dims_for_viewport(uint32_t(scene_.render.width), uint32_t(scene_.render.height),
                                               scene_.water.grid_spacing_px);
   const auto indices = water::grid_triangle_indices(grid_dims_);
@@ -127,7 +127,7 @@ void WaterModule::update_waves(double t) {
 WaterModule::Output WaterModule::add(graph::Graph& g, const passes::SceneInputs& in, const passes::ViewInputs& vin,
                                      View& view, const scene::Camera& camera, double t, FrameLayout& layout,
                                      const std::function<std::pair<graph::ImageHandle, graph::ImageHandle>()>& targets,
-                                     const std::function<std::optional<graph::ImageHandle>()>& local_reflection) {
+                                     const std::function<passes::WaterViews()>& views) {
   Output out;
   const auto& cam = view.camera;
   const auto grid = water::build_projected_grid(cam.view_proj, cam.position, volume_);
@@ -150,9 +150,9 @@ WaterModule::Output WaterModule::add(graph::Graph& g, const passes::SceneInputs&
   const auto grid_indices = import_owned(g, "water_grid_indices", grid_indices_, kHostWritten, {});
   const passes::WaterSurfacePass::Grid mesh{grid_pass_->add(g, in, vin, surfaces, grid_dims_), grid_indices,
                                             grid_index_count_};
-  const auto local = local_reflection ? local_reflection() : std::nullopt;
+  const passes::WaterViews seen = views ? views() : passes::WaterViews{};
   const auto [target, depth] = targets();
-  const auto water = surface_pass_->add(g, in, vin, surfaces, mesh, target, depth, local);
+  const auto water = surface_pass_->add(g, in, vin, surfaces, mesh, target, depth, seen);
   out.hdr = water.hdr, out.depth = water.depth;
   return out;
 }

@@ -10,6 +10,7 @@
 #include "engine/render/view.hpp"
 #include "engine/scene/scene.hpp"
 #include "passes/scene_inputs.hpp"
+#include "passes/water_surface_pass.hpp"
 #include "water/projected_grid.hpp"
 #include "water/sines.hpp"
 
@@ -32,8 +33,9 @@ class WaterModule {
 public:
   static bool needed(const scene::Scene& s) { return s.water.enabled; }
   // warnings: where the wave set was limited (Gerstner steepness).
+  // reflection, refraction: whether the composite has the objects' views.
   WaterModule(const vk::Context& ctx, Executor& executor, const scene::Scene& scene, VkSampleCountFlagBits samples,
-              std::vector<std::string>& warnings);
+              std::vector<std::string>& warnings, bool reflection = false, bool refraction = false);
   ~WaterModule();
 
   // The volume the displaced surface stays inside (mean height, reach up, down, sideways).
@@ -47,12 +49,12 @@ public:
   // Declares the water for `view` at time t: projects the grid (into
   // view.grid), adds the cascades to `layout` and, when the grid is visible,
   // draws into the geometry targets that `targets` creates or returns,
-  // compositing the planar reflection that `local_reflection` declares (only
-  // called then, and only when the scene has one: water_reflection.hpp).
+  // compositing the objects' views that `views` declares (only called then:
+  // water_views.hpp), which must be those the module was built with.
   Output add(graph::Graph& g, const passes::SceneInputs& in, const passes::ViewInputs& vin, View& view,
              const scene::Camera& camera, double t, FrameLayout& layout,
              const std::function<std::pair<graph::ImageHandle, graph::ImageHandle>()>& targets,
-             const std::function<std::optional<graph::ImageHandle>()>& local_reflection = {});
+             const std::function<passes::WaterViews()>& views = {});
 
 private:
   void setup_waves(const scene::Scene& scene, std::vector<std::string>& warnings);  // sines / Gerstner

@@ -81,6 +81,14 @@ struct Water {
   bool reflection_enabled = true;
   double reflection_resolution = 0.5;  // its target's size as a fraction of the frame's
   double reflection_ripple = 0.03;     // lookup offset (fraction of the screen) per unit of surface slope
+  // The refraction of the objects below the mean water plane (the
+  // composite's refr): only drawn when an object reaches below it.
+  bool refraction_enabled = true;
+  double refraction_resolution = 0.5;
+  double refraction_ripple = 0.03;
+  // Beer-Lambert absorption per metre of water for R, G, B: pure water at
+  // 650, 550 and 450 nm (Pope & Fry 1997, Applied Optics 36(33)).
+  glm::dvec3 absorption{0.340, 0.0565, 0.00922};
 };
 
 // What an object is made of (the glass and transparency fields are parsed and

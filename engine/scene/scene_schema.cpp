@@ -127,6 +127,11 @@ FieldRule colour() {  // linear RGB, each channel in [0, 1]
   r.type = FieldType::Vec3;
   return r;
 }
+FieldRule per_channel(double lo, double hi) {  // R, G, B, each in [lo, hi]
+  FieldRule r = closed(lo, hi);
+  r.type = FieldType::Vec3;
+  return r;
+}
 FieldRule numbers(size_t min_len, size_t max_len, FieldRule element) {
   element.type = FieldType::Numbers;
   element.min_len = min_len, element.max_len = max_len;
@@ -325,6 +330,15 @@ std::vector<Field<Scene>> build_scene_fields() {
           "planar reflection: its target's size as a fraction of the frame's"),
       row("water.reflection.ripple", &S::water, &W::reflection_ripple, closed(0, 1),
           "planar reflection: lookup offset (fraction of the screen) per unit of surface slope"),
+      row("water.refraction.enabled", &S::water, &W::refraction_enabled, boolean(),
+          "show the objects under the water through it (a refraction target, drawn only when an object "
+          "reaches below the water level)"),
+      row("water.refraction.resolution", &S::water, &W::refraction_resolution, closed(0.125, 1),
+          "refraction: its target's size as a fraction of the frame's"),
+      row("water.refraction.ripple", &S::water, &W::refraction_ripple, closed(0, 1),
+          "refraction: lookup offset (fraction of the screen) per unit of surface slope"),
+      row("water.absorption", &S::water, &W::absorption, per_channel(0, 100),
+          "Beer-Lambert absorption per metre of water for R, G, B (default: pure water, Pope & Fry 1997)"),
 
       enum_row("techniques.fresnel", &S::techniques, &T::fresnel, kFresnels,
                "water reflectance from above: schlick, exact (Fresnel equations) or cg "

@@ -128,10 +128,13 @@ Pipeline make_graphics_pipeline(const Context& ctx, const std::string& name, con
   VkPipelineColorBlendStateCreateInfo cb{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
   cb.attachmentCount = uint32_t(blends.size());
   cb.pAttachments = blends.data();
-  VkDynamicState dyn[] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR, VK_DYNAMIC_STATE_FRONT_FACE};
+  // Front face and cull mode: core in Vulkan 1.3 (extended dynamic state).
+  std::vector<VkDynamicState> dyn = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
+  if (d.dynamic_front_face) dyn.push_back(VK_DYNAMIC_STATE_FRONT_FACE);
+  if (d.dynamic_cull_mode) dyn.push_back(VK_DYNAMIC_STATE_CULL_MODE);
   VkPipelineDynamicStateCreateInfo dy{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
-  dy.dynamicStateCount = d.dynamic_front_face ? 3 : 2;  // front face: core in Vulkan 1.3
-  dy.pDynamicStates = dyn;
+  dy.dynamicStateCount = uint32_t(dyn.size());
+  dy.pDynamicStates = dyn.data();
   VkPipelineRenderingCreateInfo ri{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO};
   ri.viewMask = d.view_mask;
   ri.colorAttachmentCount = uint32_t(d.color_formats.size());

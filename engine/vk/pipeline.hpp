@@ -43,6 +43,9 @@ struct GraphicsPipelineDesc {
   // The front face is set per view (vkCmdSetFrontFace): a mirrored view
   // reverses every triangle's winding (passes/render_targets.hpp set_front_face).
   bool dynamic_front_face = false;
+  // The cull mode is set per draw (vkCmdSetCullMode): closed and single-sided
+  // meshes cull back faces, double-sided ones nothing, in one pipeline.
+  bool dynamic_cull_mode = false;
   bool depth_test = false;
   bool depth_write = false;
   VkCompareOp depth_compare = VK_COMPARE_OP_GREATER_OR_EQUAL; // reversed-Z

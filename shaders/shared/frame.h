@@ -22,11 +22,12 @@ struct FrameUniforms {
   vec4 water;            // x: mean water height (m), y: number of surface cascades (0..4), z: 1 = scene has water,
                          // w: unused
   vec4 water_color;      // rgb: radiance scattered up from the water body (stands in for refraction); w: F0
+  vec4 water_absorption; // rgb: Beer-Lambert absorption per metre of water; w: unused
   vec4 cascades[SNELL_MAX_CASCADES]; // per surface cascade: x: image side (m), yz: image centre (x, z), w: 1 = tiles (FFT), 0 = fades at its edge
 };
 
 #ifdef __cplusplus
-static_assert(sizeof(FrameUniforms) == 9 * 16, "std140 layout of FrameUniforms");
+static_assert(sizeof(FrameUniforms) == 10 * 16, "std140 layout of FrameUniforms");
 }
 #endif
 #endif

@@ -167,5 +167,22 @@ TEST(GltfLoad, StripsAreExpandedKeepingTheWinding) {
   for (const auto& v : m.primitives[0].mesh.vertices) EXPECT_NEAR(v.normal.z, 1.0f, 1e-6) << "a strip triangle flipped";
 }
 
+// A mirroring node (negative determinant) makes glTF's front faces clockwise
+// (glTF 2.0, 3.7.2.1); the loaded mesh winds them counter-clockwise again, so
+// the winding's normal agrees with the transformed vertex normal.
+TEST(GltfLoad, AMirroringNodeKeepsFrontFacesCounterClockwise) {
+  for (const char* scale : {"[2, 2, 2]", "[-2, 2, 2]", "[2, -2, -2]", "[-1, -1, -1]"}) {
+    json d = triangle_doc();
+    d["nodes"][1]["scale"] = json::parse(scale);
+    const Model m = load(d);
+    const auto& mesh = m.primitives.at(0).mesh;
+    ASSERT_EQ(mesh.indices.size(), 3u);
+    const glm::vec3 a = mesh.vertices[mesh.indices[0]].position, b = mesh.vertices[mesh.indices[1]].position,
+                    c = mesh.vertices[mesh.indices[2]].position;
+    const glm::vec3 winding = glm::cross(b - a, c - a);
+    for (const auto& v : mesh.vertices) EXPECT_GT(glm::dot(winding, v.normal), 0.0f) << "scale " << scale;
+  }
+}
+
 } // namespace
 } // namespace snell::gltf

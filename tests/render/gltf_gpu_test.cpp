@@ -27,9 +27,11 @@ protected:
     dir_ = fs::path(assets_dir_or_empty()) / "gltf-samples";
     SNELL_REQUIRE_ASSET_DIR(dir_);
   }
-  // The scene with the model fitted into a 1.6 m box at (0, 1, 0), or without it.
+  // The scene with the model fitted into a 1.6 m box at (0, 1, 0), or without
+  // it, seen from +Z: glTF's front (a single-sided plane faces +Z there, and
+  // its back faces are culled).
   std::vector<std::string> scene_with(const fs::path& file, bool model) {
-    std::vector<std::string> set = {"water.model=none", "camera.position=[0,1.4,-3]", "camera.target=[0,1,0]",
+    std::vector<std::string> set = {"water.model=none", "camera.position=[0,1.4,3]", "camera.target=[0,1,0]",
                                     "camera.fov_y_deg=50"};
     if (!model) return set;
     double scale = 1.0;

@@ -125,5 +125,35 @@ TEST(Mirror, NothingToDrawFromBehindTheMirror) {
   EXPECT_FALSE(mirrored_camera(cam, Plane{{0, 1, 0}, 0.0}));
 }
 
+TEST(Mirror, ClippedCameraKeepsOnlyWhatIsBelowTheWater) {
+  const auto cam = camera_matrices(test_camera(), 16.0 / 9.0);
+  const Plane below{{0, -1, 0}, -0.25};  // keeps y < 0.25
+  const auto m = clipped_camera(cam, below);
+  ASSERT_TRUE(m);
+  EXPECT_EQ(m->view, cam.view);
+  int clipped = 0, kept = 0;
+  for (int i = -6; i <= 6; ++i)
+    for (int k = -20; k <= 2; ++k)
+      for (double y : {-3.0, -0.5, 0.2, 0.3, 1.0, 2.0}) {
+        const glm::dvec4 c = m->view_proj * glm::dvec4(i * 0.8, y, k * 0.9, 1.0);
+        const glm::dvec4 c0 = cam.view_proj * glm::dvec4(i * 0.8, y, k * 0.9, 1.0);
+        if (c.w <= 0 || std::abs(c.x) > c.w || std::abs(c.y) > c.w || !(c0.z >= 0 && c0.z <= c0.w)) continue;
+        if (y > 0.25) {
+          EXPECT_GT(c.z / c.w, 1.0) << i << " " << y << " " << k;
+          ++clipped;
+        } else if (c0.w < 100) {
+          EXPECT_GE(c.z / c.w, 0.0);
+          EXPECT_LT(c.z / c.w, 1.0);
+          ++kept;
+        }
+      }
+  EXPECT_GT(clipped, 50);
+  EXPECT_GT(kept, 50);
+  // From under the water there is nothing to clip this way.
+  scene::Camera under = test_camera();
+  under.position.y = -1.0;
+  EXPECT_FALSE(clipped_camera(camera_matrices(under, 1.0), below));
+}
+
 } // namespace
 } // namespace snell::render
