@@ -1,7 +1,7 @@
 # apps/: the `snell` command-line program and the desktop demo.
 add_executable(snell snell/main.cpp snell/render_command.cpp snell/info_commands.cpp
-  snell/water_command.cpp)
-target_link_libraries(snell PRIVATE snell_render snell_scene snell_image fmt::fmt)
+  snell/water_command.cpp snell/reference_command.cpp)
+target_link_libraries(snell PRIVATE snell_render snell_trace snell_scene snell_image fmt::fmt)
 set_target_properties(snell PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 # snell-demo: the scene live in a GLFW window (apps/demo/).

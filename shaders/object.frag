@@ -54,6 +54,31 @@ vec3 mirrored_environment(vec3 dir) {
   return textureLod(env_map, env_param_uv(kEnvParam, normalize(dir)), 0.0).rgb * frame.env.x;
 }
 
+// The environment and the sun's disk along a unit direction.
+vec3 seen_along(vec3 d) { return environment_radiance(env_cube, d) + sun_disk(d); }
+
+// Glass, techniques.refraction single: refracted once at the surface (from
+// outside, or out of it when `inside`), the environment looked up along the
+// refracted ray, one index per channel with dispersion, attenuated by the
+// volume's optical depth. A thin wall (glass.w < 0) lets light through
+// unbent; past the critical angle the light reflects instead.
+vec3 refracted_once(ObjectGpu o, vec3 n, vec3 v, vec3 r, bool inside) {
+  if (o.glass.w < 0.0) return seen_along(-v);
+  const vec3 absorb = exp(-o.glass.rgb);
+  const float ior = o.ior_n.w, s = o.glass.w;
+  if (s == 0.0) {
+    vec3 t = refract(-v, n, inside ? ior : 1.0 / ior);
+    return seen_along(dot(t, t) > 0.0 ? t : r) * absorb;
+  }
+  const vec3 iors = vec3(ior - s, ior, ior + s);
+  vec3 c;
+  for (int k = 0; k < 3; ++k) {
+    vec3 t = refract(-v, n, inside ? iors[k] : 1.0 / iors[k]);
+    c[k] = seen_along(dot(t, t) > 0.0 ? t : r)[k];
+  }
+  return c * absorb;
+}
+
 void main() {
   const ObjectGpu o = objects[object];
   const vec3 v = normalize(view.camera_pos.xyz - world_pos);
@@ -102,7 +127,7 @@ void main() {
   else if (kind == SNELL_MAT_MIRROR)
     f = vec3(1.0);
   else if (kind == SNELL_MAT_GLASS)
-    f = vec3(fresnel_exact(nv, 1.0 / o.ior_n.w));
+    f = vec3(fresnel_exact(nv, back ? o.ior_n.w : 1.0 / o.ior_n.w));  // out of the glass when seen from inside
   else
     f = schlick3(nv, f0_here);
 
@@ -110,7 +135,7 @@ void main() {
   if (kind == SNELL_MAT_MIRROR || kind == SNELL_MAT_GLASS) {
     // Sharp: the environment itself along r, and the sun's disk in it.
     color = f * (mirrored_environment(r) + sun_disk(r));
-    if (kind == SNELL_MAT_GLASS) color += (1.0 - f) * o.texture.z * (environment_radiance(env_cube, -v) + sun_disk(-v));
+    if (kind == SNELL_MAT_GLASS) color += (1.0 - f) * o.texture.z * refracted_once(o, n, v, r, back);
   } else {
     const float mips = ibl.params.x;
     const vec3 spec_env = textureLod(prefiltered, r, roughness * (mips - 1.0)).rgb * frame.env.x;

@@ -54,6 +54,8 @@ int render_command(int argc, const char* const* argv) {
   const double t0 = args.value("time") ? cli::parse_double(*args.value("time"), "--time", 0.0, 1e12) : 0.0;
 
   auto scene = scene::load_scene(*scene_path, overrides);
+  if (scene.techniques.refraction == scene::Techniques::Refraction::Reference)
+    return render_reference(scene, out_dir, frames);
   vk::ContextOptions opts;
   opts.validate = args.has("validate");
   opts.device = args.get("device");

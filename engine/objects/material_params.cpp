@@ -46,6 +46,15 @@ int alpha_handling(const scene::Material& m) {
   return m.blend == scene::Material::Blend::Additive ? SNELL_ALPHA_ADDITIVE : SNELL_ALPHA_BLEND;
 }
 
+glm::vec4 glass_params(double ior, double dispersion, double thickness, const glm::dvec3& attenuation_color,
+                       double attenuation_distance) {
+  glm::dvec3 depth(0.0);
+  if (attenuation_distance > 0)
+    for (int c = 0; c < 3; ++c) depth[c] = -std::log(std::max(attenuation_color[c], 1e-6)) / attenuation_distance * thickness;
+  const double spread = (ior - 1.0) * 0.025 * dispersion;
+  return glm::vec4(glm::vec3(depth), float(thickness > 0 ? spread : -1.0));
+}
+
 gpu::ObjectGpu object_gpu(const scene::Object& o) {
   using T = scene::Material::Type;
   const scene::Material& m = o.material;
@@ -77,6 +86,7 @@ gpu::ObjectGpu object_gpu(const scene::Object& o) {
   g.maps = glm::vec4(0);
   g.uv_xform[0] = glm::vec4(1, 0, 0, 0);
   g.uv_xform[1] = glm::vec4(0, 1, 0, 0);
+  g.glass = glass_params(m.ior, m.dispersion, m.thickness, m.attenuation_color, m.attenuation_distance);
   return g;
 }
 

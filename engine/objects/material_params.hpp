@@ -16,6 +16,14 @@ gpu::ObjectGpu object_gpu(const scene::Object& o);
 // objects have one; mask with alpha_to_coverage is coverage).
 int alpha_handling(const scene::Material& m);
 
+// ObjectGpu::glass for a dielectric: the volume's optical depth per channel,
+// -ln(attenuation_color) / attenuation_distance x thickness (KHR_materials_volume;
+// 0 without a distance), and the half-spread of the index over R, G, B,
+// (ior - 1) 0.025 dispersion (KHR_materials_dispersion, 20 / Abbe number);
+// w < 0 marks a thin wall (thickness 0): light crosses it unbent.
+glm::vec4 glass_params(double ior, double dispersion, double thickness, const glm::dvec3& attenuation_color,
+                       double attenuation_distance);
+
 // The metal's R0 (the seed's table) and complex index per channel (R, G, B),
 // the scene's own [n, k] for custom.
 glm::dvec3 metal_r0(const scene::Material& m);

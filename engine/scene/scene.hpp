@@ -140,6 +140,11 @@ struct Techniques {
   double cg_bias = 0.02;  // the defaults make cg equal to Schlick for F0 = 0.02
   double cg_scale = 0.98;
   double cg_power = 5.0;
+  // How glass refracts: single (refract once at the front face and look the
+  // environment up) or reference (the CPU ray tracer in double precision,
+  // engine/trace, for scenes of analytic shapes in an environment).
+  enum class Refraction { Single, Reference } refraction = Refraction::Single;
+  int reference_samples = 3;  // reference: samples per pixel side (a box filter over n x n)
 };
 
 struct Render {
@@ -194,6 +199,7 @@ std::string to_string(Water::Model);
 std::string to_string(Water::Spectrum);
 std::string to_string(Water::Spreading);
 std::string to_string(Techniques::Fresnel);
+std::string to_string(Techniques::Refraction);
 std::string to_string(Object::Shape);
 std::string to_string(Material::Type);
 std::string to_string(Material::Metal);

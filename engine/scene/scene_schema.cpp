@@ -71,6 +71,9 @@ constexpr Names<Techniques::Fresnel, 3> kFresnels{{{Techniques::Fresnel::Schlick
                                                    {Techniques::Fresnel::Exact, "exact"},
                                                    {Techniques::Fresnel::Cg, "cg"}}};
 
+constexpr Names<Techniques::Refraction, 2> kRefractions{{{Techniques::Refraction::Single, "single"},
+                                                         {Techniques::Refraction::Reference, "reference"}}};
+
 constexpr Names<Object::Shape, 4> kShapes{{{Object::Shape::Sphere, "sphere"},
                                             {Object::Shape::Box, "box"},
                                             {Object::Shape::Plane, "plane"},
@@ -346,6 +349,11 @@ std::vector<Field<Scene>> build_scene_fields() {
       row("techniques.cg.bias", &S::techniques, &T::cg_bias, closed(-1, 1), "cg Fresnel: bias"),
       row("techniques.cg.scale", &S::techniques, &T::cg_scale, closed(0, 10), "cg Fresnel: scale"),
       row("techniques.cg.power", &S::techniques, &T::cg_power, closed(0.1, 20), "cg Fresnel: power"),
+      enum_row("techniques.refraction", &S::techniques, &T::refraction, kRefractions,
+               "glass: single (refract once at the front face, look the environment up) or reference (the "
+               "double-precision CPU ray tracer: analytic glass, mirrors and smooth metals in an environment, no water)"),
+      row("techniques.reference.samples", &S::techniques, &T::reference_samples, integer(1, 8),
+          "reference: samples per pixel side (n x n per pixel, box filter)"),
 
       row("render.width", &S::render, &R::width, integer(1, 16384), "image width (px)"),
       row("render.height", &S::render, &R::height, integer(1, 16384), "image height (px)"),
@@ -395,7 +403,7 @@ std::vector<Field<Object>> build_object_fields() {
                     "metal: published complex IOR per channel (gold, silver, copper: Johnson & Christy 1972; iron: "
                     "1974; aluminum: Rakic 1995) or custom (ior_complex)"),
       material_row("ior_complex", &M::ior_complex, complex_ior(), "metal custom: [[n, k], [n, k], [n, k]] for R, G, B"),
-      material_row("ior", &M::ior, closed(1, 3), "glass: index of refraction"),
+      material_row("ior", &M::ior, closed(1, 4), "glass: index of refraction"),
       material_row("dispersion", &M::dispersion, closed(0, 10), "glass: 20 / Abbe number (KHR_materials_dispersion)"),
       material_row("transmission", &M::transmission, closed(0, 1), "glass: transmitted fraction"),
       material_row("thickness", &M::thickness, ge(0), "glass: m; 0 = thin-walled"),
@@ -485,6 +493,7 @@ std::string to_string(Water::Model e) { return name_of(kModels, e); }
 std::string to_string(Water::Spectrum e) { return name_of(kSpectra, e); }
 std::string to_string(Water::Spreading e) { return name_of(kSpreadings, e); }
 std::string to_string(Techniques::Fresnel e) { return name_of(kFresnels, e); }
+std::string to_string(Techniques::Refraction e) { return name_of(kRefractions, e); }
 std::string to_string(Object::Shape e) { return name_of(kShapes, e); }
 std::string to_string(Material::Type e) { return name_of(kMaterialTypes, e); }
 std::string to_string(Material::Metal e) { return name_of(kMetals, e); }

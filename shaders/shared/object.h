@@ -51,6 +51,8 @@ struct ObjectGpu {
   vec4 emissive;      // rgb: emitted radiance (glTF factor x strength); w: normal map scale
   vec4 maps;          // x: 1 = metal-rough texture, y: 1 = normal map, z: occlusion strength (0: none), w: 1 = emissive texture
   vec4 uv_xform[2];   // rows of the 2x3 texture transform (KHR_texture_transform): uv' = (dot(r0, (uv, 1)), dot(r1, (uv, 1)))
+  vec4 glass;         // rgb: optical depth of the volume, absorption x thickness (0: none); w: dispersion half-spread
+                      // (n_R = ior - w, n_G = ior, n_B = ior + w); a thickness of 0 is thin-walled (no bending)
 };
 
 // Diffuse irradiance as 9 spherical-harmonic coefficients (Ramamoorthi &
@@ -61,7 +63,7 @@ struct IblUniforms {
 };
 
 #ifdef __cplusplus
-static_assert(sizeof(ObjectGpu) == 2 * 64 + 10 * 16, "std430 layout of ObjectGpu");
+static_assert(sizeof(ObjectGpu) == 2 * 64 + 11 * 16, "std430 layout of ObjectGpu");
 static_assert(sizeof(IblUniforms) == 10 * 16, "std140 layout of IblUniforms");
 }
 #endif

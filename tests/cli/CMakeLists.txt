@@ -137,3 +137,12 @@ snell_cli_test(gltf_cycle 2 "cycle.gltf: node 0: is its own ancestor" ${SNELL_BI
                --out ${TMP}/gltf_cycle --set objects.0.shape=gltf --set objects.0.path=${TMP}/cycle.gltf)
 snell_cli_test(objects_bad_size 2 "objects.0.size has 2 numbers; a box takes 3" ${SNELL_BIN} render ${SCENE}
                --out ${TMP}/bad_size --set objects.0.shape=box --set "objects.0.size=[1,2]")
+
+# The reference ray tracer: what it cannot trace exits 2 naming the field, and nothing is written.
+snell_cli_test(reference_water 2 "techniques.refraction = reference .*set water.model = none" ${SNELL_BIN} render
+               ${SCENE} --out ${TMP}/ref_water --set techniques.refraction=reference)
+snell_cli_test(reference_opaque 2 "objects.0 \\('ball'\\).material.type = opaque: the reference traces glass" ${SNELL_BIN}
+               render ${SCENE} --out ${TMP}/ref_opaque --set techniques.refraction=reference --set water.model=none
+               --set objects.0.name=ball)
+snell_cli_test(reference_renders 0 "traced on the CPU" ${SNELL_BIN} render ${SCENE} --out ${TMP}/ref_ok --size 32x18
+               --set techniques.refraction=reference --set water.model=none --set objects.0.material.type=mirror)

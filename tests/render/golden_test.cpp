@@ -100,6 +100,10 @@ TEST_F(GoldenTest, Transparency) {
 TEST_F(GoldenTest, Shallows) {  // the water's reflection and refraction of the objects
   check_golden(ctx(), "shallows-160x90", {}, SNELL_SOURCE_DIR "/scenes/shallows.json");
 }
+TEST_F(GoldenTest, Glass) {  // single refraction with absorption, in the Kerner map
+  if (assets_dir_or_empty().empty()) SNELL_ASSETS_MISSING("shared assets not found (set SNELL_ASSETS_DIR)");
+  check_golden(ctx(), "glass-160x90", {}, SNELL_SOURCE_DIR "/scenes/glass.json");
+}
 TEST_F(GoldenTest, GltfModels) {
   if (assets_dir_or_empty().empty()) SNELL_ASSETS_MISSING("shared assets not found (set SNELL_ASSETS_DIR)");
   check_golden(ctx(), "gltf-models-160x90", {}, SNELL_SOURCE_DIR "/scenes/gltf-models.json");

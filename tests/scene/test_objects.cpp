@@ -137,7 +137,7 @@ const std::vector<Boundary> kBoundaries = {
     {"material.base_color", {"[0,0,0]", "[1,1,1]"}, {"[1.01,0,0]", "[0,-0.01,0]", "[0,0]"}},
     {"material.roughness", {"0", "1"}, {"-0.01", "1.01"}},
     {"material.metallic", {"0", "1"}, {"-0.01", "1.01"}},
-    {"material.ior", {"1", "3"}, {"0.99", "3.01"}},
+    {"material.ior", {"1", "4"}, {"0.99", "4.01"}},
     {"material.dispersion", {"0", "10"}, {"-0.1", "10.1"}},
     {"material.transmission", {"0", "1"}, {"1.5"}},
     {"material.thickness", {"0"}, {"-0.001"}},
