@@ -104,6 +104,12 @@ TEST_F(GoldenTest, Glass) {  // single refraction with absorption, in the Kerner
   if (assets_dir_or_empty().empty()) SNELL_ASSETS_MISSING("shared assets not found (set SNELL_ASSETS_DIR)");
   check_golden(ctx(), "glass-160x90", {}, SNELL_SOURCE_DIR "/scenes/glass.json");
 }
+TEST_F(GoldenTest, Harbor) {  // water, glass, metal and a mirror together
+  check_golden(ctx(), "harbor-160x90", {}, SNELL_SOURCE_DIR "/scenes/harbor.json");
+}
+TEST_F(GoldenTest, Underwater) {  // Snell's window from below, with objects
+  check_golden(ctx(), "underwater-160x90", {}, SNELL_SOURCE_DIR "/scenes/underwater.json");
+}
 TEST_F(GoldenTest, GltfModels) {
   if (assets_dir_or_empty().empty()) SNELL_ASSETS_MISSING("shared assets not found (set SNELL_ASSETS_DIR)");
   check_golden(ctx(), "gltf-models-160x90", {}, SNELL_SOURCE_DIR "/scenes/gltf-models.json");
