@@ -54,8 +54,12 @@ int render_command(int argc, const char* const* argv) {
   const double t0 = args.value("time") ? cli::parse_double(*args.value("time"), "--time", 0.0, 1e12) : 0.0;
 
   auto scene = scene::load_scene(*scene_path, overrides);
-  if (scene.techniques.refraction == scene::Techniques::Refraction::Reference)
+  if (scene.techniques.refraction == scene::Techniques::Refraction::Reference) {
+    for (const char* f : {"validate", "device", "dump-graph", "profile", "frame-log"})
+      if (args.has(f)) fmt::print(stderr, "warning: snell render: --{} has no effect with techniques.refraction = reference "
+                                          "(the CPU tracer uses no device and no render graph)\n", f);
     return render_reference(scene, out_dir, frames);
+  }
   vk::ContextOptions opts;
   opts.validate = args.has("validate");
   opts.device = args.get("device");
