@@ -25,6 +25,7 @@ void read_objects(graph::PassBuilder& pass, const SceneInputs& in, const ViewInp
   read_scene(pass, in, view);
   pass.read(o.objects, Access::StorageBufferReadVertex);
   pass.read(o.vertices, Access::VertexBuffer);
+  pass.read(o.inner, Access::VertexBuffer);
   pass.read(o.indices, Access::IndexBuffer);
   pass.read(o.ibl, Access::UniformBufferRead);
   pass.read(o.prefiltered, Access::SampledFragment);
@@ -36,8 +37,8 @@ void read_objects(graph::PassBuilder& pass, const SceneInputs& in, const ViewInp
 
 ObjectsPass::ObjectsPass(const vk::Context& ctx, Stage stage, uint32_t fresnel, uint32_t env_param,
                          VkSampleCountFlagBits samples, const std::vector<ObjectPipelineKey>& keys,
-                         bool distance_alpha)
-    : ctx_(ctx), stage_(stage) {
+                         uint32_t output, bool double_refraction)
+    : ctx_(ctx), stage_(stage), cull_front_(output == SNELL_OUTPUT_BACK_FACES), double_(double_refraction) {
   for (const ObjectPipelineKey& key : keys) {
     const auto [kind, alpha] = key;
     const bool blended = alpha == SNELL_ALPHA_BLEND || alpha == SNELL_ALPHA_ADDITIVE;
@@ -60,18 +61,20 @@ ObjectsPass::ObjectsPass(const vk::Context& ctx, Stage stage, uint32_t fresnel, 
                   {SNELL_METAL_ROUGH_BINDING, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, fs},
                   {SNELL_NORMAL_MAP_BINDING, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, fs},
                   {SNELL_OCCLUSION_BINDING, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, fs},
-                  {SNELL_EMISSIVE_BINDING, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, fs}};
+                  {SNELL_EMISSIVE_BINDING, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, fs},
+                  {SNELL_GLASS_BACK_BINDING, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, fs}};
     // Vertex input, not pulling: the fixed-function fetch is the fast path
     // on GPUs, every mesh (analytic or glTF, repacked after its accessors
     // are checked) has this one layout, and on lavapipe the fetch compiles
     // into the vertex shader either way.
     using V = objects::Vertex;
-    d.vertex_bindings = {{0, sizeof(V), VK_VERTEX_INPUT_RATE_VERTEX}};
+    d.vertex_bindings = {{0, sizeof(V), VK_VERTEX_INPUT_RATE_VERTEX}, {1, sizeof(float), VK_VERTEX_INPUT_RATE_VERTEX}};
     d.vertex_attributes = {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, uint32_t(offsetof(V, position))},
                            {1, 0, VK_FORMAT_R32G32B32_SFLOAT, uint32_t(offsetof(V, normal))},
                            {2, 0, VK_FORMAT_R32G32_SFLOAT, uint32_t(offsetof(V, uv))},
                            {3, 0, VK_FORMAT_R32G32B32A32_SFLOAT, uint32_t(offsetof(V, tangent))},
-                           {4, 0, VK_FORMAT_R32G32B32A32_SFLOAT, uint32_t(offsetof(V, color))}};
+                           {4, 0, VK_FORMAT_R32G32B32A32_SFLOAT, uint32_t(offsetof(V, color))},
+                           {5, 1, VK_FORMAT_R32_SFLOAT, 0}};
     d.color_formats = {BackgroundPass::kHdrFormat};
     d.depth_format = kSceneDepthFormat;
     d.samples = samples;
@@ -82,7 +85,7 @@ ObjectsPass::ObjectsPass(const vk::Context& ctx, Stage stage, uint32_t fresnel, 
     d.alpha_to_coverage = alpha == SNELL_ALPHA_COVERAGE;
     d.dynamic_cull_mode = true;   // per draw: ObjectDraw::double_sided
     d.dynamic_front_face = true;  // mirrored views reverse the winding
-    d.specialization = {fresnel, env_param, uint32_t(kind), uint32_t(alpha), distance_alpha ? 1u : 0u};
+    d.specialization = {fresnel, env_param, uint32_t(kind), uint32_t(alpha), output, double_refraction ? 1u : 0u};
     pipelines_.emplace_back(key, vk::make_graphics_pipeline(ctx, fmt::format("objects kind {} alpha {}", kind, alpha), d));
   }
 }
@@ -101,14 +104,17 @@ void ObjectsPass::push(const graph::PassResources& r, VkCommandBuffer cmd, const
       .sampled(7, r.view(o.prefiltered), o.prefiltered_sampler)
       .sampled(8, r.view(o.brdf_lut), in.linear_clamp)
       .uniform_buffer(SNELL_IBL_BINDING, r.buffer(o.ibl))
+      // Without double refraction the white stand-in, which the shader never reads there.
+      .sampled(SNELL_GLASS_BACK_BINDING, r.view(double_ && o.glass_back ? *o.glass_back : o.textures.at(0)),
+               in.linear_clamp)
       .push(ctx_, cmd, pipelines_.front().second);  // one layout for every pipeline
 }
 
 void ObjectsPass::draw(const graph::PassResources& r, VkCommandBuffer cmd, const SceneInputs& in,
                        const ViewInputs& view, const ObjectInputs& o, const std::vector<ObjectDraw>& draws) const {
-  const VkBuffer vb = r.buffer(o.vertices);
-  const VkDeviceSize offset = 0;
-  vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &offset);
+  const VkBuffer vbs[2] = {r.buffer(o.vertices), r.buffer(o.inner)};
+  const VkDeviceSize offsets[2] = {0, 0};
+  vkCmdBindVertexBuffers(cmd, 0, 2, vbs, offsets);
   vkCmdBindIndexBuffer(cmd, r.buffer(o.indices), 0, VK_INDEX_TYPE_UINT32);
   ObjectDraw pushed{};  // whose textures and samplers are bound now
   push(r, cmd, in, view, o, pushed);
@@ -116,7 +122,9 @@ void ObjectsPass::draw(const graph::PassResources& r, VkCommandBuffer cmd, const
   std::optional<VkCullModeFlags> culling;
   auto issue = [&](const ObjectDraw& dr, const vk::Pipeline& p) {
     if (&p != bound) vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.pipeline), bound = &p;
-    const VkCullModeFlags cull = stage_ == Stage::Blend || dr.double_sided ? VK_CULL_MODE_NONE : VK_CULL_MODE_BACK_BIT;
+    const VkCullModeFlags cull = stage_ == Stage::Blend || dr.double_sided ? VK_CULL_MODE_NONE
+                                 : cull_front_                             ? VK_CULL_MODE_FRONT_BIT
+                                                                           : VK_CULL_MODE_BACK_BIT;
     if (culling != cull) vkCmdSetCullMode(cmd, cull), culling = cull;
     if (dr.textures != pushed.textures || dr.samplers != pushed.samplers) push(r, cmd, in, view, o, pushed = dr);
     vkCmdDrawIndexed(cmd, dr.index_count, 1, dr.first_index, dr.vertex_offset, dr.object);
@@ -145,6 +153,7 @@ ObjectsPass::Output ObjectsPass::add(graph::Graph& g, const SceneInputs& in, con
   const bool opaque = stage_ == Stage::Opaque;
   auto pass = g.add_pass(opaque ? "objects_opaque" : "objects_blend", graph::QueueType::Graphics);
   read_objects(pass, in, view, o);
+  if (double_ && o.glass_back) pass.read(*o.glass_back, Access::SampledFragment);
   std::optional<graph::ImageHandle> resolved;
   if (opaque) {
     hdr = pass.write(hdr, Access::ColorAttachmentWrite);
@@ -171,7 +180,7 @@ ObjectsPass::Output ObjectsPass::add(graph::Graph& g, const SceneInputs& in, con
   return {resolved ? *resolved : hdr, depth};
 }
 
-graph::ImageHandle ObjectsPass::add_water_view(graph::Graph& g, const std::string& name, float clear_alpha,
+graph::ImageHandle ObjectsPass::add_offscreen(graph::Graph& g, const std::string& name, float clear_alpha,
                                               const SceneInputs& in, const ViewInputs& view, const ObjectInputs& o,
                                               const std::vector<ObjectDraw>& draws, graph::ImageHandle target,
                                               graph::ImageHandle depth) const {

@@ -15,6 +15,9 @@
 // - water_reflection and water_refraction (engine/render/water_views.hpp)
 //   draw the opaque objects again, single-sample, from the camera mirrored in
 //   the water and from the camera with its near plane on the water.
+// - glass_back (techniques.refraction double) draws the glass objects' back
+//   faces before objects_opaque: their outward normal and distance, which the
+//   glass then refracts out of (Wyman 2005).
 // All three read the frame and view constants, the environment cube and map, the
 // prefiltered cube, the BRDF table, the IBL constants, the textures, the
 // objects buffer, the vertex and index buffers.
@@ -34,6 +37,8 @@ struct ObjectInputs {
   graph::BufferHandle objects;   // gpu::ObjectGpu per object
   graph::BufferHandle vertices;  // objects::Vertex
   graph::BufferHandle indices;   // uint32 triangle lists
+  graph::BufferHandle inner;     // float per vertex: d_N (vertex input binding 1; 0 but for double-refracting glass)
+  std::optional<graph::ImageHandle> glass_back;  // techniques.refraction double: the glass_back pass's target
   graph::BufferHandle ibl;       // gpu::IblUniforms
   graph::ImageHandle prefiltered;
   graph::ImageHandle brdf_lut;
@@ -65,9 +70,11 @@ public:
   enum class Stage { Opaque, Blend };
   // fresnel: techniques.fresnel for metals (0 schlick, 1 exact, 2 cg); env_param as WaterSurfacePass.
   // keys: the pipelines to build (for Blend, alpha handling blend or additive only).
-  // distance_alpha: alpha is the distance from the camera (water_refraction).
+  // output: SNELL_OUTPUT_* (shaders/shared/object.h); back faces are drawn
+  // with front faces culled. double_refraction: glass samples
+  // ObjectInputs::glass_back (techniques.refraction double).
   ObjectsPass(const vk::Context& ctx, Stage stage, uint32_t fresnel, uint32_t env_param, VkSampleCountFlagBits samples,
-              const std::vector<ObjectPipelineKey>& keys, bool distance_alpha = false);
+              const std::vector<ObjectPipelineKey>& keys, uint32_t output = 0, bool double_refraction = false);
   struct Output {
     graph::ImageHandle hdr, depth;
   };
@@ -77,10 +84,11 @@ public:
              const std::vector<ObjectDraw>& draws, graph::ImageHandle hdr, graph::ImageHandle depth,
              std::optional<graph::ImageHandle> resolve_into = {}) const;
 
-  // water_reflection or water_refraction (`name`; an Opaque-stage pass with
-  // single-sample pipelines): the draws seen from `view` into `target`,
-  // cleared first to (0, 0, 0, clear_alpha), with their own depth.
-  graph::ImageHandle add_water_view(graph::Graph& g, const std::string& name, float clear_alpha, const SceneInputs& in,
+  // water_reflection, water_refraction or glass_back (`name`; an
+  // Opaque-stage pass with single-sample pipelines): the draws seen from
+  // `view` into `target`, cleared first to (0, 0, 0, clear_alpha), with their
+  // own depth.
+  graph::ImageHandle add_offscreen(graph::Graph& g, const std::string& name, float clear_alpha, const SceneInputs& in,
                                     const ViewInputs& view, const ObjectInputs& objects,
                                     const std::vector<ObjectDraw>& draws, graph::ImageHandle target,
                                     graph::ImageHandle depth) const;
@@ -92,6 +100,8 @@ private:
             const ObjectInputs& o, const ObjectDraw& d) const;
   const vk::Context& ctx_;
   Stage stage_;
+  bool cull_front_ = false;  // glass_back
+  bool double_ = false;      // reads ObjectInputs::glass_back
   std::vector<std::pair<ObjectPipelineKey, vk::Pipeline>> pipelines_;
 };
 

@@ -34,18 +34,24 @@ layout(constant_id = 2) const int kKind = SNELL_MAT_OPAQUE;
 // SNELL_ALPHA_*: opaque, mask (discard), coverage (the pipeline's alpha to coverage), blend, additive.
 layout(constant_id = 3) const int kAlpha = SNELL_ALPHA_OPAQUE;
 
-// water_refraction: alpha is the length of water the light crosses (m), for
-// the water's absorption, plus the camera's distance to the water surface:
-// the distance from the camera, plus the depth under the mean water plane
-// that the sky's light comes down through. The water shader subtracts its own
-// distance from the camera.
-layout(constant_id = 4) const bool kDistanceAlpha = false;
+// What the pass writes (SNELL_OUTPUT_*, object.h):
+// - radiance: the shaded colour;
+// - water_refraction: radiance, with alpha the length of water the light
+//   crosses plus the camera's distance to the water surface (the distance from
+//   the camera plus the depth under the mean water plane that the sky's light
+//   comes down through; the water shader subtracts its own distance);
+// - glass_back: the back faces' outward normal and their distance from the camera.
+layout(constant_id = 4) const int kOutput = SNELL_OUTPUT_RADIANCE;
+// techniques.refraction double: glass refracts again at the back face from glass_back.
+layout(constant_id = 5) const bool kDoubleRefraction = false;
+layout(binding = SNELL_GLASS_BACK_BINDING) uniform sampler2D glass_back;
 layout(location = 0) in vec3 world_pos;
 layout(location = 1) in vec3 world_normal;
 layout(location = 2) in vec2 uv;
 layout(location = 3) flat in int object;
 layout(location = 4) in vec4 vertex_color;
 layout(location = 5) in vec4 world_tangent;
+layout(location = 6) in float inner;  // d_N
 layout(location = 0) out vec4 radiance;
 
 // The environment along a mirror direction: environment.parameterization's map.
@@ -64,7 +70,7 @@ vec3 seen_along(vec3 d) { return environment_radiance(env_cube, d) + sun_disk(d)
 // unbent; past the critical angle the light reflects instead.
 vec3 refracted_once(ObjectGpu o, vec3 n, vec3 v, vec3 r, bool inside) {
   if (o.glass.w < 0.0) return seen_along(-v);
-  const vec3 absorb = exp(-o.glass.rgb);
+  const vec3 absorb = exp(-o.glass.rgb * o.ior_k.w);  // over the material's thickness
   const float ior = o.ior_n.w, s = o.glass.w;
   if (s == 0.0) {
     vec3 t = refract(-v, n, inside ? ior : 1.0 / ior);
@@ -79,8 +85,51 @@ vec3 refracted_once(ObjectGpu o, vec3 n, vec3 v, vec3 r, bool inside) {
   return c * absorb;
 }
 
+// Glass, techniques.refraction double (Wyman 2005): refracted at the front
+// face, the exit point estimated along the refracted ray at
+//   d = (theta_t / theta_i) d_V + (1 - theta_t / theta_i) d_N,
+// d_V the distance to the back faces at this pixel (glass_back), d_N the
+// vertex's through the object along its normal; the back face's normal
+// looked up where that point projects, refracted out (or, past the critical
+// angle, reflected back: total internal reflection), and the environment
+// looked up there, per channel with dispersion, absorbed over d.
+vec3 refracted_twice(ObjectGpu o, vec3 n, vec3 v, vec3 r) {
+  const float ior = o.ior_n.w, s = o.glass.w;
+  if (s < 0.0) return seen_along(-v);  // thin wall
+  const vec4 here = texelFetch(glass_back, ivec2(gl_FragCoord.xy), 0);
+  const float d_v = here.a > 0.0 ? max(here.a - length(view.camera_pos.xyz - world_pos), 0.0) : inner;
+  const float cos_i = clamp(dot(n, v), 0.0, 1.0), theta_i = acos(cos_i);
+  vec3 c;
+  const int channels = s == 0.0 ? 1 : 3;
+  for (int k = 0; k < channels; ++k) {
+    const float nk = ior + float(k - 1) * s * float(channels == 3 ? 1 : 0);
+    const vec3 t1 = refract(-v, n, 1.0 / nk);  // into the denser glass: always refracts
+    const float theta_t = acos(clamp(-dot(n, t1), 0.0, 1.0));
+    const float ratio = theta_i > 1e-4 ? theta_t / theta_i : 1.0 / nk;
+    const float d = ratio * d_v + (1.0 - ratio) * inner;
+    const vec4 clip = view.view_proj * vec4(world_pos + d * t1, 1.0);
+    const vec2 uv = clip.xy / clip.w * 0.5 + 0.5;
+    vec4 back = vec4(0.0);
+    if (clip.w > 0.0 && all(greaterThanEqual(uv, vec2(0.0))) && all(lessThanEqual(uv, vec2(1.0))))
+      back = textureLod(glass_back, uv, 0.0);
+    const vec3 n2 = back.a > 0.0 && dot(back.xyz, back.xyz) > 1e-12 ? normalize(back.xyz) : t1;  // none: leave unbent
+    const vec3 t2 = refract(t1, -n2, nk);
+    const bool tir = dot(t2, t2) == 0.0;
+    const vec3 out_dir = tir ? reflect(t1, -n2) : t2;
+    const float w2 = tir ? 1.0 : 1.0 - fresnel_exact(clamp(dot(n2, t1), 0.0, 1.0), nk);
+    const vec3 l = seen_along(normalize(out_dir)) * w2 * exp(-o.glass.rgb * d);
+    if (channels == 1) return l;
+    c[k] = l[k];
+  }
+  return c;
+}
+
 void main() {
   const ObjectGpu o = objects[object];
+  if (kOutput == SNELL_OUTPUT_BACK_FACES) {  // glass_back: drawn with front faces culled
+    radiance = vec4(normalize(world_normal), length(view.camera_pos.xyz - world_pos));
+    return;
+  }
   const vec3 v = normalize(view.camera_pos.xyz - world_pos);
   vec3 n = normalize(world_normal);
   const bool back = dot(n, v) < 0.0;  // a plane seen from below: its other side
@@ -135,7 +184,9 @@ void main() {
   if (kind == SNELL_MAT_MIRROR || kind == SNELL_MAT_GLASS) {
     // Sharp: the environment itself along r, and the sun's disk in it.
     color = f * (mirrored_environment(r) + sun_disk(r));
-    if (kind == SNELL_MAT_GLASS) color += (1.0 - f) * o.texture.z * refracted_once(o, n, v, r, back);
+    if (kind == SNELL_MAT_GLASS)
+      color += (1.0 - f) * o.texture.z *
+               (kDoubleRefraction && !back ? refracted_twice(o, n, v, r) : refracted_once(o, n, v, r, back));
   } else {
     const float mips = ibl.params.x;
     const vec3 spec_env = textureLod(prefiltered, r, roughness * (mips - 1.0)).rgb * frame.env.x;
@@ -163,5 +214,5 @@ void main() {
   else if (kAlpha == SNELL_ALPHA_ADDITIVE) radiance = vec4(color * alpha, 0.0);   // adds, covers nothing
   else if (kAlpha == SNELL_ALPHA_COVERAGE) radiance = vec4(color, alpha);         // alpha -> sample mask
   else radiance = vec4(color, 1.0);
-  if (kDistanceAlpha) radiance.a = length(view.camera_pos.xyz - world_pos) + max(frame.water.x - world_pos.y, 0.0);
+  if (kOutput == SNELL_OUTPUT_DISTANCE) radiance.a = length(view.camera_pos.xyz - world_pos) + max(frame.water.x - world_pos.y, 0.0);
 }

@@ -13,6 +13,7 @@ layout(location = 1) in vec3 in_normal;
 layout(location = 2) in vec2 in_uv;
 layout(location = 3) in vec4 in_tangent;
 layout(location = 4) in vec4 in_color;
+layout(location = 5) in float in_inner;  // d_N (glass, techniques.refraction double): through the object along -normal (m)
 
 layout(location = 0) out vec3 world_pos;
 layout(location = 1) out vec3 world_normal;
@@ -20,6 +21,7 @@ layout(location = 2) out vec2 uv;
 layout(location = 3) flat out int object;
 layout(location = 4) out vec4 color;
 layout(location = 5) out vec4 world_tangent;  // xyz, w: bitangent sign
+layout(location = 6) out float inner;
 
 void main() {
   object = gl_InstanceIndex;
@@ -29,6 +31,7 @@ void main() {
   world_normal = mat3(o.normal_model) * in_normal;
   uv = in_uv;
   color = in_color;
+  inner = in_inner;
   world_tangent = vec4(mat3(o.model) * in_tangent.xyz, in_tangent.w * (determinant(mat3(o.model)) < 0.0 ? -1.0 : 1.0));
   gl_Position = view.view_proj * w;
 }

@@ -48,11 +48,11 @@ int alpha_handling(const scene::Material& m) {
 
 glm::vec4 glass_params(double ior, double dispersion, double thickness, const glm::dvec3& attenuation_color,
                        double attenuation_distance) {
-  glm::dvec3 depth(0.0);
+  glm::dvec3 sigma(0.0);
   if (attenuation_distance > 0)
-    for (int c = 0; c < 3; ++c) depth[c] = -std::log(std::max(attenuation_color[c], 1e-6)) / attenuation_distance * thickness;
+    for (int c = 0; c < 3; ++c) sigma[c] = -std::log(std::max(attenuation_color[c], 1e-6)) / attenuation_distance;
   const double spread = (ior - 1.0) * 0.025 * dispersion;
-  return glm::vec4(glm::vec3(depth), float(thickness > 0 ? spread : -1.0));
+  return glm::vec4(glm::vec3(sigma), float(thickness > 0 ? spread : -1.0));
 }
 
 gpu::ObjectGpu object_gpu(const scene::Object& o) {
@@ -73,7 +73,8 @@ gpu::ObjectGpu object_gpu(const scene::Object& o) {
   g.f0 = glm::vec4(glm::vec3(f0), float(roughness));
   const auto ior = metal_ior(m);
   g.ior_n = glm::vec4(float(ior[0].x), float(ior[1].x), float(ior[2].x), float(m.ior));
-  g.ior_k = glm::vec4(float(ior[0].y), float(ior[1].y), float(ior[2].y), float(m.type == T::Opaque ? m.metallic : 0.0));
+  g.ior_k = glm::vec4(float(ior[0].y), float(ior[1].y), float(ior[2].y),
+                      float(m.type == T::Opaque ? m.metallic : m.type == T::Glass ? m.thickness : 0.0));
   const int tex = m.texture.empty() ? SNELL_TEX_NONE : m.texture == "checker" ? SNELL_TEX_CHECKER : SNELL_TEX_IMAGE;
   g.texture = glm::vec4(float(tex), float(m.texture_scale), float(m.transmission), float(m.alpha_cutoff));
   const int kind = m.type == T::Metal ? SNELL_MAT_METAL

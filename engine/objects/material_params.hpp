@@ -16,8 +16,8 @@ gpu::ObjectGpu object_gpu(const scene::Object& o);
 // objects have one; mask with alpha_to_coverage is coverage).
 int alpha_handling(const scene::Material& m);
 
-// ObjectGpu::glass for a dielectric: the volume's optical depth per channel,
-// -ln(attenuation_color) / attenuation_distance x thickness (KHR_materials_volume;
+// ObjectGpu::glass for a dielectric: the volume's absorption per metre and
+// channel, -ln(attenuation_color) / attenuation_distance (KHR_materials_volume;
 // 0 without a distance), and the half-spread of the index over R, G, B,
 // (ior - 1) 0.025 dispersion (KHR_materials_dispersion, 20 / Abbe number);
 // w < 0 marks a thin wall (thickness 0): light crosses it unbent.

@@ -26,6 +26,7 @@ gpu::ObjectGpu gltf_material_gpu(const gltf::Material& m, const glm::mat4& model
   g.f0 = glm::vec4(glm::mix(glm::vec3(0.04f), glm::vec3(m.base_color), m.metallic), glass ? 0.0f : m.roughness);
   if (glass) g.f0 = glm::vec4(glm::vec3(std::pow((m.ior - 1) / (m.ior + 1), 2.0f)), 0.0f);
   g.ior_n = glm::vec4(1, 1, 1, m.ior);
+  if (glass) g.ior_k.w = m.thickness;  // model space, as KHR_materials_volume gives it
   g.glass = objects::glass_params(m.ior, m.dispersion, m.thickness, glm::dvec3(m.attenuation_color), m.attenuation_distance);
   g.ior_k = glm::vec4(0, 0, 0, m.metallic);
   g.texture = glm::vec4(m.base_color_tex.valid() ? float(SNELL_TEX_IMAGE) : float(SNELL_TEX_NONE), 8.0f,

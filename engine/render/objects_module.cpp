@@ -2,6 +2,7 @@
 #include "engine/core/error.hpp"
 #include "engine/objects/material_params.hpp"
 #include "engine/objects/blend_order.hpp"
+#include "engine/objects/inner_distance.hpp"
 #include "engine/objects/mesh.hpp"
 #include "engine/render/external_states.hpp"
 #include "engine/render/graph_import.hpp"
@@ -17,6 +18,7 @@
 #include <fmt/format.h>
 #include <glm/geometric.hpp>
 #include "passes/env_prefilter_pass.hpp"
+#include "passes/render_targets.hpp"
 
 #include <algorithm>
 #include <cstring>
@@ -95,7 +97,9 @@ ObjectsModule::ObjectsModule(const vk::Context& ctx, Executor& executor, const s
 
   std::vector<objects::Vertex> vertices;
   std::vector<uint32_t> indices;
+  std::vector<float> inner;  // d_N per vertex: only double-refracting glass needs it
   std::vector<gpu::ObjectGpu> gpu;
+  const bool double_refraction = scene.techniques.refraction == scene::Techniques::Refraction::Double;
   auto add_part = [&](ObjectPart&& part) {
     const auto& m = part.mesh;
     if (m.indices.empty()) return;
@@ -118,6 +122,13 @@ ObjectsModule::ObjectsModule(const vk::Context& ctx, Executor& executor, const s
     const bool blended = d.key.second == SNELL_ALPHA_BLEND || d.key.second == SNELL_ALPHA_ADDITIVE;
     (blended ? blend_draws_ : opaque_draws_).push_back(d);
     (blended ? blend_centres_ : opaque_centres_).push_back(centre);
+    // Closed glass volumes refract twice: their back faces and d_N.
+    const bool refracts_twice = double_refraction && !blended && !d.double_sided && d.key.first == SNELL_MAT_GLASS &&
+                                part.gpu.glass.w >= 0.0f;
+    if (refracts_twice) glass_draws_.push_back(d), glass_centres_.push_back(centre);
+    const std::vector<float> dn = refracts_twice ? objects::inner_distances(m, part.gpu.model)
+                                                 : std::vector<float>(m.vertices.size(), 0.0f);
+    inner.insert(inner.end(), dn.begin(), dn.end());
     vertices.insert(vertices.end(), m.vertices.begin(), m.vertices.end());
     indices.insert(indices.end(), m.indices.begin(), m.indices.end());
   };
@@ -151,6 +162,7 @@ ObjectsModule::ObjectsModule(const vk::Context& ctx, Executor& executor, const s
   }
   vertices_ = host_buffer(ctx, vertices, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, "object_vertices");
   indices_ = host_buffer(ctx, indices, VK_BUFFER_USAGE_INDEX_BUFFER_BIT, "object_indices");
+  inner_ = host_buffer(ctx, inner, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, "object_inner_distances");
   objects_ = host_buffer(ctx, gpu, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, "objects");
 
   // Image-based lighting, once per scene.
@@ -187,7 +199,12 @@ ObjectsModule::ObjectsModule(const vk::Context& ctx, Executor& executor, const s
   // blended ones test against (one pipeline, no draws).
   auto opaque_keys = keys_of(opaque_draws_);
   if (opaque_keys.empty()) opaque_keys.push_back({SNELL_MAT_OPAQUE, SNELL_ALPHA_OPAQUE});
-  opaque_pass_ = std::make_unique<passes::ObjectsPass>(ctx, Stage::Opaque, fresnel, param, samples, opaque_keys);
+  const bool twice = !glass_draws_.empty();
+  opaque_pass_ = std::make_unique<passes::ObjectsPass>(ctx, Stage::Opaque, fresnel, param, samples, opaque_keys,
+                                                       SNELL_OUTPUT_RADIANCE, twice);
+  if (twice)  // the back faces' normal and distance, single-sample, for the glass to refract out of
+    glass_back_pass_ = std::make_unique<passes::ObjectsPass>(ctx, Stage::Opaque, fresnel, param, VK_SAMPLE_COUNT_1_BIT,
+                                                             keys_of(glass_draws_), SNELL_OUTPUT_BACK_FACES);
   if (!blend_draws_.empty())
     blend_pass_ = std::make_unique<passes::ObjectsPass>(ctx, Stage::Blend, fresnel, param, samples, keys_of(blend_draws_));
   // The water's views: one sample, so alpha-to-coverage has no samples to
@@ -202,7 +219,9 @@ ObjectsModule::ObjectsModule(const vk::Context& ctx, Executor& executor, const s
     if (wanted[k])
       water_view_passes_[k] = std::make_unique<passes::ObjectsPass>(ctx, Stage::Opaque, fresnel, param,
                                                                     VK_SAMPLE_COUNT_1_BIT, keys_of(water_view_draws_),
-                                                                    WaterViewKind(k) == WaterViewKind::Refraction);
+                                                                    WaterViewKind(k) == WaterViewKind::Refraction
+                                                                        ? SNELL_OUTPUT_DISTANCE
+                                                                        : SNELL_OUTPUT_RADIANCE);
 }
 
 ObjectsModule::~ObjectsModule() = default;
@@ -218,6 +237,7 @@ passes::ObjectInputs ObjectsModule::import(graph::Graph& g) const {
   o.objects = import_owned(g, "objects", objects_, kHostWritten, {});
   o.vertices = import_owned(g, "object_vertices", vertices_, kHostWritten, {});
   o.indices = import_owned(g, "object_indices", indices_, kHostWritten, {});
+  o.inner = import_owned(g, "object_inner_distances", inner_, kHostWritten, {});
   o.ibl = import_owned(g, "ibl_uniforms", ibl_, kHostWritten, {});
   o.prefiltered = import_owned(g, "environment_prefiltered", prefiltered_, kSampledInFragment, kSampledInFragment);
   o.brdf_lut = import_owned(g, "brdf_lut", brdf_lut_, kSampledInFragment, kSampledInFragment);
@@ -237,6 +257,13 @@ ObjectsModule::Output ObjectsModule::add_opaque(graph::Graph& g, const passes::S
   const auto order = objects::back_to_front(opaque_centres_, eye);
   for (auto it = order.rbegin(); it != order.rend(); ++it) ordered.push_back(opaque_draws_[*it]);
   passes::ObjectInputs inputs = import(g);  // once per frame: the blended objects read the same
+  if (glass_back_pass_) {  // techniques.refraction double: the glass's back faces first
+    std::vector<passes::ObjectDraw> glass;
+    for (const size_t i : objects::back_to_front(glass_centres_, eye)) glass.push_back(glass_draws_[i]);
+    const auto target = g.create_image("glass_back", {WaterView::kFormat, view.width, view.height});
+    const auto back_depth = g.create_image("glass_back_depth", {passes::kSceneDepthFormat, view.width, view.height});
+    inputs.glass_back = glass_back_pass_->add_offscreen(g, "glass_back", 0.0f, in, view, inputs, glass, target, back_depth);
+  }
   const auto out = opaque_pass_->add(g, in, view, inputs, ordered, hdr, depth);
   return {out.hdr, out.depth, std::move(inputs)};
 }
@@ -255,7 +282,7 @@ graph::ImageHandle ObjectsModule::add_water_view(WaterViewKind kind, graph::Grap
     const auto order = objects::back_to_front(opaque_centres_, eye);
     for (auto it = order.rbegin(); it != order.rend(); ++it) ordered.push_back(water_view_draws_[*it]);
   }
-  return pass->add_water_view(g, reflection ? "water_reflection" : "water_refraction",
+  return pass->add_offscreen(g, reflection ? "water_reflection" : "water_refraction",
                               reflection ? 0.0f : WaterView::kNothing, in, view, inputs, ordered, target, depth);
 }
 

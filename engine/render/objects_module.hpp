@@ -34,7 +34,8 @@ public:
     passes::ObjectInputs inputs;  // the module's resources as this frame imported them
   };
   // Draws the objects that are not blended into hdr (the geometry's target)
-  // and depth (cleared when there are none), front to back from `eye`.
+  // and depth (cleared when there are none), front to back from `eye`; with
+  // techniques.refraction double, the glass's back faces (glass_back) first.
   Output add_opaque(graph::Graph& g, const passes::SceneInputs& in, const passes::ViewInputs& view,
                     const glm::dvec3& eye, graph::ImageHandle hdr, graph::ImageHandle depth) const;
   bool has_blended() const { return !blend_draws_.empty(); }
@@ -72,7 +73,7 @@ public:
 private:
   passes::ObjectInputs import(graph::Graph& g) const;
   const vk::Context& ctx_;
-  vk::Buffer vertices_, indices_, objects_, ibl_;
+  vk::Buffer vertices_, indices_, inner_, objects_, ibl_;
   vk::Image prefiltered_, brdf_lut_;
   std::vector<vk::Image> textures_;  // [0] is a 1x1 white stand-in for unused slots
   vk::UniqueSampler trilinear_;
@@ -80,6 +81,10 @@ private:
   std::vector<passes::ObjectDraw> opaque_draws_, blend_draws_;
   std::vector<glm::dvec3> opaque_centres_, blend_centres_;  // world-space centre of each draw
   std::unique_ptr<passes::ObjectsPass> opaque_pass_, blend_pass_;
+  // techniques.refraction double: the closed glass volumes and their back-face pass.
+  std::unique_ptr<passes::ObjectsPass> glass_back_pass_;
+  std::vector<passes::ObjectDraw> glass_draws_;
+  std::vector<glm::dvec3> glass_centres_;
   // The water's views, by WaterViewKind, each only when draws() says so.
   std::unique_ptr<passes::ObjectsPass> water_view_passes_[2];
   std::vector<passes::ObjectDraw> water_view_draws_;  // opaque_draws_ with coverage drawn as a mask

@@ -141,9 +141,10 @@ struct Techniques {
   double cg_scale = 0.98;
   double cg_power = 5.0;
   // How glass refracts: single (refract once at the front face and look the
-  // environment up) or reference (the CPU ray tracer in double precision,
+  // environment up), double (Wyman 2005: refract again at the back face found
+  // in image space) or reference (the CPU ray tracer in double precision,
   // engine/trace, for scenes of analytic shapes in an environment).
-  enum class Refraction { Single, Reference } refraction = Refraction::Single;
+  enum class Refraction { Single, Double, Reference } refraction = Refraction::Single;
   int reference_samples = 3;  // reference: samples per pixel side (a box filter over n x n)
 };
 

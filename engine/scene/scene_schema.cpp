@@ -71,7 +71,8 @@ constexpr Names<Techniques::Fresnel, 3> kFresnels{{{Techniques::Fresnel::Schlick
                                                    {Techniques::Fresnel::Exact, "exact"},
                                                    {Techniques::Fresnel::Cg, "cg"}}};
 
-constexpr Names<Techniques::Refraction, 2> kRefractions{{{Techniques::Refraction::Single, "single"},
+constexpr Names<Techniques::Refraction, 3> kRefractions{{{Techniques::Refraction::Single, "single"},
+                                                         {Techniques::Refraction::Double, "double"},
                                                          {Techniques::Refraction::Reference, "reference"}}};
 
 constexpr Names<Object::Shape, 4> kShapes{{{Object::Shape::Sphere, "sphere"},
@@ -350,8 +351,9 @@ std::vector<Field<Scene>> build_scene_fields() {
       row("techniques.cg.scale", &S::techniques, &T::cg_scale, closed(0, 10), "cg Fresnel: scale"),
       row("techniques.cg.power", &S::techniques, &T::cg_power, closed(0.1, 20), "cg Fresnel: power"),
       enum_row("techniques.refraction", &S::techniques, &T::refraction, kRefractions,
-               "glass: single (refract once at the front face, look the environment up) or reference (the "
-               "double-precision CPU ray tracer: analytic glass, mirrors and smooth metals in an environment, no water)"),
+               "glass: single (refract once at the front face, look the environment up), double (Wyman 2005: and "
+               "again at the back face, found in image space) or reference (the double-precision CPU ray tracer: "
+               "analytic glass, mirrors and smooth metals in an environment, no water)"),
       row("techniques.reference.samples", &S::techniques, &T::reference_samples, integer(1, 8),
           "reference: samples per pixel side (n x n per pixel, box filter)"),
 

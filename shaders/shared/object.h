@@ -32,6 +32,12 @@ namespace snell::gpu {
 #define SNELL_ALPHA_BLEND 3     // premultiplied "over", after the opaque geometry
 #define SNELL_ALPHA_ADDITIVE 4  // added, after the opaque geometry
 
+// What an objects pass writes (its fragment shader's kOutput).
+#define SNELL_OUTPUT_RADIANCE 0    // the shaded colour
+#define SNELL_OUTPUT_DISTANCE 1    // colour, alpha the distance (water_refraction)
+#define SNELL_OUTPUT_BACK_FACES 2  // outward normal and distance of back faces (glass_back)
+#define SNELL_GLASS_BACK_BINDING 15
+
 // ObjectGpu.kind.x
 #define SNELL_MAT_OPAQUE 0
 #define SNELL_MAT_METAL 1
@@ -45,14 +51,14 @@ struct ObjectGpu {
   vec4 base_color;    // rgb: albedo (opaque) or tint (transparent); a: alpha
   vec4 f0;            // rgb: reflectance at normal incidence (Schlick); w: GGX perceptual roughness
   vec4 ior_n;         // rgb: n per channel (metals, exact conductor Fresnel); w: dielectric ior (glass)
-  vec4 ior_k;         // rgb: k per channel; w: metallic (opaque)
+  vec4 ior_k;         // rgb: k per channel; w: metallic (opaque), thickness in m (glass)
   vec4 texture;       // x: SNELL_TEX_*; y: checker squares across [0, 1]; z: transmission (glass); w: alpha cutoff
   ivec4 kind;         // x: SNELL_MAT_*; y: unused; z: SNELL_ALPHA_*
   vec4 emissive;      // rgb: emitted radiance (glTF factor x strength); w: normal map scale
   vec4 maps;          // x: 1 = metal-rough texture, y: 1 = normal map, z: occlusion strength (0: none), w: 1 = emissive texture
   vec4 uv_xform[2];   // rows of the 2x3 texture transform (KHR_texture_transform): uv' = (dot(r0, (uv, 1)), dot(r1, (uv, 1)))
-  vec4 glass;         // rgb: optical depth of the volume, absorption x thickness (0: none); w: dispersion half-spread
-                      // (n_R = ior - w, n_G = ior, n_B = ior + w); a thickness of 0 is thin-walled (no bending)
+  vec4 glass;         // rgb: absorption per metre inside the volume (0: none); w: dispersion half-spread
+                      // (n_R = ior - w, n_G = ior, n_B = ior + w), < 0 for a thin wall (thickness 0: no bending)
 };
 
 // Diffuse irradiance as 9 spherical-harmonic coefficients (Ramamoorthi &

@@ -1,9 +1,10 @@
 // Glass on the GPU (techniques.refraction single, shaders/object.frag)
 // against the reference ray tracer (engine/trace, tests/trace check it
 // against closed forms) and against itself:
-// - single refraction against the reference on scenes/glass.json: the RMSE
-//   over the image and over the glass's pixels is printed (the README's
-//   figure) and bounded, so that a regression shows;
+// - single and double refraction against the reference on scenes/glass.json:
+//   the sRGB RMSE over the image and over the glass's pixels is printed (the
+//   README's figures) and bounded; double is nearer than single (the
+//   objects issue's claim, Wyman 2005);
 // - single refraction is the seed's lookup: in a smooth environment given as
 //   a function, each pixel of a glass sphere is F env(r) + (1 - F) env(t),
 //   F exact, t refracted once at the hit (one index per channel with
@@ -13,7 +14,8 @@
 // - dispersion = 0 renders bit-identical to a dispersion too small to change
 //   any index in single precision (the per-channel path);
 // - no NaN or Inf at indices 1.0, 1.0001 and 4, at grazing incidence or with
-//   the camera inside the glass.
+//   the camera inside the glass, single or double;
+// - glass_back is scheduled only for double refraction of a scene with glass.
 #include "engine/image/tonemap.hpp"
 #include "engine/render/renderer.hpp"
 #include "engine/trace/reference_tracer.hpp"
@@ -68,19 +70,22 @@ Errors rmse(const image::FloatImage& a_hdr, const image::FloatImage& ref_hdr, co
   return {std::sqrt(se / n), n_glass ? std::sqrt(se_glass / n_glass) : 0.0};
 }
 
-TEST_F(GlassGpuTest, SingleRefractionAgainstTheReference) {
+TEST_F(GlassGpuTest, DoubleRefractionIsNearerTheReferenceThanSingle) {
   const auto single = gpu(glass({}));
+  const auto twice = gpu(glass({"techniques.refraction=double"}));
   const auto reference = trace::render_reference(glass({"techniques.refraction=reference"}));
   const auto bare = trace::render_reference(glass({"techniques.refraction=reference", "objects=[]"}));
-  const Errors e = rmse(single, reference, bare);
+  const Errors s1 = rmse(single, reference, bare), s2 = rmse(twice, reference, bare);
   const Errors floor = rmse(bare, reference, bare);  // leaving the glass out altogether
-  std::printf("  single vs reference: RMSE %.4f over the image, %.4f over the glass (no glass at all: %.4f, %.4f)\n",
-              e.rmse, e.on_glass, floor.rmse, floor.on_glass);
+  std::printf("  sRGB RMSE against the reference, over the image / over the glass: single %.4f / %.4f, "
+              "double %.4f / %.4f, no glass %.4f / %.4f\n",
+              s1.rmse, s1.on_glass, s2.rmse, s2.on_glass, floor.rmse, floor.on_glass);
   EXPECT_GT(floor.on_glass, 0.05);  // the glass is there to be seen
-  // sRGB RMSE 0.240 when this was written, no better than leaving the glass
-  // out (0.221): one refraction misses the sphere's inverted image. A bound
-  // with room, so that a regression shows.
-  EXPECT_LT(e.on_glass, 0.30);
+  // Single refraction is no better than leaving the glass out: it misses the
+  // sphere's inverted image. Double refraction finds it (Wyman 2005).
+  EXPECT_LT(s2.on_glass, 0.75 * s1.on_glass);
+  EXPECT_LT(s1.on_glass, 0.30);  // bounds with room over the figures measured, so that a regression shows
+  EXPECT_LT(s2.on_glass, 0.15);
 }
 
 // The GPU and the reference agree where both are exact: a mirror sphere
@@ -161,24 +166,47 @@ TEST_F(GlassGpuTest, IndexOneShowsTheEnvironmentBehind) {
 }
 
 TEST_F(GlassGpuTest, ZeroDispersionIsTheNonDispersivePath) {
-  const auto zero = gpu(glass({"objects.0.material.dispersion=0"}));
-  const auto tiny = gpu(glass({"objects.0.material.dispersion=1e-9"}));  // the per-channel path, same indices
-  EXPECT_EQ(zero.data, tiny.data);
-  const auto some = gpu(glass({"objects.0.material.dispersion=2"}));
-  EXPECT_NE(zero.data, some.data);
+  for (const char* mode : {"single", "double"}) {
+    SCOPED_TRACE(mode);
+    const std::string m = std::string("techniques.refraction=") + mode;
+    const auto zero = gpu(glass({m, "objects.0.material.dispersion=0"}));
+    const auto tiny = gpu(glass({m, "objects.0.material.dispersion=1e-9"}));  // the per-channel path, same indices
+    EXPECT_EQ(zero.data, tiny.data);
+    const auto some = gpu(glass({m, "objects.0.material.dispersion=2"}));
+    EXPECT_NE(zero.data, some.data);
+  }
 }
 
 TEST_F(GlassGpuTest, ExtremeIndicesGrazingAndInsideStayFinite) {
-  for (const char* ior : {"1", "1.0001", "4"})
-    for (const char* disp : {"0", "5"}) {
-      SCOPED_TRACE(std::string("ior ") + ior + " dispersion " + disp);
-      EXPECT_TRUE(rgb_stats(gpu(glass({std::string("objects.0.material.ior=") + ior,
-                                       std::string("objects.0.material.dispersion=") + disp}, 64, 36)))
-                      .finite);
-    }
-  // Grazing: the camera level with the sphere's edge; inside: at its centre.
-  EXPECT_TRUE(rgb_stats(gpu(glass({"camera.position=[-2.1,1.0,-5]", "camera.target=[-2.1,1.0,0]"}, 64, 36))).finite);
-  EXPECT_TRUE(rgb_stats(gpu(glass({"camera.position=[-1.1,1.0,0]", "camera.target=[0,1.0,3]"}, 64, 36))).finite);
+  for (const char* mode : {"single", "double"}) {
+    const std::string m = std::string("techniques.refraction=") + mode;
+    for (const char* ior : {"1", "1.0001", "4"})
+      for (const char* disp : {"0", "5"}) {
+        SCOPED_TRACE(std::string(mode) + " ior " + ior + " dispersion " + disp);
+        EXPECT_TRUE(rgb_stats(gpu(glass({m, std::string("objects.0.material.ior=") + ior,
+                                         std::string("objects.0.material.dispersion=") + disp}, 64, 36)))
+                        .finite);
+      }
+    // Grazing: the camera level with the sphere's edge; inside: at its centre.
+    SCOPED_TRACE(mode);
+    EXPECT_TRUE(rgb_stats(gpu(glass({m, "camera.position=[-2.1,1.0,-5]", "camera.target=[-2.1,1.0,0]"}, 64, 36))).finite);
+    EXPECT_TRUE(rgb_stats(gpu(glass({m, "camera.position=[-1.1,1.0,0]", "camera.target=[0,1.0,3]"}, 64, 36))).finite);
+  }
+}
+
+TEST_F(GlassGpuTest, TheBackFacePassExistsOnlyForDoubleRefraction) {
+  auto has_back = [&](const std::vector<std::string>& set) {
+    render::Renderer r(ctx(), glass(set, 32, 18));
+    for (const auto& p : r.capture(0.0).passes)
+      if (p.name == "glass_back") return true;
+    return false;
+  };
+  EXPECT_FALSE(has_back({}));
+  EXPECT_TRUE(has_back({"techniques.refraction=double"}));
+  EXPECT_FALSE(has_back({"techniques.refraction=double", "objects.0.material.type=mirror",
+                         "objects.1.material.type=mirror"}));
+  EXPECT_FALSE(has_back({"techniques.refraction=double", "objects.0.material.thickness=0",
+                         "objects.1.material.thickness=0"}));  // thin walls do not bend light
 }
 
 } // namespace
