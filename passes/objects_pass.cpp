@@ -6,6 +6,7 @@
 #include "engine/objects/mesh.hpp"
 #include "shaders/object.frag.spv.h"
 #include "shaders/object.vert.spv.h"
+#include "shaders/object_inner.vert.spv.h"
 #include "shaders/shared/object.h"
 #include "shaders/shared/view.h"
 
@@ -25,7 +26,6 @@ void read_objects(graph::PassBuilder& pass, const SceneInputs& in, const ViewInp
   read_scene(pass, in, view);
   pass.read(o.objects, Access::StorageBufferReadVertex);
   pass.read(o.vertices, Access::VertexBuffer);
-  pass.read(o.inner, Access::VertexBuffer);
   pass.read(o.indices, Access::IndexBuffer);
   pass.read(o.ibl, Access::UniformBufferRead);
   pass.read(o.prefiltered, Access::SampledFragment);
@@ -45,7 +45,8 @@ ObjectsPass::ObjectsPass(const vk::Context& ctx, Stage stage, uint32_t fresnel, 
     if (blended != (stage == Stage::Blend))
       fail(ErrorKind::Internal, "objects: alpha handling {} in the {} pass", alpha, blended ? "opaque" : "blend");
     vk::GraphicsPipelineDesc d;
-    d.vertex_spirv = snell_spv_object_vert;
+    d.vertex_spirv = double_refraction ? std::span<const uint32_t>(snell_spv_object_inner_vert)
+                                       : std::span<const uint32_t>(snell_spv_object_vert);
     d.fragment_spirv = snell_spv_object_frag;
     const auto vf = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
     const auto fs = VK_SHADER_STAGE_FRAGMENT_BIT;
@@ -68,13 +69,16 @@ ObjectsPass::ObjectsPass(const vk::Context& ctx, Stage stage, uint32_t fresnel, 
     // are checked) has this one layout, and on lavapipe the fetch compiles
     // into the vertex shader either way.
     using V = objects::Vertex;
-    d.vertex_bindings = {{0, sizeof(V), VK_VERTEX_INPUT_RATE_VERTEX}, {1, sizeof(float), VK_VERTEX_INPUT_RATE_VERTEX}};
+    d.vertex_bindings = {{0, sizeof(V), VK_VERTEX_INPUT_RATE_VERTEX}};
     d.vertex_attributes = {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, uint32_t(offsetof(V, position))},
                            {1, 0, VK_FORMAT_R32G32B32_SFLOAT, uint32_t(offsetof(V, normal))},
                            {2, 0, VK_FORMAT_R32G32_SFLOAT, uint32_t(offsetof(V, uv))},
                            {3, 0, VK_FORMAT_R32G32B32A32_SFLOAT, uint32_t(offsetof(V, tangent))},
-                           {4, 0, VK_FORMAT_R32G32B32A32_SFLOAT, uint32_t(offsetof(V, color))},
-                           {5, 1, VK_FORMAT_R32_SFLOAT, 0}};
+                           {4, 0, VK_FORMAT_R32G32B32A32_SFLOAT, uint32_t(offsetof(V, color))}};
+    if (double_refraction) {  // d_N, a stream of its own that only these pipelines read
+      d.vertex_bindings.push_back({1, sizeof(float), VK_VERTEX_INPUT_RATE_VERTEX});
+      d.vertex_attributes.push_back({5, 1, VK_FORMAT_R32_SFLOAT, 0});
+    }
     d.color_formats = {BackgroundPass::kHdrFormat};
     d.depth_format = kSceneDepthFormat;
     d.samples = samples;
@@ -114,7 +118,7 @@ void ObjectsPass::draw(const graph::PassResources& r, VkCommandBuffer cmd, const
                        const ViewInputs& view, const ObjectInputs& o, const std::vector<ObjectDraw>& draws) const {
   const VkBuffer vbs[2] = {r.buffer(o.vertices), r.buffer(o.inner)};
   const VkDeviceSize offsets[2] = {0, 0};
-  vkCmdBindVertexBuffers(cmd, 0, 2, vbs, offsets);
+  vkCmdBindVertexBuffers(cmd, 0, double_ ? 2 : 1, vbs, offsets);
   vkCmdBindIndexBuffer(cmd, r.buffer(o.indices), 0, VK_INDEX_TYPE_UINT32);
   ObjectDraw pushed{};  // whose textures and samplers are bound now
   push(r, cmd, in, view, o, pushed);
@@ -153,6 +157,7 @@ ObjectsPass::Output ObjectsPass::add(graph::Graph& g, const SceneInputs& in, con
   const bool opaque = stage_ == Stage::Opaque;
   auto pass = g.add_pass(opaque ? "objects_opaque" : "objects_blend", graph::QueueType::Graphics);
   read_objects(pass, in, view, o);
+  if (double_) pass.read(o.inner, Access::VertexBuffer);
   if (double_ && o.glass_back) pass.read(*o.glass_back, Access::SampledFragment);
   std::optional<graph::ImageHandle> resolved;
   if (opaque) {

@@ -126,9 +126,11 @@ ObjectsModule::ObjectsModule(const vk::Context& ctx, Executor& executor, const s
     const bool refracts_twice = double_refraction && !blended && !d.double_sided && d.key.first == SNELL_MAT_GLASS &&
                                 part.gpu.glass.w >= 0.0f;
     if (refracts_twice) glass_draws_.push_back(d), glass_centres_.push_back(centre);
-    const std::vector<float> dn = refracts_twice ? objects::inner_distances(m, part.gpu.model)
-                                                 : std::vector<float>(m.vertices.size(), 0.0f);
-    inner.insert(inner.end(), dn.begin(), dn.end());
+    if (double_refraction) {  // one d_N per vertex of every part, 0 where the part does not refract twice
+      const std::vector<float> dn = refracts_twice ? objects::inner_distances(m, part.gpu.model)
+                                                   : std::vector<float>(m.vertices.size(), 0.0f);
+      inner.insert(inner.end(), dn.begin(), dn.end());
+    }
     vertices.insert(vertices.end(), m.vertices.begin(), m.vertices.end());
     indices.insert(indices.end(), m.indices.begin(), m.indices.end());
   };
