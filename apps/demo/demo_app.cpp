@@ -44,7 +44,10 @@ DemoApp::DemoApp(const DemoOptions& options)
       live_{{"water.model", scene::to_string(initial_.water.model)},
             {"techniques.fresnel", scene::to_string(initial_.techniques.fresnel)},
             {"render.msaa", std::to_string(initial_.render.msaa)},
-            {"environment.parameterization", scene::to_string(initial_.environment.parameterization)}} {
+            {"environment.parameterization", scene::to_string(initial_.environment.parameterization)},
+            // The GPU's modes only: the reference is a CPU tracer, seconds a frame.
+            {"techniques.refraction", initial_.techniques.refraction == scene::Techniques::Refraction::Double
+                                          ? "double" : "single"}} {
   // Per-pass times only where the device's timestamps are real (not lavapipe's).
   stats_.show_per_pass(render::profiling_mode_for(ctx_) == render::PassTimingMode::Timestamps);
   const VkDevice dev = ctx_.device();
@@ -133,16 +136,17 @@ std::vector<int> parse_press(const std::string& text) {
       case 'f': case 'F': keys.push_back(GLFW_KEY_F); break;
       case 'm': case 'M': keys.push_back(GLFW_KEY_M); break;
       case 'p': case 'P': keys.push_back(GLFW_KEY_P); break;
-      default: bad_input("--press '{}': '{}' is not a key the demo takes (1, 2, 3, F, M, P)", text, std::string(1, c));
+      case 'g': case 'G': keys.push_back(GLFW_KEY_G); break;
+      default: bad_input("--press '{}': '{}' is not a key the demo takes (1, 2, 3, F, M, P, G)", text, std::string(1, c));
     }
   }
   return keys;
 }
 
 std::string DemoApp::settings_line() const {
-  return fmt::format("{}, fresnel {}, msaa {}, reflections {}", live_.at("water.model"),
+  return fmt::format("{}, fresnel {}, msaa {}, reflections {}, refraction {}", live_.at("water.model"),
                      live_.at("techniques.fresnel"), live_.at("render.msaa"),
-                     live_.at("environment.parameterization"));
+                     live_.at("environment.parameterization"), live_.at("techniques.refraction"));
 }
 
 void DemoApp::recreate_swapchain() {
@@ -277,6 +281,7 @@ int DemoApp::run() {
       if (key == GLFW_KEY_M) cycle_setting("render.msaa", {"1", "4"});
       if (key == GLFW_KEY_P)
         cycle_setting("environment.parameterization", {"cube", "sphere", "dual-paraboloid", "latlong"});
+      if (key == GLFW_KEY_G) cycle_setting("techniques.refraction", {"single", "double"});
     }
     if (events.resized) need_recreate_ = true;
     const double now = seconds();

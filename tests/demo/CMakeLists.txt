@@ -12,13 +12,13 @@ if(TARGET snell-demo)
     add_test(NAME demo_toggles_under_xvfb
       COMMAND ${XVFB_RUN} -a $<TARGET_FILE:snell-demo> --frames 10 --validate --size 160x90 --press FMP3)
     set_tests_properties(demo_toggles_under_xvfb PROPERTIES ENVIRONMENT XDG_RUNTIME_DIR=/tmp TIMEOUT 120
-      PASS_REGULAR_EXPRESSION "fft, fresnel exact, msaa 4, reflections sphere \\| 10 frame")
-    # The objects scenes load and toggle too (metals: Fresnel, MSAA, parameterization).
-    add_test(NAME demo_metals_toggles_under_xvfb
-      COMMAND ${XVFB_RUN} -a $<TARGET_FILE:snell-demo> ${CMAKE_SOURCE_DIR}/scenes/metals.json --frames 6 --validate
-              --size 160x90 --press FMP)
-    set_tests_properties(demo_metals_toggles_under_xvfb PROPERTIES ENVIRONMENT XDG_RUNTIME_DIR=/tmp TIMEOUT 120
-      PASS_REGULAR_EXPRESSION "fresnel exact, msaa 4, reflections sphere \\| 6 frame")
+      PASS_REGULAR_EXPRESSION "fft, fresnel exact, msaa 4, reflections sphere, refraction single \\| 10 frame")
+    # The objects scenes load and toggle too (harbor: Fresnel, MSAA, parameterization, refraction).
+    add_test(NAME demo_harbor_toggles_under_xvfb
+      COMMAND ${XVFB_RUN} -a $<TARGET_FILE:snell-demo> ${CMAKE_SOURCE_DIR}/scenes/harbor.json --frames 7 --validate
+              --size 160x90 --press FMPG)
+    set_tests_properties(demo_harbor_toggles_under_xvfb PROPERTIES ENVIRONMENT XDG_RUNTIME_DIR=/tmp TIMEOUT 120
+      PASS_REGULAR_EXPRESSION "fresnel exact, msaa 4, reflections sphere, refraction double \\| 7 frame")
   else()
     message(STATUS "tests/demo: xvfb-run not found, demo_runs_under_xvfb not registered")
   endif()
