@@ -187,9 +187,10 @@ ObjectsPass::Output ObjectsPass::add(graph::Graph& g, const SceneInputs& in, con
 
 graph::ImageHandle ObjectsPass::add_offscreen(graph::Graph& g, const std::string& name, float clear_alpha,
                                               const SceneInputs& in, const ViewInputs& view, const ObjectInputs& o,
-                                              const std::vector<ObjectDraw>& draws, graph::ImageHandle target,
-                                              graph::ImageHandle depth) const {
+                                              const std::vector<ObjectDraw>& draws) const {
   if (stage_ != Stage::Opaque) fail(ErrorKind::Internal, "{}: drawn by a blend-stage objects pass", name);
+  auto target = g.create_image(name, {BackgroundPass::kHdrFormat, view.width, view.height});
+  auto depth = g.create_image(name + "_depth", {kSceneDepthFormat, view.width, view.height});
   auto pass = g.add_pass(name, graph::QueueType::Graphics);
   read_objects(pass, in, view, o);
   target = pass.write(target, Access::ColorAttachmentWrite);

@@ -86,12 +86,12 @@ public:
 
   // water_reflection, water_refraction or glass_back (`name`; an
   // Opaque-stage pass with single-sample pipelines): the draws seen from
-  // `view` into `target`, cleared first to (0, 0, 0, clear_alpha), with their
-  // own depth.
+  // `view` into a target of the view's size named `name` (the HDR format),
+  // cleared first to (0, 0, 0, clear_alpha), with a depth of its own
+  // (`name`_depth). Returns the target.
   graph::ImageHandle add_offscreen(graph::Graph& g, const std::string& name, float clear_alpha, const SceneInputs& in,
-                                    const ViewInputs& view, const ObjectInputs& objects,
-                                    const std::vector<ObjectDraw>& draws, graph::ImageHandle target,
-                                    graph::ImageHandle depth) const;
+                                   const ViewInputs& view, const ObjectInputs& objects,
+                                   const std::vector<ObjectDraw>& draws) const;
 
 private:
   void draw(const graph::PassResources& r, VkCommandBuffer cmd, const SceneInputs& in, const ViewInputs& view,

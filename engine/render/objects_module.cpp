@@ -111,9 +111,7 @@ ObjectsModule::ObjectsModule(const vk::Context& ctx, Executor& executor, const s
     for (int c = 0; c < 8 && !blended_part; ++c) {  // the bounds' corners in the world
       const glm::vec3 corner(c & 1 ? hi.x : lo.x, c & 2 ? hi.y : lo.y, c & 4 ? hi.z : lo.z);
       const double y = (part.gpu.model * glm::vec4(corner, 1.0f)).y;
-      const bool first = opaque_draws_.empty() && c == 0;
-      lowest_y_ = first ? y : std::min(lowest_y_, y);
-      highest_y_ = first ? y : std::max(highest_y_, y);
+      lowest_y_ = std::min(lowest_y_, y), highest_y_ = std::max(highest_y_, y);
     }
     gpu.push_back(part.gpu);
     const passes::ObjectDraw d{uint32_t(indices.size()), uint32_t(m.indices.size()), int32_t(vertices.size()),
@@ -125,7 +123,7 @@ ObjectsModule::ObjectsModule(const vk::Context& ctx, Executor& executor, const s
     // Closed glass volumes refract twice: their back faces and d_N.
     const bool refracts_twice = double_refraction && !blended && !d.double_sided && d.key.first == SNELL_MAT_GLASS &&
                                 part.gpu.glass.w >= 0.0f;
-    if (refracts_twice) glass_draws_.push_back(d), glass_centres_.push_back(centre);
+    if (refracts_twice) glass_draws_.push_back(d);
     if (double_refraction) {  // one d_N per vertex of every part, 0 where the part does not refract twice
       const std::vector<float> dn = refracts_twice ? objects::inner_distances(m, part.gpu.model)
                                                    : std::vector<float>(m.vertices.size(), 0.0f);
@@ -215,8 +213,8 @@ ObjectsModule::ObjectsModule(const vk::Context& ctx, Executor& executor, const s
   for (auto& d : water_view_draws_)
     if (d.key.second == SNELL_ALPHA_COVERAGE) d.key.second = SNELL_ALPHA_MASK;
   const auto& w = scene.water;
-  const bool wanted[2] = {w.enabled && w.reflection_enabled && !opaque_draws_.empty() && highest_y_ > w.height_m,
-                          w.enabled && w.refraction_enabled && !opaque_draws_.empty() && lowest_y_ < w.height_m};
+  const bool wanted[2] = {w.enabled && w.reflection_enabled && highest_y_ > w.height_m,
+                          w.enabled && w.refraction_enabled && lowest_y_ < w.height_m};
   for (int k = 0; k < 2; ++k)
     if (wanted[k])
       water_view_passes_[k] = std::make_unique<passes::ObjectsPass>(ctx, Stage::Opaque, fresnel, param,
@@ -259,13 +257,8 @@ ObjectsModule::Output ObjectsModule::add_opaque(graph::Graph& g, const passes::S
   const auto order = objects::back_to_front(opaque_centres_, eye);
   for (auto it = order.rbegin(); it != order.rend(); ++it) ordered.push_back(opaque_draws_[*it]);
   passes::ObjectInputs inputs = import(g);  // once per frame: the blended objects read the same
-  if (glass_back_pass_) {  // techniques.refraction double: the glass's back faces first
-    std::vector<passes::ObjectDraw> glass;
-    for (const size_t i : objects::back_to_front(glass_centres_, eye)) glass.push_back(glass_draws_[i]);
-    const auto target = g.create_image("glass_back", {WaterView::kFormat, view.width, view.height});
-    const auto back_depth = g.create_image("glass_back_depth", {passes::kSceneDepthFormat, view.width, view.height});
-    inputs.glass_back = glass_back_pass_->add_offscreen(g, "glass_back", 0.0f, in, view, inputs, glass, target, back_depth);
-  }
+  if (glass_back_pass_)  // techniques.refraction double: the glass's back faces first
+    inputs.glass_back = glass_back_pass_->add_offscreen(g, "glass_back", 0.0f, in, view, inputs, glass_draws_);
   const auto out = opaque_pass_->add(g, in, view, inputs, ordered, hdr, depth);
   return {out.hdr, out.depth, std::move(inputs)};
 }
@@ -274,8 +267,7 @@ bool ObjectsModule::draws(WaterViewKind kind) const { return water_view_passes_[
 
 graph::ImageHandle ObjectsModule::add_water_view(WaterViewKind kind, graph::Graph& g, const passes::SceneInputs& in,
                                                  const passes::ViewInputs& view, const glm::dvec3& eye,
-                                                 const passes::ObjectInputs& inputs, graph::ImageHandle target,
-                                                 graph::ImageHandle depth, bool draw) const {
+                                                 const passes::ObjectInputs& inputs, bool draw) const {
   const auto& pass = water_view_passes_[int(kind)];
   const bool reflection = kind == WaterViewKind::Reflection;
   if (!pass) fail(ErrorKind::Internal, "{}: the objects were built without it", reflection ? "water_reflection" : "water_refraction");
@@ -285,7 +277,7 @@ graph::ImageHandle ObjectsModule::add_water_view(WaterViewKind kind, graph::Grap
     for (auto it = order.rbegin(); it != order.rend(); ++it) ordered.push_back(water_view_draws_[*it]);
   }
   return pass->add_offscreen(g, reflection ? "water_reflection" : "water_refraction",
-                              reflection ? 0.0f : WaterView::kNothing, in, view, inputs, ordered, target, depth);
+                              reflection ? 0.0f : WaterView::kNothing, in, view, inputs, ordered);
 }
 
 graph::ImageHandle ObjectsModule::add_blended(graph::Graph& g, const passes::SceneInputs& in,

@@ -13,6 +13,7 @@
 #include "engine/gltf/gltf_model.hpp"
 #include "passes/objects_pass.hpp"
 
+#include <limits>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -52,12 +53,12 @@ public:
   bool draws(WaterViewKind kind) const;
   // water_reflection / water_refraction: the objects that are not blended,
   // seen from `view` (single-sample; alpha-to-coverage drawn as a mask) front
-  // to back from `eye`, into `target`. With draw = false the target is only
-  // cleared (the view has nothing in front of its near plane).
+  // to back from `eye`, into a target of the view's size, which it returns.
+  // With draw = false the target is only cleared (the view has nothing in
+  // front of its near plane).
   graph::ImageHandle add_water_view(WaterViewKind kind, graph::Graph& g, const passes::SceneInputs& in,
                                     const passes::ViewInputs& view, const glm::dvec3& eye,
-                                    const passes::ObjectInputs& inputs, graph::ImageHandle target,
-                                    graph::ImageHandle depth, bool draw) const;
+                                    const passes::ObjectInputs& inputs, bool draw) const;
 
   // The prefiltered cube's mips (mip m: roughness m / (mips - 1)) and its face size.
   static constexpr uint32_t kPrefilterMips = 5;
@@ -83,12 +84,12 @@ private:
   std::unique_ptr<passes::ObjectsPass> opaque_pass_, blend_pass_;
   // techniques.refraction double: the closed glass volumes and their back-face pass.
   std::unique_ptr<passes::ObjectsPass> glass_back_pass_;
-  std::vector<passes::ObjectDraw> glass_draws_;
-  std::vector<glm::dvec3> glass_centres_;
+  std::vector<passes::ObjectDraw> glass_draws_;  // in any order: glass_back tests and writes depth
   // The water's views, by WaterViewKind, each only when draws() says so.
   std::unique_ptr<passes::ObjectsPass> water_view_passes_[2];
   std::vector<passes::ObjectDraw> water_view_draws_;  // opaque_draws_ with coverage drawn as a mask
-  double lowest_y_ = 0, highest_y_ = 0;               // world-space extent of the objects that are not blended
+  // World-space vertical extent of the objects that are not blended (empty: +inf, -inf).
+  double lowest_y_ = std::numeric_limits<double>::infinity(), highest_y_ = -std::numeric_limits<double>::infinity();
   std::vector<std::string> warnings_;
   std::vector<std::pair<scene::Object, gltf::Camera>> cameras_;  // each glTF object's first camera
 };

@@ -22,7 +22,6 @@
 #include "engine/render/view.hpp"
 #include "engine/scene/scene.hpp"
 #include "engine/vk/memory.hpp"
-#include "passes/background_pass.hpp"
 #include "passes/objects_pass.hpp"
 
 namespace snell::render {
@@ -33,7 +32,6 @@ enum class WaterViewKind { Reflection, Refraction };
 
 class WaterView {
 public:
-  static constexpr VkFormat kFormat = passes::BackgroundPass::kHdrFormat;  // the objects pipelines' colour format
   static constexpr float kNothing = 1e6f;  // water_refraction's alpha where no object is (m)
   WaterView(const vk::Context& ctx, const scene::Scene& scene, WaterViewKind kind);
 

@@ -11,13 +11,12 @@
 // - the image does not depend on the number of threads;
 // - what it cannot trace is refused, naming the field.
 #include "engine/core/error.hpp"
-#include "engine/image/exr_write.hpp"
 #include "engine/trace/reference_tracer.hpp"
+#include "tests/render/constant_env.hpp"
 
 #include <cmath>
 #include <filesystem>
 #include <numbers>
-#include <unistd.h>
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
@@ -26,24 +25,6 @@ namespace snell::trace {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-
-// A constant environment L in a temporary EXR lat-long.
-class ConstantEnv {
-public:
-  explicit ConstantEnv(glm::dvec3 l) : path_(std::filesystem::temp_directory_path() /
-                                             ("snell_trace_env_" + std::to_string(::getpid()) + ".exr")) {
-    image::FloatImage env(32, 16, 4);
-    for (uint32_t y = 0; y < 16; ++y)
-      for (uint32_t x = 0; x < 32; ++x)
-        for (int c = 0; c < 4; ++c) env.at(x, y, uint32_t(c)) = c < 3 ? float(l[c]) : 1.0f;
-    image::write_exr_rgba(path_.string(), env);
-  }
-  ~ConstantEnv() { std::filesystem::remove(path_); }
-  std::string path() const { return path_.string(); }
-
-private:
-  std::filesystem::path path_;
-};
 
 scene::Scene glass_scene(const std::vector<std::string>& extra, const std::string& env_path = "") {
   std::vector<std::string> set = {"water.model=none", "render.width=48", "render.height=32",
@@ -85,7 +66,7 @@ TEST(ReferenceTracer, ASlabShiftsARaySidewaysByTheClosedForm) {
 
 TEST(ReferenceTracer, EnergyIsConservedAtEveryInterface) {
   const glm::dvec3 l(0.6, 0.8, 1.0);
-  const ConstantEnv env(l);
+  const test::ConstantEnv env("trace_energy", l);
   const TraceScene scene(glass_scene({}, env.path()));
   // Rays at every offset from the centre up to 0.95 of the radius. Nearer
   // grazing, light trapped inside reflects past kMaxDepth interfaces, and the
