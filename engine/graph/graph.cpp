@@ -106,9 +106,14 @@ uint32_t add_resource(GraphData& d, ResourceRecord r) {
 
 ImageHandle Graph::create_image(std::string name, ImageDesc desc) {
   ResourceRecord r;
-  r.name = std::move(name);
+  r.name = d_->name_prefix + name;
   r.image = desc;
   return ImageHandle{add_resource(*d_, std::move(r)), 0};
+}
+
+std::string Graph::set_name_prefix(std::string prefix) {
+  std::swap(prefix, d_->name_prefix);
+  return prefix;
 }
 
 void Graph::set_output_extent(uint32_t width, uint32_t height) {
@@ -132,7 +137,7 @@ ImageDesc Graph::output_relative(VkFormat format, double scale, VkSampleCountFla
 
 BufferHandle Graph::create_buffer(std::string name, BufferDesc desc) {
   ResourceRecord r;
-  r.name = std::move(name);
+  r.name = d_->name_prefix + name;
   r.is_image = false;
   r.buffer = desc;
   return BufferHandle{add_resource(*d_, std::move(r)), 0};
@@ -179,7 +184,7 @@ ImageHandle Graph::import_history(std::string name, ImageDesc desc, ExternalStat
 
 PassBuilder Graph::add_pass(std::string name, QueueType queue, std::source_location loc) {
   detail::PassRecord p;
-  p.name = std::move(name);
+  p.name = d_->name_prefix + name;
   p.queue = queue;
   p.loc = loc;
   d_->passes.push_back(std::move(p));

@@ -71,6 +71,9 @@ public:
   // otherwise it is left as the last pass left it (see CompiledImage::final_state).
   ImageHandle import_history(std::string name, ImageDesc, ExternalState initial,
                              ExternalState final_state = {}, VkImage physical = VK_NULL_HANDLE);
+  // Prepended to the names of the passes and created resources declared
+  // after it (not imports); returns the previous prefix. See NameScope.
+  std::string set_name_prefix(std::string prefix);
   PassBuilder add_pass(std::string name, QueueType,
                        std::source_location = std::source_location::current());
   // A builder for an existing pass (same as the one add_pass returned).
@@ -107,6 +110,23 @@ public:
 
 private:
   std::unique_ptr<detail::GraphData> d_;
+};
+
+// Names what is declared while it lives with a prefix, so that a technique
+// can declare the same passes for several views ("cube_ball_px/water_surface")
+// and every pass and resource still has a name of its own. Nests.
+class NameScope {
+public:
+  NameScope(Graph& g, const std::string& prefix) : g_(g), previous_(g.set_name_prefix("")) {
+    g_.set_name_prefix(previous_ + prefix + "/");
+  }
+  ~NameScope() { g_.set_name_prefix(previous_); }
+  NameScope(const NameScope&) = delete;
+  NameScope& operator=(const NameScope&) = delete;
+
+private:
+  Graph& g_;
+  std::string previous_;
 };
 
 } // namespace snell::graph

@@ -59,6 +59,7 @@ struct GraphData {
   std::vector<PassRecord> passes;
   std::vector<AccessRecord> accesses;
   uint32_t output_width = 0, output_height = 0;  // set_output_extent(); 0 = not set
+  std::string name_prefix;  // NameScope: prepended to the names of passes and created resources
 };
 
 // "file.cpp:42" for messages.

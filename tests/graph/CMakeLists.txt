@@ -6,6 +6,7 @@ add_executable(snell_graph_tests
   errors_test.cpp
   pooling_test.cpp
   attachment_use_test.cpp
+  cube_history_test.cpp
 )
 target_link_libraries(snell_graph_tests PRIVATE snell_graph GTest::gtest_main)
 gtest_discover_tests(snell_graph_tests PROPERTIES LABELS graph)

@@ -1,0 +1,105 @@
+// A cube rendered a few faces a frame (objects.N.cube_map.update): the cube is
+// graph history, each rendered face is copied into its layer, and the frame's
+// shading samples the whole cube. Only the written layers move; the others
+// keep last frame's content and layout. Also: NameScope.
+#include "graph_test_util.hpp"
+
+namespace snell::graph::test {
+namespace {
+
+using A = Access;
+using Names = std::vector<std::string>;
+using Bars = std::vector<ImageBarrier>;
+
+const ImageDesc kCube{VK_FORMAT_R32G32B32A32_SFLOAT, 16, 16, 6, 1, VK_SAMPLE_COUNT_1_BIT, true};
+const ImageDesc kFace{VK_FORMAT_R32G32B32A32_SFLOAT, 16, 16};
+const ExternalState kSampledState{kFrag, kSampled, kReadL};
+
+// Declares one frame: faces `faces` rendered and copied, then a pass sampling the cube.
+CompiledGraph frame(const std::vector<uint32_t>& faces, ExternalState initial, uint32_t& cube_index) {
+  Graph g;
+  auto cube = g.import_history("cube", kCube, initial, kSampledState);
+  cube_index = cube.index;
+  for (uint32_t f : faces) {
+    NameScope scope(g, fmt::format("face{}", f));
+    auto target = g.create_image("target", kFace);
+    auto draw = g.add_pass("draw", QueueType::Graphics);
+    target = draw.write(target, A::ColorAttachmentWrite);
+    auto copy = g.add_pass("copy", QueueType::Transfer);
+    copy.read(target, A::TransferSrc);
+    cube = copy.write(cube, A::TransferDst, Subresource{0, 1, f, 1});
+  }
+  auto out = g.import_image("out", kFace, {}, present_final(), true);
+  auto shade = g.add_pass("shade", QueueType::Graphics);
+  shade.read(cube, A::SampledFragment);
+  shade.write(out, A::ColorAttachmentWrite);
+  return g.compile();
+}
+
+TEST(GraphCubeHistory, OnlyTheRenderedFacesMove) {
+  uint32_t cube = 0;
+  const CompiledGraph cg = frame({1, 4}, kSampledState, cube);
+  EXPECT_EQ(order_names(cg),
+            (Names{"face1/draw", "face1/copy", "face4/draw", "face4/copy", "shade"}));
+  EXPECT_TRUE(cg.culled.empty());
+  // Each copy waits for last frame's sampling of its layer (write after read) and transitions it alone.
+  for (uint32_t f : {1u, 4u}) {
+    const auto& bars = pass_named(cg, fmt::format("face{}/copy", f)).image_barriers;
+    const ImageBarrier want = ib(cube, one(0, f), kFrag, kNoAccess, kXfer, kXferW, kReadL, kXferDstL);
+    EXPECT_NE(std::find(bars.begin(), bars.end(), want), bars.end()) << "face " << f;
+    for (const auto& b : bars)
+      if (b.image == cube) EXPECT_EQ(b.range, one(0, f));
+  }
+  // The shading makes the two copies visible; the four faces kept from earlier frames need no barrier.
+  Bars to_shade;
+  for (const auto& b : pass_named(cg, "shade").image_barriers)
+    if (b.image == cube) to_shade.push_back(b);
+  EXPECT_EQ(to_shade, (Bars{ib(cube, one(0, 1), kXfer, kXferW, kFrag, kSampled, kXferDstL, kReadL),
+                            ib(cube, one(0, 4), kXfer, kXferW, kFrag, kSampled, kXferDstL, kReadL)}));
+  // Left sampled, as it started: nothing to do after the frame.
+  for (const auto& b : cg.final_image_barriers) EXPECT_NE(b.image, cube);
+}
+
+TEST(GraphCubeHistory, FirstFrameWritesEveryFaceFromUndefined) {
+  uint32_t cube = 0;
+  const CompiledGraph cg = frame({0, 1, 2, 3, 4, 5}, ExternalState{}, cube);
+  for (uint32_t f = 0; f < 6; ++f) {
+    const auto& bars = pass_named(cg, fmt::format("face{}/copy", f)).image_barriers;
+    const ImageBarrier want = ib(cube, one(0, f), kNoStage, kNoAccess, kXfer, kXferW, kUndef, kXferDstL);
+    EXPECT_NE(std::find(bars.begin(), bars.end(), want), bars.end()) << "face " << f;
+  }
+}
+
+TEST(GraphCubeHistory, WithoutFacesNothingButTheShadingIsScheduled) {
+  // update "once" after the first frame: the cube is only sampled.
+  uint32_t cube = 0;
+  const CompiledGraph cg = frame({}, kSampledState, cube);
+  EXPECT_EQ(order_names(cg), (Names{"shade"}));
+  for (const auto& b : pass_named(cg, "shade").image_barriers) EXPECT_NE(b.image, cube);
+}
+
+TEST(GraphNameScope, PrefixesPassesAndCreatedResourcesAndNests) {
+  Graph g;
+  auto env = g.import_image("env", kFace, kSampledState, kSampledState, false);
+  std::string pass_name, image_name;
+  {
+    NameScope outer(g, "cube_ball");
+    NameScope inner(g, "px");
+    auto t = g.create_image("target", kFace);
+    auto p = g.add_pass("draw", QueueType::Graphics);
+    p.read(env, A::SampledFragment);
+    p.write(t, A::ColorAttachmentWrite);
+    p.side_effect();
+    pass_name = g.pass_name(p.index());
+    image_name = g.image_name(t.index);
+  }
+  auto after = g.add_pass("after", QueueType::Graphics);
+  after.side_effect();
+  EXPECT_EQ(pass_name, "cube_ball/px/draw");
+  EXPECT_EQ(image_name, "cube_ball/px/target");
+  EXPECT_EQ(g.image_name(env.index), "env");  // imports keep their own names
+  EXPECT_EQ(g.pass_name(after.index()), "after");
+}
+
+} // namespace
+} // namespace snell::graph::test
