@@ -7,6 +7,7 @@ add_library(snell_passes STATIC
   water_surface_pass.cpp water_grid_pass.cpp
   surface_copy_pass.cpp
   capture_pass.cpp
+  cube_face_copy_pass.cpp
   tonemap_pass.cpp
   floor_pass.cpp
   fft_pass.cpp

@@ -37,7 +37,9 @@ vk::Pipeline make_pipeline(const vk::Context& ctx, bool behind, VkSampleCountFla
 BackgroundPass::BackgroundPass(const vk::Context& ctx, VkSampleCountFlagBits samples)
     : pipeline_(make_pipeline(ctx, false, VK_SAMPLE_COUNT_1_BIT)),
       behind_pipeline_(make_pipeline(ctx, true, samples)),
-      ctx_(ctx) {}
+      ctx_(ctx) {
+  if (samples != VK_SAMPLE_COUNT_1_BIT) behind_single_ = make_pipeline(ctx, true, VK_SAMPLE_COUNT_1_BIT);
+}
 
 graph::ImageHandle BackgroundPass::create_target(graph::Graph& g, const ViewInputs& view) {
   return g.create_image("hdr_radiance", {kHdrFormat, view.width, view.height});
@@ -86,10 +88,12 @@ graph::ImageHandle BackgroundPass::add_behind(graph::Graph& g, const SceneInputs
   hdr = pass.write(hdr, Access::ColorAttachmentReadWrite);
   std::optional<graph::ImageHandle> resolved;
   if (resolve_into) resolved = pass.write(*resolve_into, Access::ResolveWrite);
-  pass.execute([this, in, view, hdr, depth, resolved](const graph::PassResources& r, VkCommandBuffer cmd) {
+  const bool single = g.image_desc(hdr.index).samples == VK_SAMPLE_COUNT_1_BIT && behind_single_.pipeline.get() != VK_NULL_HANDLE;
+  const vk::Pipeline& pipeline = single ? behind_single_ : behind_pipeline_;
+  pass.execute([this, in, view, hdr, depth, resolved, &pipeline](const graph::PassResources& r, VkCommandBuffer cmd) {
     // Resolving: the samples need not be stored when nothing reads them later.
     begin_rendering_over(cmd, r, view.width, view.height, hdr, depth, resolved);
-    draw(cmd, behind_pipeline_, r, in, view);
+    draw(cmd, pipeline, r, in, view);
   });
   return resolved ? *resolved : hdr;
 }

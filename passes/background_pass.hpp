@@ -22,8 +22,8 @@ public:
   static graph::ImageHandle create_target(graph::Graph& g, const ViewInputs& view);
   // Nothing drawn yet: writes every pixel of hdr.
   graph::ImageHandle add(graph::Graph& g, const SceneInputs& in, const ViewInputs& view, graph::ImageHandle hdr) const;
-  // Over what was drawn: only where `depth` is still at the far plane. With a
-  // multisampled hdr, resolve_into (single-sample) receives the mean of the
+  // Over what was drawn: only where `depth` is still at the far plane, at
+  // hdr's sample count (the scene's, or one). With a multisampled hdr, resolve_into (single-sample) receives the mean of the
   // samples and is returned; else hdr is.
   graph::ImageHandle add_behind(graph::Graph& g, const SceneInputs& in, const ViewInputs& view, graph::ImageHandle hdr,
                                 graph::ImageHandle depth, std::optional<graph::ImageHandle> resolve_into = {}) const;
@@ -34,6 +34,7 @@ private:
   void draw(VkCommandBuffer cmd, const vk::Pipeline& p, const graph::PassResources& r, const SceneInputs& in,
             const ViewInputs& view) const;
   vk::Pipeline pipeline_, behind_pipeline_;
+  vk::Pipeline behind_single_;  // behind single-sample geometry (dynamic cube faces) when the scene's is multisampled
   const vk::Context& ctx_;
 };
 

@@ -37,8 +37,9 @@ void read_objects(graph::PassBuilder& pass, const SceneInputs& in, const ViewInp
 
 ObjectsPass::ObjectsPass(const vk::Context& ctx, Stage stage, uint32_t fresnel, uint32_t env_param,
                          VkSampleCountFlagBits samples, const std::vector<ObjectPipelineKey>& keys,
-                         uint32_t output, bool double_refraction)
-    : ctx_(ctx), stage_(stage), cull_front_(output == SNELL_OUTPUT_BACK_FACES), double_(double_refraction) {
+                         uint32_t output, bool double_refraction, bool dynamic_cubes)
+    : ctx_(ctx), stage_(stage), cull_front_(output == SNELL_OUTPUT_BACK_FACES), double_(double_refraction),
+      cubes_(dynamic_cubes) {
   for (const ObjectPipelineKey& key : keys) {
     const auto [kind, alpha] = key;
     const bool blended = alpha == SNELL_ALPHA_BLEND || alpha == SNELL_ALPHA_ADDITIVE;
@@ -89,7 +90,8 @@ ObjectsPass::ObjectsPass(const vk::Context& ctx, Stage stage, uint32_t fresnel, 
     d.alpha_to_coverage = alpha == SNELL_ALPHA_COVERAGE;
     d.dynamic_cull_mode = true;   // per draw: ObjectDraw::double_sided
     d.dynamic_front_face = true;  // mirrored views reverse the winding
-    d.specialization = {fresnel, env_param, uint32_t(kind), uint32_t(alpha), output, double_refraction ? 1u : 0u};
+    d.specialization = {fresnel, env_param, uint32_t(kind), uint32_t(alpha), output, double_refraction ? 1u : 0u,
+                        dynamic_cubes ? 1u : 0u};
     pipelines_.emplace_back(key, vk::make_graphics_pipeline(ctx, fmt::format("objects kind {} alpha {}", kind, alpha), d));
   }
 }
@@ -99,13 +101,17 @@ void ObjectsPass::push(const graph::PassResources& r, VkCommandBuffer cmd, const
   vk::PushDescriptors d;
   for (uint32_t k = 0; k < 5; ++k)
     d.sampled(SNELL_TEXTURES_BINDING + k, r.view(o.textures.at(dr.textures[k])), o.samplers.at(dr.samplers[k]));
+  // A draw with a dynamic cube map reads it where the others read the
+  // environment: sharp (mirror, glass) and prefiltered (metal).
+  const bool cube = cubes_ && dr.cube >= 0;
+  const VkImageView env = cube ? r.view(o.cubes.at(size_t(dr.cube))) : r.view(in.environment);
   d
       .uniform_buffer(0, r.buffer(in.uniforms))
       .uniform_buffer(SNELL_VIEW_BINDING, r.buffer(view.uniforms))
-      .sampled(1, r.view(in.environment), in.linear_clamp)
+      .sampled(1, env, in.linear_clamp)
       .sampled(4, r.view(in.env_map), in.env_map_sampler)
       .storage_buffer(SNELL_OBJECTS_BINDING, r.buffer(o.objects))
-      .sampled(7, r.view(o.prefiltered), o.prefiltered_sampler)
+      .sampled(7, cube ? env : r.view(o.prefiltered), o.prefiltered_sampler)
       .sampled(8, r.view(o.brdf_lut), in.linear_clamp)
       .uniform_buffer(SNELL_IBL_BINDING, r.buffer(o.ibl))
       // Without double refraction the white stand-in, which the shader never reads there.
@@ -130,7 +136,8 @@ void ObjectsPass::draw(const graph::PassResources& r, VkCommandBuffer cmd, const
                                  : cull_front_                             ? VK_CULL_MODE_FRONT_BIT
                                                                            : VK_CULL_MODE_BACK_BIT;
     if (culling != cull) vkCmdSetCullMode(cmd, cull), culling = cull;
-    if (dr.textures != pushed.textures || dr.samplers != pushed.samplers) push(r, cmd, in, view, o, pushed = dr);
+    if (dr.textures != pushed.textures || dr.samplers != pushed.samplers || (cubes_ && dr.cube != pushed.cube))
+      push(r, cmd, in, view, o, pushed = dr);
     vkCmdDrawIndexed(cmd, dr.index_count, 1, dr.first_index, dr.vertex_offset, dr.object);
   };
   if (stage_ == Stage::Opaque) {
@@ -159,6 +166,8 @@ ObjectsPass::Output ObjectsPass::add(graph::Graph& g, const SceneInputs& in, con
   read_objects(pass, in, view, o);
   if (double_) pass.read(o.inner, Access::VertexBuffer);
   if (double_ && o.glass_back) pass.read(*o.glass_back, Access::SampledFragment);
+  if (cubes_)
+    for (const auto& c : o.cubes) pass.read(c, Access::SampledFragment);
   std::optional<graph::ImageHandle> resolved;
   if (opaque) {
     hdr = pass.write(hdr, Access::ColorAttachmentWrite);

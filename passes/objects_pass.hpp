@@ -45,6 +45,9 @@ struct ObjectInputs {
   std::vector<graph::ImageHandle> textures;  // by slot; [0] a white stand-in for objects without one
   std::vector<VkSampler> samplers;           // by ObjectDraw::samplers key; [0] linear, repeat
   VkSampler prefiltered_sampler = VK_NULL_HANDLE;  // trilinear
+  // The dynamic cube maps this frame (engine/render/dynamic_cubes.hpp), by
+  // ObjectDraw::cube; empty where none exists or in the passes that draw them.
+  std::vector<graph::ImageHandle> cubes;
 };
 
 // The pipeline a draw uses: material kind (SNELL_MAT_*) and alpha handling (SNELL_ALPHA_*).
@@ -63,6 +66,10 @@ struct ObjectDraw {
   // single-sided meshes cull back faces in the opaque stages; blended draws
   // never cull (their far side shows through).
   bool double_sided = true;
+  uint32_t owner = 0;  // the scene object (objects.N) the draw is part of
+  // The owner's dynamic cube map (ObjectInputs::cubes), which it reflects and
+  // refracts instead of the environment; -1: none (or not metal, mirror, glass).
+  int32_t cube = -1;
 };
 
 class ObjectsPass {
@@ -72,9 +79,13 @@ public:
   // keys: the pipelines to build (for Blend, alpha handling blend or additive only).
   // output: SNELL_OUTPUT_* (shaders/shared/object.h); back faces are drawn
   // with front faces culled. double_refraction: glass samples
-  // ObjectInputs::glass_back (techniques.refraction double).
+  // ObjectInputs::glass_back (techniques.refraction double). dynamic_cubes:
+  // draws with a cube (ObjectDraw::cube) bind and read it, which only the
+  // camera's own passes do (the cube faces, the water's views and glass_back
+  // see every object in the environment).
   ObjectsPass(const vk::Context& ctx, Stage stage, uint32_t fresnel, uint32_t env_param, VkSampleCountFlagBits samples,
-              const std::vector<ObjectPipelineKey>& keys, uint32_t output = 0, bool double_refraction = false);
+              const std::vector<ObjectPipelineKey>& keys, uint32_t output = 0, bool double_refraction = false,
+              bool dynamic_cubes = false);
   struct Output {
     graph::ImageHandle hdr, depth;
   };
@@ -84,6 +95,8 @@ public:
              const std::vector<ObjectDraw>& draws, graph::ImageHandle hdr, graph::ImageHandle depth,
              std::optional<graph::ImageHandle> resolve_into = {}) const;
 
+  // Opaque: as add, into targets of the view's size that an earlier pass of
+  // the same view did not write (a dynamic cube map's face), named `name`.
   // water_reflection, water_refraction or glass_back (`name`; an
   // Opaque-stage pass with single-sample pipelines): the draws seen from
   // `view` into a target of the view's size named `name` (the HDR format),
@@ -102,6 +115,7 @@ private:
   Stage stage_;
   bool cull_front_ = false;  // glass_back
   bool double_ = false;      // reads ObjectInputs::glass_back
+  bool cubes_ = false;       // reads ObjectInputs::cubes
   std::vector<std::pair<ObjectPipelineKey, vk::Pipeline>> pipelines_;
 };
 

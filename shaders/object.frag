@@ -45,6 +45,11 @@ layout(constant_id = 4) const int kOutput = SNELL_OUTPUT_RADIANCE;
 // techniques.refraction double: glass refracts again at the back face from glass_back.
 layout(constant_id = 5) const bool kDoubleRefraction = false;
 layout(binding = SNELL_GLASS_BACK_BINDING) uniform sampler2D glass_back;
+// Objects with a dynamic cube map (kind.y = 1, engine/render/dynamic_cubes.hpp)
+// find it bound where the environment (binding 1) and the prefiltered
+// environment (binding 7) are: the scene around them at the scene's
+// intensity, sky and sun included, one level. Only the camera's passes.
+layout(constant_id = 6) const bool kDynamicCubes = false;
 layout(location = 0) in vec3 world_pos;
 layout(location = 1) in vec3 world_normal;
 layout(location = 2) in vec2 uv;
@@ -54,14 +59,20 @@ layout(location = 5) in vec4 world_tangent;
 layout(location = 6) in float inner;  // d_N
 layout(location = 0) out vec4 radiance;
 
-// The environment along a mirror direction: environment.parameterization's map.
-vec3 mirrored_environment(vec3 dir) {
-  if (kEnvParam == 0) return environment_radiance(env_cube, dir);
-  return textureLod(env_map, env_param_uv(kEnvParam, normalize(dir)), 0.0).rgb * frame.env.x;
+bool own_cube(ObjectGpu o) { return kDynamicCubes && o.kind.y == 1; }
+
+// The light arriving along a unit direction: the object's own cube map, or
+// the environment and the sun's disk.
+vec3 seen_along(vec3 d, bool own) {
+  const vec3 c = textureLod(env_cube, d, 0.0).rgb;
+  return own ? c : c * frame.env.x + sun_disk(d);
 }
 
-// The environment and the sun's disk along a unit direction.
-vec3 seen_along(vec3 d) { return environment_radiance(env_cube, d) + sun_disk(d); }
+// The same along a mirror direction, from environment.parameterization's map.
+vec3 mirrored(vec3 dir, bool own) {
+  if (kEnvParam == 0 || own) return seen_along(dir, own);
+  return textureLod(env_map, env_param_uv(kEnvParam, normalize(dir)), 0.0).rgb * frame.env.x + sun_disk(dir);
+}
 
 // Glass, techniques.refraction single: refracted once at the surface (from
 // outside, or out of it when `inside`), the environment looked up along the
@@ -69,18 +80,19 @@ vec3 seen_along(vec3 d) { return environment_radiance(env_cube, d) + sun_disk(d)
 // volume's optical depth. A thin wall (glass.w < 0) lets light through
 // unbent; past the critical angle the light reflects instead.
 vec3 refracted_once(ObjectGpu o, vec3 n, vec3 v, vec3 r, bool inside) {
-  if (o.glass.w < 0.0) return seen_along(-v);
+  const bool own = own_cube(o);
+  if (o.glass.w < 0.0) return seen_along(-v, own);
   const vec3 absorb = exp(-o.glass.rgb * o.ior_k.w);  // over the material's thickness
   const float ior = o.ior_n.w, s = o.glass.w;
   if (s == 0.0) {
     vec3 t = refract(-v, n, inside ? ior : 1.0 / ior);
-    return seen_along(dot(t, t) > 0.0 ? t : r) * absorb;
+    return seen_along(dot(t, t) > 0.0 ? t : r, own) * absorb;
   }
   const vec3 iors = vec3(ior - s, ior, ior + s);
   vec3 c;
   for (int k = 0; k < 3; ++k) {
     vec3 t = refract(-v, n, inside ? iors[k] : 1.0 / iors[k]);
-    c[k] = seen_along(dot(t, t) > 0.0 ? t : r)[k];
+    c[k] = seen_along(dot(t, t) > 0.0 ? t : r, own)[k];
   }
   return c * absorb;
 }
@@ -95,7 +107,8 @@ vec3 refracted_once(ObjectGpu o, vec3 n, vec3 v, vec3 r, bool inside) {
 // looked up there, per channel with dispersion, absorbed over d.
 vec3 refracted_twice(ObjectGpu o, vec3 n, vec3 v, vec3 r) {
   const float ior = o.ior_n.w, s = o.glass.w;
-  if (s < 0.0) return seen_along(-v);  // thin wall
+  const bool own = own_cube(o);
+  if (s < 0.0) return seen_along(-v, own);  // thin wall
   const vec4 here = texelFetch(glass_back, ivec2(gl_FragCoord.xy), 0);
   const float d_v = here.a > 0.0 ? max(here.a - length(view.camera_pos.xyz - world_pos), 0.0) : inner;
   const float cos_i = clamp(dot(n, v), 0.0, 1.0), theta_i = acos(cos_i);
@@ -117,7 +130,7 @@ vec3 refracted_twice(ObjectGpu o, vec3 n, vec3 v, vec3 r) {
     const bool tir = dot(t2, t2) == 0.0;
     const vec3 out_dir = tir ? reflect(t1, -n2) : t2;
     const float w2 = tir ? 1.0 : 1.0 - fresnel_exact(clamp(dot(n2, t1), 0.0, 1.0), nk);
-    const vec3 l = seen_along(normalize(out_dir)) * w2 * exp(-o.glass.rgb * d);
+    const vec3 l = seen_along(normalize(out_dir), own) * w2 * exp(-o.glass.rgb * d);
     if (channels == 1) return l;
     c[k] = l[k];
   }
@@ -183,13 +196,15 @@ void main() {
   vec3 color;
   if (kind == SNELL_MAT_MIRROR || kind == SNELL_MAT_GLASS) {
     // Sharp: the environment itself along r, and the sun's disk in it.
-    color = f * (mirrored_environment(r) + sun_disk(r));
+    color = f * mirrored(r, own_cube(o));
     if (kind == SNELL_MAT_GLASS)
       color += (1.0 - f) * o.texture.z *
                (kDoubleRefraction && !back ? refracted_twice(o, n, v, r) : refracted_once(o, n, v, r, back));
   } else {
     const float mips = ibl.params.x;
-    const vec3 spec_env = textureLod(prefiltered, r, roughness * (mips - 1.0)).rgb * frame.env.x;
+    // A metal's own cube map has one level: sharp at any roughness.
+    const bool own = own_cube(o);
+    const vec3 spec_env = textureLod(prefiltered, r, own ? 0.0 : roughness * (mips - 1.0)).rgb * (own ? 1.0 : frame.env.x);
     const vec2 ab = textureLod(brdf_lut, vec2(nv, roughness), 0.0).rg;
     // Split sum: the Schlick weights A, B scale F0; the exact conductor uses F(n.v) instead.
     const vec3 spec_weight = (kind == SNELL_MAT_METAL && kFresnel == 1) ? f * (ab.x + ab.y) : f0_here * ab.x + ab.y;

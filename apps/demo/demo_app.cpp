@@ -48,6 +48,10 @@ DemoApp::DemoApp(const DemoOptions& options)
             // The GPU's modes only: the reference is a CPU tracer, seconds a frame.
             {"techniques.refraction", initial_.techniques.refraction == scene::Techniques::Refraction::Double
                                           ? "double" : "single"}} {
+  // The cube maps' update policy, one for every object the scene gives a cube map.
+  for (size_t i = 0; i < initial_.objects.size(); ++i)
+    if (initial_.objects[i].cube_map.enabled()) cube_objects_.push_back(i);
+  // (live_ holds it once C is pressed; until then each object keeps the scene's.)
   // Per-pass times only where the device's timestamps are real (not lavapipe's).
   stats_.show_per_pass(render::profiling_mode_for(ctx_) == render::PassTimingMode::Timestamps);
   const VkDevice dev = ctx_.device();
@@ -91,7 +95,11 @@ scene::Scene DemoApp::make_scene() const {
   auto overrides = opts_.overrides;
   overrides.push_back(fmt::format("render.width={}", swapchain_.extent().width));
   overrides.push_back(fmt::format("render.height={}", swapchain_.extent().height));
-  for (const auto& [field, value] : live_) overrides.push_back(field + "=" + value);
+  for (const auto& [field, value] : live_) {
+    if (field != kCubePolicy) overrides.push_back(field + "=" + value);
+    else
+      for (const size_t i : cube_objects_) overrides.push_back(fmt::format("objects.{}.cube_map.update=\"{}\"", i, value));
+  }
   auto s = scene::load_scene(opts_.scene, overrides);
   s.camera = camera_.camera();
   return s;
@@ -137,16 +145,21 @@ std::vector<int> parse_press(const std::string& text) {
       case 'm': case 'M': keys.push_back(GLFW_KEY_M); break;
       case 'p': case 'P': keys.push_back(GLFW_KEY_P); break;
       case 'g': case 'G': keys.push_back(GLFW_KEY_G); break;
-      default: bad_input("--press '{}': '{}' is not a key the demo takes (1, 2, 3, F, M, P, G)", text, std::string(1, c));
+      case 'c': case 'C': keys.push_back(GLFW_KEY_C); break;
+      default: bad_input("--press '{}': '{}' is not a key the demo takes (1, 2, 3, F, M, P, G, C)", text, std::string(1, c));
     }
   }
   return keys;
 }
 
 std::string DemoApp::settings_line() const {
-  return fmt::format("{}, fresnel {}, msaa {}, reflections {}, refraction {}", live_.at("water.model"),
+  const auto cubes = live_.find(kCubePolicy);
+  return fmt::format("{}, fresnel {}, msaa {}, reflections {}, refraction {}{}", live_.at("water.model"),
                      live_.at("techniques.fresnel"), live_.at("render.msaa"),
-                     live_.at("environment.parameterization"), live_.at("techniques.refraction"));
+                     live_.at("environment.parameterization"), live_.at("techniques.refraction"),
+                     cube_objects_.empty()    ? ""
+                     : cubes == live_.end() ? ", cube maps as the scene gives"
+                                            : ", cube maps " + cubes->second);
 }
 
 void DemoApp::recreate_swapchain() {
@@ -282,6 +295,10 @@ int DemoApp::run() {
       if (key == GLFW_KEY_P)
         cycle_setting("environment.parameterization", {"cube", "sphere", "dual-paraboloid", "latlong"});
       if (key == GLFW_KEY_G) cycle_setting("techniques.refraction", {"single", "double"});
+      if (key == GLFW_KEY_C && !cube_objects_.empty()) {
+        if (!live_.count(kCubePolicy)) live_[kCubePolicy] = initial_.objects[cube_objects_.front()].cube_map.update;
+        cycle_setting(kCubePolicy, {"every-frame", "faces-per-frame:2", "once", "none"});
+      }
     }
     if (events.resized) need_recreate_ = true;
     const double now = seconds();

@@ -75,6 +75,9 @@ private:
   FlyCamera camera_;
   // The live values of the toggled fields, applied over the scene file and --set.
   std::map<std::string, std::string> live_;
+  // live_'s key for the cube maps' update policy (objects.N.cube_map.update of each of cube_objects_).
+  static constexpr const char* kCubePolicy = "cube maps";
+  std::vector<size_t> cube_objects_;  // the objects the scene gives a cube map
   std::unique_ptr<render::Renderer> renderer_;
 
   bool need_recreate_ = false;

@@ -26,6 +26,8 @@ constexpr const char* kControls = R"(controls:
   M                                  render.msaa: 1 <-> 4
   P                                  environment.parameterization: cube -> sphere -> dual-paraboloid -> latlong
   G                                  techniques.refraction (glass): single <-> double
+  C                                  the cube maps' update (objects.N.cube_map.update of each object
+                                     that has one): every-frame, faces-per-frame:2, once, none
   Esc                                quit
 The frame rate and, on a GPU, per-pass GPU milliseconds are shown in the window title and printed once a second.
 exit codes: 0 ok, 1 internal error, 2 bad input / unsupported device or display, 3 validation messages (--validate)

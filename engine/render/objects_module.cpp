@@ -5,6 +5,7 @@
 #include "engine/objects/inner_distance.hpp"
 #include "engine/objects/mesh.hpp"
 #include "engine/render/external_states.hpp"
+#include "engine/render/frustum.hpp"
 #include "engine/render/graph_import.hpp"
 #include "engine/render/ibl.hpp"
 #include "engine/render/upload.hpp"
@@ -100,6 +101,12 @@ ObjectsModule::ObjectsModule(const vk::Context& ctx, Executor& executor, const s
   std::vector<float> inner;  // d_N per vertex: only double-refracting glass needs it
   std::vector<gpu::ObjectGpu> gpu;
   const bool double_refraction = scene.techniques.refraction == scene::Techniques::Refraction::Double;
+  // The objects with a dynamic cube map, in scene order: slot k is the k-th (dynamic_cubes.hpp).
+  std::vector<int32_t> cube_slot(scene.objects.size(), -1);
+  int32_t cubes = 0;
+  for (size_t i = 0; i < scene.objects.size(); ++i)
+    if (scene.objects[i].cube_map.enabled()) cube_slot[i] = cubes++;
+  uint32_t owner = 0;  // the scene object whose parts add_part receives
   auto add_part = [&](ObjectPart&& part) {
     const auto& m = part.mesh;
     if (m.indices.empty()) return;
@@ -107,19 +114,30 @@ ObjectsModule::ObjectsModule(const vk::Context& ctx, Executor& executor, const s
     glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
     for (const auto& v : m.vertices) lo = glm::min(lo, v.position), hi = glm::max(hi, v.position);
     const glm::dvec3 centre(part.gpu.model * glm::vec4((lo + hi) * 0.5f, 1.0f));
+    double radius = 0;  // of a sphere about the centre holding the bounds' corners in the world
+    for (int c = 0; c < 8; ++c) {
+      const glm::vec3 corner(c & 1 ? hi.x : lo.x, c & 2 ? hi.y : lo.y, c & 4 ? hi.z : lo.z);
+      radius = std::max(radius, glm::length(glm::dvec3(part.gpu.model * glm::vec4(corner, 1.0f)) - centre));
+    }
     const bool blended_part = part.gpu.kind.z == SNELL_ALPHA_BLEND || part.gpu.kind.z == SNELL_ALPHA_ADDITIVE;
     for (int c = 0; c < 8 && !blended_part; ++c) {  // the bounds' corners in the world
       const glm::vec3 corner(c & 1 ? hi.x : lo.x, c & 2 ? hi.y : lo.y, c & 4 ? hi.z : lo.z);
       const double y = (part.gpu.model * glm::vec4(corner, 1.0f)).y;
       lowest_y_ = std::min(lowest_y_, y), highest_y_ = std::max(highest_y_, y);
     }
+    // Metal, mirror and glass parts reflect their object's cube map.
+    const int kind = part.gpu.kind.x;
+    const bool reflects = kind == SNELL_MAT_METAL || kind == SNELL_MAT_MIRROR || kind == SNELL_MAT_GLASS;
+    const int32_t cube = reflects ? cube_slot[owner] : -1;
+    part.gpu.kind.y = cube >= 0 ? 1 : 0;
     gpu.push_back(part.gpu);
     const passes::ObjectDraw d{uint32_t(indices.size()), uint32_t(m.indices.size()), int32_t(vertices.size()),
                                uint32_t(gpu.size() - 1), {part.gpu.kind.x, part.gpu.kind.z}, part.textures,
-                               part.samplers, part.double_sided};
+                               part.samplers, part.double_sided, owner, cube};
     const bool blended = d.key.second == SNELL_ALPHA_BLEND || d.key.second == SNELL_ALPHA_ADDITIVE;
     (blended ? blend_draws_ : opaque_draws_).push_back(d);
     (blended ? blend_centres_ : opaque_centres_).push_back(centre);
+    if (!blended) opaque_radii_.push_back(radius);
     // Closed glass volumes refract twice: their back faces and d_N.
     const bool refracts_twice = double_refraction && !blended && !d.double_sided && d.key.first == SNELL_MAT_GLASS &&
                                 part.gpu.glass.w >= 0.0f;
@@ -134,6 +152,7 @@ ObjectsModule::ObjectsModule(const vk::Context& ctx, Executor& executor, const s
   };
   for (size_t i = 0; i < scene.objects.size(); ++i) {
     const auto& o = scene.objects[i];
+    owner = uint32_t(i);
     if (o.shape == scene::Object::Shape::Gltf) {
       gltf::Model model;
       try {
@@ -200,18 +219,24 @@ ObjectsModule::ObjectsModule(const vk::Context& ctx, Executor& executor, const s
   auto opaque_keys = keys_of(opaque_draws_);
   if (opaque_keys.empty()) opaque_keys.push_back({SNELL_MAT_OPAQUE, SNELL_ALPHA_OPAQUE});
   const bool twice = !glass_draws_.empty();
+  const bool dynamic = cubes > 0;
   opaque_pass_ = std::make_unique<passes::ObjectsPass>(ctx, Stage::Opaque, fresnel, param, samples, opaque_keys,
-                                                       SNELL_OUTPUT_RADIANCE, twice);
+                                                       SNELL_OUTPUT_RADIANCE, twice, dynamic);
   if (twice)  // the back faces' normal and distance, single-sample, for the glass to refract out of
     glass_back_pass_ = std::make_unique<passes::ObjectsPass>(ctx, Stage::Opaque, fresnel, param, VK_SAMPLE_COUNT_1_BIT,
                                                              keys_of(glass_draws_), SNELL_OUTPUT_BACK_FACES);
   if (!blend_draws_.empty())
-    blend_pass_ = std::make_unique<passes::ObjectsPass>(ctx, Stage::Blend, fresnel, param, samples, keys_of(blend_draws_));
+    blend_pass_ = std::make_unique<passes::ObjectsPass>(ctx, Stage::Blend, fresnel, param, samples, keys_of(blend_draws_),
+                                                        SNELL_OUTPUT_RADIANCE, false, dynamic);
   // The water's views: one sample, so alpha-to-coverage has no samples to
   // cover and is tested as a mask at the object's cutoff, writing alpha 1.
   water_view_draws_ = opaque_draws_;
   for (auto& d : water_view_draws_)
     if (d.key.second == SNELL_ALPHA_COVERAGE) d.key.second = SNELL_ALPHA_MASK;
+  // The cube maps' faces: the same single-sample draws, every object in the environment.
+  if (dynamic && !water_view_draws_.empty())
+    cube_face_pass_ = std::make_unique<passes::ObjectsPass>(ctx, Stage::Opaque, fresnel, param, VK_SAMPLE_COUNT_1_BIT,
+                                                            keys_of(water_view_draws_));
   const auto& w = scene.water;
   const bool wanted[2] = {w.enabled && w.reflection_enabled && highest_y_ > w.height_m,
                           w.enabled && w.refraction_enabled && lowest_y_ < w.height_m};
@@ -233,6 +258,7 @@ std::optional<scene::Camera> ObjectsModule::gltf_camera(const std::string& name,
 }
 
 passes::ObjectInputs ObjectsModule::import(graph::Graph& g) const {
+  // Once per frame: every objects pass of the frame reads the same.
   passes::ObjectInputs o;
   o.objects = import_owned(g, "objects", objects_, kHostWritten, {});
   o.vertices = import_owned(g, "object_vertices", vertices_, kHostWritten, {});
@@ -251,16 +277,32 @@ passes::ObjectInputs ObjectsModule::import(graph::Graph& g) const {
 
 ObjectsModule::Output ObjectsModule::add_opaque(graph::Graph& g, const passes::SceneInputs& in,
                                                 const passes::ViewInputs& view, const glm::dvec3& eye,
-                                                graph::ImageHandle hdr, graph::ImageHandle depth) const {
+                                                passes::ObjectInputs inputs, graph::ImageHandle hdr,
+                                                graph::ImageHandle depth) const {
   // Front to back, so that the depth test rejects hidden pixels before they are shaded.
   std::vector<passes::ObjectDraw> ordered;
   const auto order = objects::back_to_front(opaque_centres_, eye);
   for (auto it = order.rbegin(); it != order.rend(); ++it) ordered.push_back(opaque_draws_[*it]);
-  passes::ObjectInputs inputs = import(g);  // once per frame: the blended objects read the same
   if (glass_back_pass_)  // techniques.refraction double: the glass's back faces first
     inputs.glass_back = glass_back_pass_->add_offscreen(g, "glass_back", 0.0f, in, view, inputs, glass_draws_);
   const auto out = opaque_pass_->add(g, in, view, inputs, ordered, hdr, depth);
   return {out.hdr, out.depth, std::move(inputs)};
+}
+
+ObjectsModule::Output ObjectsModule::add_cube_face(graph::Graph& g, const passes::SceneInputs& in,
+                                                   const passes::ViewInputs& view, const glm::dvec3& eye,
+                                                   const glm::dmat4& view_proj, const passes::ObjectInputs& inputs,
+                                                   uint32_t without, graph::ImageHandle hdr,
+                                                   graph::ImageHandle depth) const {
+  // The other objects' parts that can land in this face, front to back.
+  std::vector<passes::ObjectDraw> ordered;
+  const auto order = objects::back_to_front(opaque_centres_, eye);
+  for (auto it = order.rbegin(); it != order.rend(); ++it)
+    if (water_view_draws_[*it].owner != without && sphere_in_frustum(view_proj, opaque_centres_[*it], opaque_radii_[*it]))
+      ordered.push_back(water_view_draws_[*it]);
+  if (ordered.empty() || !cube_face_pass_) return {hdr, depth, {}};  // nothing else to see: the water and sky clear
+  const auto out = cube_face_pass_->add(g, in, view, inputs, ordered, hdr, depth);
+  return {out.hdr, out.depth, {}};
 }
 
 bool ObjectsModule::draws(WaterViewKind kind) const { return water_view_passes_[int(kind)] != nullptr; }

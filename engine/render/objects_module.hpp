@@ -34,11 +34,23 @@ public:
     graph::ImageHandle hdr, depth;
     passes::ObjectInputs inputs;  // the module's resources as this frame imported them
   };
+  // The module's resources imported into this frame's graph, for every objects pass of the frame.
+  passes::ObjectInputs import(graph::Graph& g) const;
   // Draws the objects that are not blended into hdr (the geometry's target)
-  // and depth (cleared when there are none), front to back from `eye`; with
+  // and depth (cleared when there are none), front to back from `eye`,
+  // reading `inputs` (import(), with the frame's dynamic cube maps); with
   // techniques.refraction double, the glass's back faces (glass_back) first.
   Output add_opaque(graph::Graph& g, const passes::SceneInputs& in, const passes::ViewInputs& view,
-                    const glm::dvec3& eye, graph::ImageHandle hdr, graph::ImageHandle depth) const;
+                    const glm::dvec3& eye, passes::ObjectInputs inputs, graph::ImageHandle hdr,
+                    graph::ImageHandle depth) const;
+  // A dynamic cube map's face (`view`, single-sample, seen through
+  // view_proj): the objects that are not blended but for scene object
+  // `without`, each part whose bounding sphere meets the face's frustum,
+  // front to back from `eye`, lit by the environment. Declares nothing
+  // (returns hdr, depth) when no other object is in the face.
+  Output add_cube_face(graph::Graph& g, const passes::SceneInputs& in, const passes::ViewInputs& view,
+                       const glm::dvec3& eye, const glm::dmat4& view_proj, const passes::ObjectInputs& inputs,
+                       uint32_t without, graph::ImageHandle hdr, graph::ImageHandle depth) const;
   bool has_blended() const { return !blend_draws_.empty(); }
   // The blended objects over everything, back to front from `eye`, testing
   // depth and reading what add_opaque imported (Output::inputs); resolves
@@ -72,7 +84,6 @@ public:
   const std::vector<std::string>& warnings() const { return warnings_; }
 
 private:
-  passes::ObjectInputs import(graph::Graph& g) const;
   const vk::Context& ctx_;
   vk::Buffer vertices_, indices_, inner_, objects_, ibl_;
   vk::Image prefiltered_, brdf_lut_;
@@ -81,12 +92,14 @@ private:
   std::vector<vk::UniqueSampler> texture_samplers_;  // by gltf_objects' sampler_key
   std::vector<passes::ObjectDraw> opaque_draws_, blend_draws_;
   std::vector<glm::dvec3> opaque_centres_, blend_centres_;  // world-space centre of each draw
+  std::vector<double> opaque_radii_;  // a bounding sphere's radius about each opaque centre
   std::unique_ptr<passes::ObjectsPass> opaque_pass_, blend_pass_;
   // techniques.refraction double: the closed glass volumes and their back-face pass.
   std::unique_ptr<passes::ObjectsPass> glass_back_pass_;
   std::vector<passes::ObjectDraw> glass_draws_;  // in any order: glass_back tests and writes depth
   // The water's views, by WaterViewKind, each only when draws() says so.
   std::unique_ptr<passes::ObjectsPass> water_view_passes_[2];
+  std::unique_ptr<passes::ObjectsPass> cube_face_pass_;  // objects.N.cube_map: the other objects in its faces
   std::vector<passes::ObjectDraw> water_view_draws_;  // opaque_draws_ with coverage drawn as a mask
   // World-space vertical extent of the objects that are not blended (empty: +inf, -inf).
   double lowest_y_ = std::numeric_limits<double>::infinity(), highest_y_ = -std::numeric_limits<double>::infinity();

@@ -2,6 +2,7 @@
 #include "engine/core/error.hpp"
 #include "engine/image/exr_read.hpp"
 #include "engine/render/camera.hpp"
+#include "engine/render/dynamic_cubes.hpp"
 #include "engine/render/env_cube.hpp"
 #include "engine/render/external_states.hpp"
 #include "engine/render/frame_uniforms.hpp"
@@ -60,8 +61,9 @@ Renderer::Renderer(const vk::Context& ctx, const scene::Scene& scene, VkFormat d
     if (objects_ && objects_->draws(WaterViewKind::Refraction))
       water_refraction_ = std::make_unique<WaterView>(ctx, scene_, WaterViewKind::Refraction);
     water_ = std::make_unique<WaterModule>(ctx, executor_, scene_, samples(), warnings_, water_reflection_ != nullptr,
-                                           water_refraction_ != nullptr);
+                                           water_refraction_ != nullptr, DynamicCubes::needed(scene_));
   }
+  if (objects_ && DynamicCubes::needed(scene_)) cubes_ = std::make_unique<DynamicCubes>(ctx, scene_);
 }
 
 Renderer::~Renderer() = default;
@@ -122,6 +124,16 @@ CubeFaces Renderer::upload_environment() {
   return cube;
 }
 
+std::vector<float> Renderer::read_dynamic_cube(size_t k) {
+  if (!cubes_) fail(ErrorKind::Internal, "{}: the scene has no dynamic cube map", scene_.source.string());
+  return cubes_->read(ctx_, executor_, k);
+}
+
+uint32_t Renderer::dynamic_cube_size(size_t k) const {
+  if (!cubes_) fail(ErrorKind::Internal, "{}: the scene has no dynamic cube map", scene_.source.string());
+  return cubes_->size(k);
+}
+
 VkSampleCountFlagBits Renderer::samples() const { return VkSampleCountFlagBits(scene_.render.msaa); }
 
 FrameGraph Renderer::build_frame(double t, bool capture, const std::optional<DisplayTarget>& display) {
@@ -151,16 +163,37 @@ FrameGraph Renderer::build_frame(double t, bool capture, const std::optional<Dis
   // the background, drawn last, resolves into hdr.
   const bool msaa = samples() != VK_SAMPLE_COUNT_1_BIT;
   std::optional<graph::ImageHandle> target, depth;  // the geometry's, created by the first to draw
-  passes::ObjectInputs object_inputs;               // the objects' resources, imported once this frame
   auto geometry_targets = [&] {
     if (!target) {
       target = msaa ? passes::BackgroundPass::create_msaa_target(g, vin, samples()) : hdr;
       depth = passes::create_scene_depth(g, vin, samples());
     }
   };
+  // What every view of this frame shares: the objects' resources and the water's surface images.
+  passes::ObjectInputs object_inputs;
+  if (objects_) object_inputs = objects_->import(g);
+  std::vector<passes::SurfaceImages> surfaces;
+  if (water_) surfaces = water_->add_surfaces(g, scene_.camera, t, layout);
+  if (cubes_) {
+    // Each cube face: the other objects, the water and the sky, single-sample.
+    const auto draw_face = [&](const passes::ViewInputs& fv, View& face, uint32_t without) {
+      face.may_see_underside = water_ && face.camera.position.y <= water_->volume().height_m + water_->volume().up_m;
+      auto ft = g.create_image("target", {passes::BackgroundPass::kHdrFormat, fv.width, fv.height});
+      auto fd = passes::create_scene_depth(g, fv);
+      const auto o = objects_->add_cube_face(g, in, fv, face.camera.position, face.camera.view_proj, object_inputs,
+                                             without, ft, fd);
+      bool drawn = o.hdr != ft;  // a new version: the other objects were drawn
+      ft = o.hdr, fd = o.depth;
+      if (water_)
+        if (const auto w = water_->add_face(g, in, fv, face, surfaces, ft, fd); w.hdr)
+          ft = *w.hdr, fd = *w.depth, drawn = true;
+      return drawn ? background_pass_->add_behind(g, in, fv, ft, fd) : background_pass_->add(g, in, fv, ft);
+    };
+    object_inputs.cubes = cubes_->add(g, draw_face);
+  }
   if (objects_) {
     geometry_targets();
-    auto o = objects_->add_opaque(g, in, vin, view.camera.position, *target, *depth);
+    auto o = objects_->add_opaque(g, in, vin, view.camera.position, std::move(object_inputs), *target, *depth);
     target = o.hdr, depth = o.depth;
     object_inputs = std::move(o.inputs);
   }
@@ -175,7 +208,7 @@ FrameGraph Renderer::build_frame(double t, bool capture, const std::optional<Dis
         if (w) *out = w->add(g, in, *objects_, object_inputs, view);
       return v;
     };
-    const auto w = water_->add(g, in, vin, view, scene_.camera, t, layout, geometry, views);
+    const auto w = water_->add(g, in, vin, view, surfaces, geometry, views);
     f.water.drawn = w.drawn;
     f.water.grid_on_screen = w.grid_on_screen;
     if (w.hdr) target = w.hdr, depth = w.depth;

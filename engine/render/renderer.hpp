@@ -27,6 +27,7 @@ class TonemapPass;
 namespace snell::render {
 
 class ObjectsModule;
+class DynamicCubes;
 class WaterModule;
 class WaterView;
 
@@ -67,6 +68,10 @@ public:
 
   // Builds and compiles the frame at time t (s). With capture, a readback of the
   // HDR radiance is declared; with a display target, tonemap writes into it.
+  // objects.N.cube_map: the k-th dynamic cube map (scene order) after the
+  // last frame, 6 faces of RGBA (DynamicCubes::read), and its face size.
+  std::vector<float> read_dynamic_cube(size_t k);
+  uint32_t dynamic_cube_size(size_t k) const;
   FrameGraph build_frame(double t, bool capture, const std::optional<DisplayTarget>& display);
   // Writes per-frame constants and records the compiled frame into cmd.
   void record(FrameGraph& frame, VkCommandBuffer cmd);
@@ -106,6 +111,7 @@ private:
   std::unique_ptr<ObjectsModule> objects_;
   std::unique_ptr<WaterModule> water_;
   std::unique_ptr<WaterView> water_reflection_, water_refraction_;  // the objects seen by the water
+  std::unique_ptr<DynamicCubes> cubes_;  // objects.N.cube_map
   std::vector<std::string> warnings_;
 };
 

@@ -38,8 +38,9 @@ double snap(double v, double step) { return std::floor(v / step) * step; }
 
 WaterModule::WaterModule(const vk::Context& ctx, Executor& executor, const scene::Scene& scene_,
                          VkSampleCountFlagBits samples, std::vector<std::string>& warnings, bool reflection,
-                         bool refraction)
-    : ctx_(ctx), gerstner_(scene_.water.model == scene::Water::Model::Gerstner) {
+                         bool refraction, bool cube_faces)
+    : ctx_(ctx), gerstner_(scene_.water.model == scene::Water::Model::Gerstner),
+      grid_spacing_px_(scene_.water.grid_spacing_px) {
   const bool fft = scene_.water.model == scene::Water::Model::Fft;
   if (fft) setup_ocean(executor, scene_);
   else setup_waves(scene_, warnings);
@@ -57,13 +58,21 @@ WaterModule::WaterModule(const vk::Context& ctx, Executor& executor, const scene
       std::make_unique<passes::WaterSurfacePass>(ctx, cascades, fft, fresnel, uint32_t(scene_.environment.parameterization), samples,
                                                  passes::WaterComposite{reflection, float(scene_.water.reflection_ripple),
                                                                         refraction, float(scene_.water.refraction_ripple)});
-  grid_dims_ = water::grid_dims_for_viewport(uint32_t(scene_.render.width), uint32_t(scene_.render.height),
-                                              scene_.water.grid_spacing_px);
-  const auto indices = water::grid_triangle_indices(grid_dims_);
-  grid_index_count_ = uint32_t(indices.size());
-  grid_indices_ = vk::Buffer(ctx_, indices.size() * sizeof(uint32_t), VK_BUFFER_USAGE_INDEX_BUFFER_BIT,
-                             vk::MemoryUse::Upload, "water_grid_indices");
-  std::memcpy(grid_indices_.mapped(), indices.data(), indices.size() * sizeof(uint32_t));
+  if (cube_faces)
+    face_surface_pass_ = std::make_unique<passes::WaterSurfacePass>(
+        ctx, cascades, fft, fresnel, uint32_t(scene_.environment.parameterization), VK_SAMPLE_COUNT_1_BIT);
+  grid_ = make_grid_mesh(uint32_t(scene_.render.width), uint32_t(scene_.render.height));
+}
+
+WaterModule::GridMesh WaterModule::make_grid_mesh(uint32_t width, uint32_t height) const {
+  GridMesh m;
+  m.dims = water::grid_dims_for_viewport(width, height, grid_spacing_px_);
+  const auto indices = water::grid_triangle_indices(m.dims);
+  m.index_count = uint32_t(indices.size());
+  m.indices = vk::Buffer(ctx_, indices.size() * sizeof(uint32_t), VK_BUFFER_USAGE_INDEX_BUFFER_BIT,
+                         vk::MemoryUse::Upload, fmt::format("water_grid_indices {}x{}", m.dims.x, m.dims.y));
+  std::memcpy(m.indices.mapped(), indices.data(), indices.size() * sizeof(uint32_t));
+  return m;
 }
 
 WaterModule::~WaterModule() = default;
@@ -124,17 +133,8 @@ void WaterModule::update_waves(double t) {
 }
 
 
-WaterModule::Output WaterModule::add(graph::Graph& g, const passes::SceneInputs& in, const passes::ViewInputs& vin,
-                                     View& view, const scene::Camera& camera, double t, FrameLayout& layout,
-                                     const std::function<std::pair<graph::ImageHandle, graph::ImageHandle>()>& targets,
-                                     const std::function<passes::WaterViews()>& views) {
-  Output out;
-  const auto& cam = view.camera;
-  const auto grid = water::build_projected_grid(cam.view_proj, cam.position, volume_);
-  view.grid = water::to_gpu(grid, volume_, cam.position, grid_dims_);
-  out.drawn = grid.visible;
-  out.grid_on_screen = grid.visible ? water::on_screen_fraction(grid, cam.view_proj, volume_.height_m, 64) : 0.0;
-  if (!grid.visible) return out;  // nothing is declared when the frustum misses the water volume
+std::vector<passes::SurfaceImages> WaterModule::add_surfaces(graph::Graph& g, const scene::Camera& camera, double t,
+                                                             FrameLayout& layout) {
   std::vector<passes::SurfaceImages> surfaces;
   if (!oceans_.empty()) {
     for (const auto& o : oceans_) surfaces.push_back(o->add(g, t));
@@ -147,14 +147,50 @@ WaterModule::Output WaterModule::add(graph::Graph& g, const passes::SceneInputs&
     surfaces.push_back(waves_pass_->add(g, waves, kSurfaceResolution, surface_size_m_, centre));
   }
   for (const auto& s : surfaces) layout.cascades.push_back({s.size_m, s.centre, s.tiles});
-  const auto grid_indices = import_owned(g, "water_grid_indices", grid_indices_, kHostWritten, {});
-  const passes::WaterSurfacePass::Grid mesh{grid_pass_->add(g, in, vin, surfaces, grid_dims_), grid_indices,
-                                            grid_index_count_};
+  return surfaces;
+}
+
+WaterModule::Output WaterModule::draw(graph::Graph& g, const passes::SceneInputs& in, const passes::ViewInputs& vin,
+                                      View& view, const std::vector<passes::SurfaceImages>& surfaces,
+                                      const GridMesh& mesh, const passes::WaterSurfacePass& pass,
+                                      const std::function<std::pair<graph::ImageHandle, graph::ImageHandle>()>& targets,
+                                      const std::function<passes::WaterViews()>& views) {
+  Output out;
+  const auto& cam = view.camera;
+  const auto grid = water::build_projected_grid(cam.view_proj, cam.position, volume_);
+  view.grid = water::to_gpu(grid, volume_, cam.position, mesh.dims);
+  out.drawn = grid.visible;
+  out.grid_on_screen = grid.visible ? water::on_screen_fraction(grid, cam.view_proj, volume_.height_m, 64) : 0.0;
+  if (!grid.visible) return out;  // nothing is declared when the frustum misses the water volume
+  const auto indices = import_owned(g, "water_grid_indices", mesh.indices, kHostWritten, {});
+  const passes::WaterSurfacePass::Grid drawn{grid_pass_->add(g, in, vin, surfaces, mesh.dims), indices,
+                                             mesh.index_count};
   const passes::WaterViews seen = views ? views() : passes::WaterViews{};
   const auto [target, depth] = targets();
-  const auto water = surface_pass_->add(g, in, vin, surfaces, mesh, target, depth, seen);
+  const auto water = pass.add(g, in, vin, surfaces, drawn, target, depth, seen);
   out.hdr = water.hdr, out.depth = water.depth;
   return out;
+}
+
+WaterModule::Output WaterModule::add(graph::Graph& g, const passes::SceneInputs& in, const passes::ViewInputs& vin,
+                                     View& view, const std::vector<passes::SurfaceImages>& surfaces,
+                                     const std::function<std::pair<graph::ImageHandle, graph::ImageHandle>()>& targets,
+                                     const std::function<passes::WaterViews()>& views) {
+  return draw(g, in, vin, view, surfaces, grid_, *surface_pass_, targets, views);
+}
+
+WaterModule::Output WaterModule::add_face(graph::Graph& g, const passes::SceneInputs& in, const passes::ViewInputs& vin,
+                                          View& view, const std::vector<passes::SurfaceImages>& surfaces,
+                                          graph::ImageHandle target, graph::ImageHandle depth) {
+  if (!face_surface_pass_) fail(ErrorKind::Internal, "water: add_face on a module built without cube faces");
+  auto it = std::find_if(face_grids_.begin(), face_grids_.end(), [&](const GridMesh& m) {
+    return m.dims == water::grid_dims_for_viewport(vin.width, vin.height, grid_spacing_px_);
+  });
+  if (it == face_grids_.end()) {
+    face_grids_.push_back(make_grid_mesh(vin.width, vin.height));
+    it = std::prev(face_grids_.end());
+  }
+  return draw(g, in, vin, view, surfaces, *it, *face_surface_pass_, [&] { return std::pair(target, depth); }, {});
 }
 
 } // namespace snell::render

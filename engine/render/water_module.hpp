@@ -34,8 +34,10 @@ public:
   static bool needed(const scene::Scene& s) { return s.water.enabled; }
   // warnings: where the wave set was limited (Gerstner steepness).
   // reflection, refraction: whether the composite has the objects' views.
+  // cube_faces: the water is also drawn into dynamic cube maps' faces (add_face).
   WaterModule(const vk::Context& ctx, Executor& executor, const scene::Scene& scene, VkSampleCountFlagBits samples,
-              std::vector<std::string>& warnings, bool reflection = false, bool refraction = false);
+              std::vector<std::string>& warnings, bool reflection = false, bool refraction = false,
+              bool cube_faces = false);
   ~WaterModule();
 
   // The volume the displaced surface stays inside (mean height, reach up, down, sideways).
@@ -46,15 +48,27 @@ public:
     double grid_on_screen = 0;    // fraction of its vertices that land on screen (64x64 sample)
     std::optional<graph::ImageHandle> hdr, depth;  // the targets after the water drew (when drawn)
   };
-  // Declares the water for `view` at time t: projects the grid (into
-  // view.grid), adds the cascades to `layout` and, when the grid is visible,
-  // draws into the geometry targets that `targets` creates or returns,
-  // compositing the objects' views that `views` declares (only called then:
-  // water_views.hpp), which must be those the module was built with.
+  // The frame's surface images at time t (the wave set's, centred under
+  // `camera`, or the FFT cascades'), declared once a frame for every view
+  // that draws the water, and their cascades added to `layout`. Culled when
+  // no view draws.
+  std::vector<passes::SurfaceImages> add_surfaces(graph::Graph& g, const scene::Camera& camera, double t,
+                                                  FrameLayout& layout);
+  // Declares the water for `view`: projects the grid (into view.grid) and,
+  // when it is visible, draws `surfaces` into the geometry targets that
+  // `targets` creates or returns, compositing the objects' views that
+  // `views` declares (only called then: water_views.hpp), which must be
+  // those the module was built with.
   Output add(graph::Graph& g, const passes::SceneInputs& in, const passes::ViewInputs& vin, View& view,
-             const scene::Camera& camera, double t, FrameLayout& layout,
+             const std::vector<passes::SurfaceImages>& surfaces,
              const std::function<std::pair<graph::ImageHandle, graph::ImageHandle>()>& targets,
              const std::function<passes::WaterViews()>& views = {});
+  // The water in a dynamic cube map's face (`view`, square, single-sample):
+  // a grid of its own density for the face's size, reflecting the
+  // environment only (not the objects' views). Draws over target and depth.
+  Output add_face(graph::Graph& g, const passes::SceneInputs& in, const passes::ViewInputs& vin, View& view,
+                  const std::vector<passes::SurfaceImages>& surfaces, graph::ImageHandle target,
+                  graph::ImageHandle depth);
 
 private:
   void setup_waves(const scene::Scene& scene, std::vector<std::string>& warnings);  // sines / Gerstner
@@ -69,9 +83,22 @@ private:
   std::vector<std::unique_ptr<Ocean>> oceans_;  // FFT: one per cascade
   std::unique_ptr<passes::WaterGridPass> grid_pass_;
   std::unique_ptr<passes::WaterSurfacePass> surface_pass_;
-  glm::ivec2 grid_dims_{0};
-  vk::Buffer grid_indices_;  // the grid's triangle list, written once (host-visible)
-  uint32_t grid_index_count_ = 0;
+  // The projected grid drawn for a viewport: its vertex counts and triangle list (host-visible, written once).
+  struct GridMesh {
+    glm::ivec2 dims{0};
+    vk::Buffer indices;
+    uint32_t index_count = 0;
+  };
+  GridMesh make_grid_mesh(uint32_t width, uint32_t height) const;
+  Output draw(graph::Graph& g, const passes::SceneInputs& in, const passes::ViewInputs& vin, View& view,
+              const std::vector<passes::SurfaceImages>& surfaces, const GridMesh& mesh,
+              const passes::WaterSurfacePass& pass,
+              const std::function<std::pair<graph::ImageHandle, graph::ImageHandle>()>& targets,
+              const std::function<passes::WaterViews()>& views);
+  double grid_spacing_px_ = 8;
+  GridMesh grid_;                          // the main view's
+  std::vector<GridMesh> face_grids_;       // cube faces', by size
+  std::unique_ptr<passes::WaterSurfacePass> face_surface_pass_;  // cube faces: single-sample, environment only
   water::WaterVolume volume_{};
   double surface_size_m_ = 0;
 };

@@ -118,6 +118,15 @@ struct Material {
   double texture_scale = 8.0;             // checker: squares across the texture's [0, 1] range
 };
 
+// A cube map rendered on the fly from the object's centre: the scene without
+// the object (sky, water, the other objects), which the object then reflects,
+// and glass refracts, instead of the environment (metal, mirror and glass).
+struct CubeMap {
+  std::string update = "none";  // none, every-frame, faces-per-frame:K (K in 1..6), once (engine/scene/cube_update.hpp)
+  int resolution = 128;         // texels per face side
+  bool enabled() const { return update != "none"; }
+};
+
 struct Object {
   std::string name;
   enum class Shape { Sphere, Box, Plane, Gltf } shape = Shape::Sphere;
@@ -128,6 +137,7 @@ struct Object {
   glm::dvec3 position{0, 0, 0};        // m
   glm::dvec3 rotation_deg{0, 0, 0};    // about the world axes: x, then y, then z (right-handed)
   Material material;
+  CubeMap cube_map;
 };
 
 // How the renderer approximates what it cannot afford exactly.

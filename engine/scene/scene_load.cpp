@@ -10,6 +10,7 @@
 #include <glm/geometric.hpp>
 
 #include "engine/core/error.hpp"
+#include "engine/scene/cube_update.hpp"
 #include "engine/scene/scene_detail.hpp"
 #include "engine/scene/scene_schema.hpp"
 
@@ -153,6 +154,15 @@ void check_object(const Scene& s, size_t i, const std::string& ctx) {
               ctx, at, to_string(m.metal));
   if (m.alpha_to_coverage && s.render.msaa < 2)
     bad_input("{}: {}.material.alpha_to_coverage needs render.msaa = 4 (it is {})", ctx, at, s.render.msaa);
+  if (!parse_cube_update(o.cube_map.update))
+    bad_input("{}: {}.cube_map.update = \"{}\" is not one of: \"none\", \"every-frame\", \"faces-per-frame:K\" (K "
+              "an integer in 1..6), \"once\"", ctx, at, o.cube_map.update);
+  const bool reflects = m.type == Material::Type::Metal || m.type == Material::Type::Mirror ||
+                        m.type == Material::Type::Glass || o.shape == Object::Shape::Gltf;
+  if (o.cube_map.enabled() && !reflects)
+    bad_input("{}: {}.cube_map.update = \"{}\": only metal, mirror and glass objects (or glTF models, for their metal "
+              "and glass parts) reflect a cube map; {}.material.type is \"{}\"", ctx, at, o.cube_map.update, at,
+              to_string(m.type));
   if (!o.name.empty())
     for (size_t j = 0; j < i; ++j)
       if (s.objects[j].name == o.name)

@@ -212,6 +212,13 @@ Field<Object> material_enum(std::string path, E Material::*mem, const Names<E, N
           }};
 }
 
+template <class T>
+Field<Object> cube_map_row(std::string path, T CubeMap::*mem, FieldRule rule, std::string doc) {
+  return {"cube_map." + path, std::move(rule), std::move(doc),
+          [mem](const Object& o) { return to_j(o.cube_map.*mem); },
+          [mem](Object& o, const json& j) { from_j(j, o.cube_map.*mem); }};
+}
+
 template <class Entry>
 EntrySchema make_entry_schema(std::string noun, const std::vector<Field<Entry>>& fields) {
   EntrySchema out{std::move(noun), {}};
@@ -422,6 +429,12 @@ std::vector<Field<Object>> build_object_fields() {
       material_row("texture", &M::texture, string(),
                    "\"\" none, \"checker\", or an image file (resolved like environment.path)"),
       material_row("texture_scale", &M::texture_scale, closed(0.001, 1e4), "checker: squares across the [0, 1] texture range"),
+      cube_map_row("update", &CubeMap::update, string(),
+                   "a cube map of the scene without this object, rendered from its centre, which it reflects (and "
+                   "glass refracts) instead of the environment (metal, mirror, glass): \"none\" (the environment), "
+                   "\"every-frame\", \"faces-per-frame:K\" (K of the six faces each frame, round robin, K in 1..6; "
+                   "all six on the first frame) or \"once\" (the first frame only, for a static scene)"),
+      cube_map_row("resolution", &CubeMap::resolution, integer(8, 2048), "cube map: texels per face side"),
   };
 }
 } // namespace

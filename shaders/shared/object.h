@@ -53,7 +53,7 @@ struct ObjectGpu {
   vec4 ior_n;         // rgb: n per channel (metals, exact conductor Fresnel); w: dielectric ior (glass)
   vec4 ior_k;         // rgb: k per channel; w: metallic (opaque), thickness in m (glass)
   vec4 texture;       // x: SNELL_TEX_*; y: checker squares across [0, 1]; z: transmission (glass); w: alpha cutoff
-  ivec4 kind;         // x: SNELL_MAT_*; y: unused; z: SNELL_ALPHA_*
+  ivec4 kind;         // x: SNELL_MAT_*; y: 1 = reflects its dynamic cube map (metal, mirror, glass); z: SNELL_ALPHA_*
   vec4 emissive;      // rgb: emitted radiance (glTF factor x strength); w: normal map scale
   vec4 maps;          // x: 1 = metal-rough texture, y: 1 = normal map, z: occlusion strength (0: none), w: 1 = emissive texture
   vec4 uv_xform[2];   // rows of the 2x3 texture transform (KHR_texture_transform): uv' = (dot(r0, (uv, 1)), dot(r1, (uv, 1)))

@@ -19,6 +19,12 @@ if(TARGET snell-demo)
               --size 160x90 --press FMPG)
     set_tests_properties(demo_harbor_toggles_under_xvfb PROPERTIES ENVIRONMENT XDG_RUNTIME_DIR=/tmp TIMEOUT 120
       PASS_REGULAR_EXPRESSION "fresnel exact, msaa 4, reflections sphere, refraction double \\| 7 frame")
+    # The cube maps' policy cycles through every value and back, the balls' cubes rebuilt each time.
+    add_test(NAME demo_cube_maps_toggles_under_xvfb
+      COMMAND ${XVFB_RUN} -a $<TARGET_FILE:snell-demo> ${CMAKE_SOURCE_DIR}/scenes/cube-maps.json --frames 7 --validate
+              --size 160x90 --press CCCCC)
+    set_tests_properties(demo_cube_maps_toggles_under_xvfb PROPERTIES ENVIRONMENT XDG_RUNTIME_DIR=/tmp TIMEOUT 120
+      PASS_REGULAR_EXPRESSION "refraction single, cube maps faces-per-frame:2 \\| 7 frame")
   else()
     message(STATUS "tests/demo: xvfb-run not found, demo_runs_under_xvfb not registered")
   endif()

@@ -78,6 +78,31 @@ TEST(GraphCubeHistory, WithoutFacesNothingButTheShadingIsScheduled) {
   for (const auto& b : pass_named(cg, "shade").image_barriers) EXPECT_NE(b.image, cube);
 }
 
+TEST(GraphCubeHistory, AFaceWrittenWithNoReaderIsReturnedToTheSampledLayout) {
+  // The case of a single state for the whole image: one face copied and nothing
+  // samples the cube this frame, so its layers end in two layouts. The
+  // history's final state puts the written layer back, and only it, so the
+  // next frame's single initial state (sampled) is true of all six.
+  const auto one_face = [](ExternalState final_state, uint32_t& cube_index) {
+    Graph g;
+    auto cube = g.import_history("cube", kCube, kSampledState, final_state);
+    auto target = g.create_image("target", kFace);
+    auto draw = g.add_pass("draw", QueueType::Graphics);
+    target = draw.write(target, A::ColorAttachmentWrite);
+    auto copy = g.add_pass("copy", QueueType::Transfer);
+    copy.read(target, A::TransferSrc);
+    cube_index = copy.write(cube, A::TransferDst, Subresource{0, 1, 2, 1}).index;
+    return g.compile();
+  };
+  uint32_t cube = 0;
+  const CompiledGraph cg = one_face(kSampledState, cube);
+  EXPECT_EQ(order_names(cg), (Names{"draw", "copy"}));  // kept: it writes the history's last version
+  EXPECT_EQ(cg.final_image_barriers, (Bars{ib(cube, one(0, 2), kXfer, kXferW, kFrag, kSampled, kXferDstL, kReadL)}));
+  // Without a final state the graph reports the mix as UNDEFINED, which must
+  // not be fed back: every face would be discarded.
+  EXPECT_EQ(one_face({}, cube).images[cube].final_state.layout, kUndef);
+}
+
 TEST(GraphNameScope, PrefixesPassesAndCreatedResourcesAndNests) {
   Graph g;
   auto env = g.import_image("env", kFace, kSampledState, kSampledState, false);

@@ -110,6 +110,9 @@ TEST_F(GoldenTest, Harbor) {  // water, glass, metal and a mirror together
 TEST_F(GoldenTest, Underwater) {  // Snell's window from below, with objects
   check_golden(ctx(), "underwater-160x90", {}, SNELL_SOURCE_DIR "/scenes/underwater.json");
 }
+TEST_F(GoldenTest, CubeMaps) {  // dynamic cube maps: the balls reflect the boxes, the water and each other
+  check_golden(ctx(), "cube-maps-160x90", {}, SNELL_SOURCE_DIR "/scenes/cube-maps.json");
+}
 TEST_F(GoldenTest, GltfModels) {
   if (assets_dir_or_empty().empty()) SNELL_ASSETS_MISSING("shared assets not found (set SNELL_ASSETS_DIR)");
   check_golden(ctx(), "gltf-models-160x90", {}, SNELL_SOURCE_DIR "/scenes/gltf-models.json");

@@ -153,9 +153,10 @@ TEST_F(ObjectsGpuTest, ASceneWithoutObjectsSchedulesTodaysPasses) {
   EXPECT_EQ(pass_names(plain.capture(0.0)),
             (std::vector<std::string>{"water_waves", "water_waves_copy", "water_grid", "water_surface", "background",
                                       "capture"}));
+  // The surface images first: every view of the frame (the dynamic cube maps' faces too) draws the same.
   render::Renderer with(ctx(), default_scene(64, 36, {"objects.0.position=[0,1,0]"}));
   EXPECT_EQ(pass_names(with.capture(0.0)),
-            (std::vector<std::string>{"objects_opaque", "water_waves", "water_waves_copy", "water_grid",
+            (std::vector<std::string>{"water_waves", "water_waves_copy", "objects_opaque", "water_grid",
                                       "water_reflection", "water_surface", "background", "capture"}));
   render::Renderer dry(ctx(), default_scene(64, 36, {"objects.0.position=[0,1,0]", "water.model=none"}));
   EXPECT_EQ(pass_names(dry.capture(0.0)), (std::vector<std::string>{"objects_opaque", "background", "capture"}));

@@ -46,6 +46,8 @@ const std::vector<Sample> kSamples = {
     {"material.alpha_to_coverage", true, {"render.msaa=4"}},
     {"material.texture", "checker", {}},
     {"material.texture_scale", 3.0, {}},
+    {"cube_map.update", "faces-per-frame:2", {"objects.0.material.type=mirror"}},
+    {"cube_map.resolution", 64, {}},
 };
 
 json nest(const std::string& path, const json& v) {
@@ -144,6 +146,7 @@ const std::vector<Boundary> kBoundaries = {
     {"material.attenuation_distance", {"0", "5"}, {"-1"}},
     {"material.alpha", {"0", "1"}, {"-0.1", "1.1"}},
     {"material.alpha_cutoff", {"0", "1"}, {"2"}},
+    {"cube_map.resolution", {"8", "2048"}, {"7", "2049", "64.5"}},
     {"material.texture_scale", {"0.001", "10000"}, {"0", "10001"}},
     {"rotation_deg", {"[720,-45,0.5]"}, {"[0,0]", "[0,0,\"x\"]"}},
 };
@@ -208,6 +211,17 @@ TEST(SceneObjects, RulesBetweenFieldsNameBothSides) {
   expect_contains(msg({"objects.0.material.alpha_to_coverage=true"}), {"alpha_to_coverage", "render.msaa = 4", "is 1"});
   expect_contains(msg({"objects.0.name=a", "objects.1.name=a"}), {"objects.1.name = \"a\"", "objects.0.name", "unique"});
   EXPECT_NO_THROW(load_scene_json(json::object(), "x.json", {"objects.0.name=a", "objects.1.name=b"}));
+  // The cube map: a known update policy, and only on what reflects it.
+  for (const char* bad : {"sometimes", "faces-per-frame:0", "faces-per-frame:7", "faces-per-frame:", "faces-per-frame:2x",
+                          "faces-per-frame:-1", "Once"})
+    expect_contains(msg({fmt::format("objects.0.cube_map.update=\"{}\"", bad)}),
+                    {"x.json", "objects.0.cube_map.update", bad, "none", "every-frame", "faces-per-frame:K", "once"});
+  expect_contains(msg({"objects.0.cube_map.update=\"once\""}),
+                  {"objects.0.cube_map.update = \"once\"", "metal, mirror and glass", "objects.0.material.type is \"opaque\""});
+  EXPECT_NO_THROW(load_scene_json(json::object(), "x.json", {"objects.0.cube_map.update=\"none\""}));  // opaque: fine
+  for (const char* type : {"metal", "mirror", "glass"})
+    EXPECT_NO_THROW(load_scene_json(json::object(), "x.json", {"objects.0.cube_map.update=\"every-frame\"",
+                                                               fmt::format("objects.0.material.type={}", type)}));
   EXPECT_NO_THROW(load_scene_json(json::object(), "x.json", {"objects.0.shape=box", "objects.1.shape=box"}));
 }
 

@@ -1,0 +1,105 @@
+#include "engine/render/dynamic_cubes.hpp"
+#include "engine/core/error.hpp"
+#include "engine/render/cube_camera.hpp"
+#include "engine/render/external_states.hpp"
+#include "engine/render/graph_import.hpp"
+#include "engine/render/upload.hpp"
+#include "passes/background_pass.hpp"
+#include "passes/cube_face_copy_pass.hpp"
+
+#include <cstring>
+
+#include <fmt/format.h>
+
+namespace snell::render {
+
+bool DynamicCubes::needed(const scene::Scene& s) { return !owners(s).empty(); }
+
+std::vector<uint32_t> DynamicCubes::owners(const scene::Scene& s) {
+  std::vector<uint32_t> out;
+  for (size_t i = 0; i < s.objects.size(); ++i)
+    if (s.objects[i].cube_map.enabled()) out.push_back(uint32_t(i));
+  return out;
+}
+
+DynamicCubes::DynamicCubes(const vk::Context& ctx, const scene::Scene& scene)
+    : far_(scene.camera.far), water_height_(scene.water.height_m), water_(scene.water.enabled) {
+  for (const uint32_t i : owners(scene)) {
+    const scene::Object& o = scene.objects[i];
+    Cube c;
+    c.object = i;
+    c.name = "cube_" + (o.name.empty() ? std::to_string(i) : o.name);
+    c.centre = o.position;
+    c.size = uint32_t(o.cube_map.resolution);
+    const auto update = scene::parse_cube_update(o.cube_map.update);
+    if (!update)  // the scene loader checked it
+      fail(ErrorKind::Internal, "objects.{}.cube_map.update = \"{}\"", i, o.cube_map.update);
+    c.update = *update;
+    const vk::ImageSpec spec{passes::BackgroundPass::kHdrFormat, c.size, c.size, 6, 1, VK_SAMPLE_COUNT_1_BIT, true,
+                             VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT |
+                                 VK_IMAGE_USAGE_TRANSFER_SRC_BIT};  // src: readbacks in tests
+    c.image = vk::Image(ctx, spec, c.name);
+    for (uint32_t f = 0; f < 6; ++f)
+      c.view_uniforms[f] = vk::Buffer(ctx, sizeof(gpu::ViewUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
+                                      vk::MemoryUse::Upload, fmt::format("{}/{}/view_uniforms", c.name, cube_face_name(f)));
+    cubes_.push_back(std::move(c));
+  }
+}
+
+std::vector<graph::ImageHandle> DynamicCubes::add(graph::Graph& g, const DrawFace& draw_face) {
+  std::vector<graph::ImageHandle> out;
+  faces_rendered_ = 0;
+  for (Cube& c : cubes_) {
+    const vk::ImageSpec& s = c.image.spec();
+    // Its first frame starts from nothing and renders every face; later ones find it sampled.
+    const graph::ExternalState initial = c.frames == 0 ? graph::ExternalState{} : kSampledInFragment;
+    auto cube = g.import_history(c.name, graph::ImageDesc{s.format, s.width, s.height, 6, 1, s.samples, true}, initial,
+                                 kSampledInFragment, c.image.get());
+    for (const uint32_t f : scene::cube_faces_for_frame(c.update, c.frames)) {
+      const graph::NameScope scope(g, fmt::format("{}/{}", c.name, cube_face_name(f)));
+      const CubeFaceCamera cam = cube_face_camera(c.centre, f, kNear, far_);
+      View view;
+      view.camera = cam.camera;
+      view.width = view.height = c.size;
+      view.under_water = water_ && c.centre.y < water_height_;
+      const auto uniforms = import_owned(g, "view_uniforms", c.view_uniforms[f], kHostWritten, {});
+      const passes::ViewInputs vin{uniforms, c.size, c.size, cam.mirrored};
+      const graph::ImageHandle target = draw_face(vin, view, c.object);
+      // The water (if drawn) has projected its grid into view.grid by now.
+      const gpu::ViewUniforms u = make_view_uniforms(view);
+      std::memcpy(c.view_uniforms[f].mapped(), &u, sizeof(u));
+      cube = passes::add_cube_face_copy_pass(g, target, cube, f, c.size);
+      ++faces_rendered_;
+    }
+    ++c.frames;
+    out.push_back(cube);
+  }
+  return out;
+}
+
+std::vector<float> DynamicCubes::read(const vk::Context& ctx, Executor& executor, size_t slot) const {
+  const Cube& c = cubes_.at(slot);
+  if (c.frames == 0) fail(ErrorKind::Internal, "{}: read before its first frame", c.name);
+  const VkDeviceSize face = VkDeviceSize(c.size) * c.size * 16;
+  vk::Buffer readback(ctx, 6 * face, VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::MemoryUse::Readback, c.name + " readback");
+  graph::Graph g;
+  const auto cube = import_owned(g, c.name, c.image, kSampledInFragment, kSampledInFragment);
+  auto buf = import_owned(g, "readback", readback, {}, kHostRead, true);
+  auto pass = g.add_pass("read_cube", graph::QueueType::Transfer);
+  pass.read(cube, graph::Access::TransferSrc);
+  buf = pass.write(buf, graph::Access::TransferDst);
+  const uint32_t n = c.size;
+  pass.execute([cube, buf, n](const graph::PassResources& r, VkCommandBuffer cmd) {
+    VkBufferImageCopy region{};
+    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 6};
+    region.imageExtent = {n, n, 1};
+    vkCmdCopyImageToBuffer(cmd, r.image(cube), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, r.buffer(buf), 1, &region);
+  });
+  run_once(ctx, executor, g);
+  readback.invalidate();
+  std::vector<float> out(size_t(6) * n * n * 4);
+  std::memcpy(out.data(), readback.mapped(), out.size() * sizeof(float));
+  return out;
+}
+
+} // namespace snell::render

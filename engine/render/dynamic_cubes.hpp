@@ -1,0 +1,71 @@
+#pragma once
+// The dynamic cube maps technique (objects.N.cube_map): asked whether a scene
+// needs it (an object's cube_map.update is not "none"), it owns one cube per such object
+// (RGBA32F, cube_map.resolution a side) and each frame declares the faces its
+// update policy renders (engine/scene/cube_update.hpp): per face
+// cube_<name>/<face>/..., the scene without the object seen from its centre
+// (the passes that `draw_face` declares: the other objects, the water, the
+// sky) into a square target, copied into the face's layer. The cube is graph
+// history, so the faces not rendered keep earlier frames' content, and a
+// frame that renders none declares nothing for it: a static scene with
+// "once" pays nothing after its first frame. The object's metal, mirror and
+// glass parts then reflect and refract the cube instead of the environment
+// (ObjectDraw::cube, shaders/object.frag). A scene without cube maps builds
+// none of it.
+#include "engine/render/executor.hpp"
+#include "engine/render/view.hpp"
+#include "engine/scene/cube_update.hpp"
+#include "engine/scene/scene.hpp"
+#include "engine/vk/memory.hpp"
+#include "passes/scene_inputs.hpp"
+
+#include <array>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace snell::render {
+
+class DynamicCubes {
+public:
+  static bool needed(const scene::Scene& s);
+  // The objects (objects.N) with a cube map, in scene order: cube slot k is the k-th.
+  static std::vector<uint32_t> owners(const scene::Scene& s);
+  DynamicCubes(const vk::Context& ctx, const scene::Scene& scene);
+
+  // Declares the passes of one face into `target` and `depth` (the face's
+  // size, single-sample) and returns the final target: `view` is the face's
+  // camera (the water projects its grid into it), `without` the object whose
+  // cube it is.
+  using DrawFace = std::function<graph::ImageHandle(const passes::ViewInputs& vin, View& view, uint32_t without)>;
+  // This frame's faces of every cube, and the cubes by slot for the objects'
+  // draws (ObjectInputs::cubes). Advances each cube's frame count.
+  std::vector<graph::ImageHandle> add(graph::Graph& g, const DrawFace& draw_face);
+
+  // The cube of slot k as it stands after the last submitted frame: 6 faces
+  // in layer order, each size x size RGBA, row t = 0 first (for tests).
+  std::vector<float> read(const vk::Context& ctx, Executor& executor, size_t slot) const;
+  uint32_t size(size_t slot) const { return cubes_.at(slot).size; }
+  // How many faces the last add() rendered, over all cubes (for tests and the benchmark's notes).
+  uint32_t faces_rendered() const { return faces_rendered_; }
+  static constexpr double kNear = 0.02;  // m: the face cameras' near plane
+
+private:
+  struct Cube {
+    uint32_t object = 0;
+    std::string name;  // cube_<object name or index>
+    glm::dvec3 centre{0.0};
+    uint32_t size = 0;
+    scene::CubeUpdate update;
+    vk::Image image;
+    std::array<vk::Buffer, 6> view_uniforms;
+    uint64_t frames = 0;  // frames declared so far
+  };
+  std::vector<Cube> cubes_;
+  double far_ = 5000;
+  double water_height_ = 0;
+  bool water_ = false;
+  uint32_t faces_rendered_ = 0;
+};
+
+} // namespace snell::render
