@@ -11,6 +11,7 @@
 #include "shaders/shared/view.h"
 
 #include <algorithm>
+#include <bit>
 #include <cstddef>
 
 #include <fmt/format.h>
@@ -35,7 +36,7 @@ void read_objects(graph::PassBuilder& pass, const SceneInputs& in, const ViewInp
 
 } // namespace
 
-ObjectsPass::ObjectsPass(const vk::Context& ctx, Stage stage, uint32_t fresnel, uint32_t env_param,
+ObjectsPass::ObjectsPass(const vk::Context& ctx, Stage stage, const FresnelChoice& fresnel, uint32_t env_param,
                          VkSampleCountFlagBits samples, const std::vector<ObjectPipelineKey>& keys,
                          uint32_t output, bool double_refraction, bool dynamic_cubes)
     : ctx_(ctx), stage_(stage), cull_front_(output == SNELL_OUTPUT_BACK_FACES), double_(double_refraction),
@@ -90,8 +91,9 @@ ObjectsPass::ObjectsPass(const vk::Context& ctx, Stage stage, uint32_t fresnel, 
     d.alpha_to_coverage = alpha == SNELL_ALPHA_COVERAGE;
     d.dynamic_cull_mode = true;   // per draw: ObjectDraw::double_sided
     d.dynamic_front_face = true;  // mirrored views reverse the winding
-    d.specialization = {fresnel, env_param, uint32_t(kind), uint32_t(alpha), output, double_refraction ? 1u : 0u,
-                        dynamic_cubes ? 1u : 0u};
+    d.specialization = {uint32_t(fresnel.model), env_param, uint32_t(kind), uint32_t(alpha), output,
+                        double_refraction ? 1u : 0u, dynamic_cubes ? 1u : 0u, std::bit_cast<uint32_t>(fresnel.cg_bias),
+                        std::bit_cast<uint32_t>(fresnel.cg_scale), std::bit_cast<uint32_t>(fresnel.cg_power)};
     pipelines_.emplace_back(key, vk::make_graphics_pipeline(ctx, fmt::format("objects kind {} alpha {}", kind, alpha), d));
   }
 }

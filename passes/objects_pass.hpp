@@ -22,6 +22,7 @@
 // prefiltered cube, the BRDF table, the IBL constants, the textures, the
 // objects buffer, the vertex and index buffers.
 #include "engine/vk/pipeline.hpp"
+#include "passes/fresnel_choice.hpp"
 #include "passes/scene_inputs.hpp"
 
 #include <array>
@@ -75,7 +76,10 @@ struct ObjectDraw {
 class ObjectsPass {
 public:
   enum class Stage { Opaque, Blend };
-  // fresnel: techniques.fresnel for metals (0 schlick, 1 exact, 2 cg); env_param as WaterSurfacePass.
+  // fresnel: techniques.fresnel, for metals (Schlick with the seed's R0, the
+  // exact conductor Fresnel, or for cg Schlick's form) and for glass seen from
+  // outside (as the water's; from inside it is exact, with total internal
+  // reflection); env_param as WaterSurfacePass.
   // keys: the pipelines to build (for Blend, alpha handling blend or additive only).
   // output: SNELL_OUTPUT_* (shaders/shared/object.h); back faces are drawn
   // with front faces culled. double_refraction: glass samples
@@ -83,7 +87,7 @@ public:
   // draws with a cube (ObjectDraw::cube) bind and read it, which only the
   // camera's own passes do (the cube faces, the water's views and glass_back
   // see every object in the environment).
-  ObjectsPass(const vk::Context& ctx, Stage stage, uint32_t fresnel, uint32_t env_param, VkSampleCountFlagBits samples,
+  ObjectsPass(const vk::Context& ctx, Stage stage, const FresnelChoice& fresnel, uint32_t env_param, VkSampleCountFlagBits samples,
               const std::vector<ObjectPipelineKey>& keys, uint32_t output = 0, bool double_refraction = false,
               bool dynamic_cubes = false);
   struct Output {

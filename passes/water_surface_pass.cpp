@@ -15,7 +15,7 @@ namespace snell::passes {
 
 using graph::Access;
 
-WaterSurfacePass::WaterSurfacePass(const vk::Context& ctx, uint32_t cascades, bool tiles, const WaterFresnel& fresnel,
+WaterSurfacePass::WaterSurfacePass(const vk::Context& ctx, uint32_t cascades, bool tiles, const FresnelChoice& fresnel,
                                    uint32_t env_param, VkSampleCountFlagBits samples,
                                    const WaterComposite& composite)
     : pipeline_([&] {

@@ -10,6 +10,7 @@
 // first to draw: the background fills the rest behind it) and a transient
 // depth buffer.
 #include "engine/vk/pipeline.hpp"
+#include "passes/fresnel_choice.hpp"
 #include "passes/scene_inputs.hpp"
 #include "passes/water_waves_pass.hpp"
 
@@ -19,12 +20,6 @@
 
 namespace snell::passes {
 
-// The water's reflectance seen from above (scene techniques.fresnel), a
-// specialization constant of its pipeline.
-struct WaterFresnel {
-  enum class Model : uint32_t { Schlick = 0, Exact = 1, Cg = 2 } model = Model::Schlick;
-  float cg_bias = 0.02f, cg_scale = 0.98f, cg_power = 5.0f;
-};
 
 // The composite's views of the objects (engine/render/water_views.hpp):
 // whether it has each (specialization constants: without one the shader
@@ -45,7 +40,7 @@ class WaterSurfacePass {
 public:
   // cascades: 1..SNELL_MAX_CASCADES; tiles: the images tile (FFT) rather than fade at their edge.
   // env_param: the map reflections sample (0 the cube, 1 sphere, 2 dual-paraboloid, 3 latlong; SceneInputs::env_map).
-  WaterSurfacePass(const vk::Context& ctx, uint32_t cascades, bool tiles, const WaterFresnel& fresnel = {},
+  WaterSurfacePass(const vk::Context& ctx, uint32_t cascades, bool tiles, const FresnelChoice& fresnel = {},
                    uint32_t env_param = 0, VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT,
                    const WaterComposite& composite = {});
   struct Grid {

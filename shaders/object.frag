@@ -50,6 +50,23 @@ layout(binding = SNELL_GLASS_BACK_BINDING) uniform sampler2D glass_back;
 // environment (binding 7) are: the scene around them at the scene's
 // intensity, sky and sun included, one level. Only the camera's passes.
 layout(constant_id = 6) const bool kDynamicCubes = false;
+// techniques.fresnel cg's clamp(bias + scale (1 - cos)^power), for glass.
+layout(constant_id = 7) const float kCgBias = 0.02;
+layout(constant_id = 8) const float kCgScale = 0.98;
+layout(constant_id = 9) const float kCgPower = 5.0;
+
+// Glass's reflectance at cos_v = n.v, from outside per techniques.fresnel
+// (Schlick with F0 = ((n - 1) / (n + 1))^2, exact, or cg); from inside
+// always exact, which has total internal reflection.
+float glass_fresnel(float cos_v, float ior, bool inside) {
+  if (inside) return fresnel_exact(cos_v, ior);
+  if (kFresnel == 2) return clamp(kCgBias + kCgScale * pow(1.0 - cos_v, kCgPower), 0.0, 1.0);
+  if (kFresnel == 0) {
+    const float r = (ior - 1.0) / (ior + 1.0);
+    return fresnel_schlick(cos_v, r * r);
+  }
+  return fresnel_exact(cos_v, 1.0 / ior);
+}
 layout(location = 0) in vec3 world_pos;
 layout(location = 1) in vec3 world_normal;
 layout(location = 2) in vec2 uv;
@@ -189,7 +206,7 @@ void main() {
   else if (kind == SNELL_MAT_MIRROR)
     f = vec3(1.0);
   else if (kind == SNELL_MAT_GLASS)
-    f = vec3(fresnel_exact(nv, back ? o.ior_n.w : 1.0 / o.ior_n.w));  // out of the glass when seen from inside
+    f = vec3(glass_fresnel(nv, o.ior_n.w, back));  // out of the glass when seen from inside
   else
     f = schlick3(nv, f0_here);
 

@@ -8,6 +8,7 @@
 #include "engine/render/frustum.hpp"
 #include "engine/render/graph_import.hpp"
 #include "engine/render/ibl.hpp"
+#include "engine/render/scene_fresnel.hpp"
 #include "engine/render/upload.hpp"
 #include "engine/render/gltf_objects.hpp"
 #include "engine/gltf/gltf_model.hpp"
@@ -213,7 +214,8 @@ ObjectsModule::ObjectsModule(const vk::Context& ctx, Executor& executor, const s
     return keys;
   };
   using Stage = passes::ObjectsPass::Stage;
-  const auto fresnel = uint32_t(tq.fresnel), param = uint32_t(scene.environment.parameterization);
+  const passes::FresnelChoice fresnel = scene_fresnel(tq);
+  const auto param = uint32_t(scene.environment.parameterization);
   // The opaque pass runs even with no opaque objects: it clears the depth the
   // blended ones test against (one pipeline, no draws).
   auto opaque_keys = keys_of(opaque_draws_);

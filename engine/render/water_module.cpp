@@ -3,6 +3,7 @@
 #include "engine/render/external_states.hpp"
 #include "engine/render/graph_import.hpp"
 #include "engine/render/ocean_cascades.hpp"
+#include "engine/render/scene_fresnel.hpp"
 #include "passes/water_grid_pass.hpp"
 #include "passes/water_surface_pass.hpp"
 #include "passes/water_waves_pass.hpp"
@@ -46,14 +47,7 @@ WaterModule::WaterModule(const vk::Context& ctx, Executor& executor, const scene
   else setup_waves(scene_, warnings);
   const uint32_t cascades = fft ? uint32_t(oceans_.size()) : 1u;
   grid_pass_ = std::make_unique<passes::WaterGridPass>(ctx, cascades, fft);
-  const auto& tq = scene_.techniques;
-  passes::WaterFresnel fresnel;
-  fresnel.model = tq.fresnel == scene::Techniques::Fresnel::Exact ? passes::WaterFresnel::Model::Exact
-                  : tq.fresnel == scene::Techniques::Fresnel::Cg  ? passes::WaterFresnel::Model::Cg
-                                                                  : passes::WaterFresnel::Model::Schlick;
-  fresnel.cg_bias = float(tq.cg_bias);
-  fresnel.cg_scale = float(tq.cg_scale);
-  fresnel.cg_power = float(tq.cg_power);
+  const passes::FresnelChoice fresnel = scene_fresnel(scene_.techniques);
   surface_pass_ =
       std::make_unique<passes::WaterSurfacePass>(ctx, cascades, fft, fresnel, uint32_t(scene_.environment.parameterization), samples,
                                                  passes::WaterComposite{reflection, float(scene_.water.reflection_ripple),

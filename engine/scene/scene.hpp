@@ -142,7 +142,8 @@ struct Object {
 
 // How the renderer approximates what it cannot afford exactly.
 struct Techniques {
-  // Fresnel reflectance of the water seen from above: Schlick's approximation,
+  // Fresnel reflectance of the water seen from above and of glass seen from
+  // outside: Schlick's approximation,
   // the exact unpolarised Fresnel equations, or the Cg Tutorial's empirical
   // clamp(bias + scale (1 - cos)^power). Seen from below it is always exact:
   // neither approximation has total internal reflection.

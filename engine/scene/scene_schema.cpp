@@ -352,8 +352,9 @@ std::vector<Field<Scene>> build_scene_fields() {
           "Beer-Lambert absorption per metre of water for R, G, B (default: pure water, Pope & Fry 1997)"),
 
       enum_row("techniques.fresnel", &S::techniques, &T::fresnel, kFresnels,
-               "water reflectance from above: schlick, exact (Fresnel equations) or cg "
-               "(clamp(bias + scale (1 - cos)^power), The Cg Tutorial 7.4); from below always exact"),
+               "reflectance of the water from above and of glass from outside: schlick, exact (Fresnel "
+               "equations) or cg (clamp(bias + scale (1 - cos)^power), The Cg Tutorial 7.4); from below or "
+               "inside always exact; metals: Schlick's form (schlick, cg) or exact"),
       row("techniques.cg.bias", &S::techniques, &T::cg_bias, closed(-1, 1), "cg Fresnel: bias"),
       row("techniques.cg.scale", &S::techniques, &T::cg_scale, closed(0, 10), "cg Fresnel: scale"),
       row("techniques.cg.power", &S::techniques, &T::cg_power, closed(0.1, 20), "cg Fresnel: power"),

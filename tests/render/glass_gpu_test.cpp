@@ -7,7 +7,7 @@
 //   objects issue's claim, Wyman 2005);
 // - single refraction is the seed's lookup: in a smooth environment given as
 //   a function, each pixel of a glass sphere is F env(r) + (1 - F) env(t),
-//   F exact, t refracted once at the hit (one index per channel with
+//   F per techniques.fresnel (exact, Schlick, cg), t refracted once at the hit (one index per channel with
 //   dispersion), computed here in double from the pixel's ray, to 1.5% (the
 //   GPU looks the map up through its resampled cube);
 // - a sphere of index 1.0 shows the environment behind it;
@@ -118,15 +118,26 @@ TEST_F(GlassLookupTest, SingleRefractionIsTheSeedsLookup) {
   const FunctionEnv env("glass_single", smooth_sky);
   const glm::dvec3 eye(0, 0, -4), target(0, 0, 0), up(0, 1, 0);
   const int w = 48, h = 48;
-  for (const double dispersion : {0.0, 4.0}) {
-    SCOPED_TRACE(dispersion);
+  // techniques.fresnel from outside, written out here: exact (engine/optics),
+  // Schlick with F0 = ((n - 1) / (n + 1))^2, and the Cg tutorial's form.
+  const double ior = 1.5;
+  const auto fresnel = [&](const std::string& model, double cos_i) {
+    if (model == "exact") return optics::fresnel_exact(cos_i, ior);
+    if (model == "cg") return std::clamp(0.1 + 0.7 * std::pow(1.0 - cos_i, 3.0), 0.0, 1.0);
+    const double f0 = std::pow((ior - 1) / (ior + 1), 2.0);
+    return f0 + (1 - f0) * std::pow(1.0 - cos_i, 5.0);
+  };
+  for (const auto& [model, dispersion] : std::vector<std::pair<std::string, double>>{
+           {"exact", 0.0}, {"exact", 4.0}, {"schlick", 0.0}, {"cg", 4.0}}) {
+    SCOPED_TRACE(model + " dispersion " + std::to_string(dispersion));
     const scene::Scene s = default_scene(
         w, h, {"environment.type=exr", "environment.path=" + env.path(), "water.model=none", "objects.0.radius=1",
                "objects.0.material.type=glass", "objects.0.material.thickness=2",
                "objects.0.material.dispersion=" + std::to_string(dispersion), "camera.position=[0,0,-4]",
-               "camera.target=[0,0,0]", "camera.fov_y_deg=34"});
+               "camera.target=[0,0,0]", "camera.fov_y_deg=34", "techniques.fresnel=" + model,
+               "techniques.cg.bias=0.1", "techniques.cg.scale=0.7", "techniques.cg.power=3"});
     const auto img = render::Renderer(ctx(), s).capture(0.0).radiance;
-    const double ior = 1.5, spread = (ior - 1) * 0.025 * dispersion;
+    const double spread = (ior - 1) * 0.025 * dispersion;
     int tested = 0;
     double worst = 0;
     for (int y = 2; y + 2 < h; ++y)
@@ -135,7 +146,7 @@ TEST_F(GlassLookupTest, SingleRefractionIsTheSeedsLookup) {
         const auto t = hit_sphere(eye, d, {0, 0, 0}, 1.0);
         if (!t || glm::dot(glm::normalize(eye + d * *t), -d) < 0.3) continue;  // off it, or near its outline
         const glm::dvec3 n = glm::normalize(eye + d * *t);
-        const double f = optics::fresnel_exact(glm::dot(n, -d), ior);
+        const double f = fresnel(model, glm::dot(n, -d));
         const glm::dvec3 r = d - 2.0 * glm::dot(d, n) * n;
         for (int c = 0; c < 3; ++c) {
           const auto tc = optics::refract(d, n, 1.0 / (ior + (c - 1) * spread));
@@ -148,13 +159,16 @@ TEST_F(GlassLookupTest, SingleRefractionIsTheSeedsLookup) {
         ++tested;
       }
     EXPECT_GT(tested, 500);
-    std::printf("  dispersion %.0f: %d pixels, worst relative error %.2e\n", dispersion, tested, worst);
+    std::printf("  %s, dispersion %.0f: %d pixels, worst relative error %.2e\n", model.c_str(), dispersion, tested, worst);
   }
 }
 
 TEST_F(GlassGpuTest, IndexOneShowsTheEnvironmentBehind) {
+  // Exact Fresnel: with no change of index nothing is reflected. (Schlick's
+  // form, with F0 = 0, still reflects (1 - cos)^5 at grazing angles: its own
+  // error, for the error report to measure.)
   const auto with = gpu(glass({"objects.0.material.ior=1", "objects.1.material.ior=1",
-                               "objects.1.material.attenuation_distance=0"}));
+                               "objects.1.material.attenuation_distance=0", "techniques.fresnel=exact"}));
   const auto without = gpu(glass({"objects=[]"}));
   double worst = 0;
   for (uint32_t y = 0; y < with.height; ++y)
