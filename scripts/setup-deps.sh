@@ -16,6 +16,7 @@ PACKAGES=(
   xvfb xauth
   clang-14 libclang-rt-14-dev
   python3
+  gnuplot-nox
 )
 
 missing=()

@@ -11,6 +11,7 @@ int render_command(int argc, const char* const* argv);
 int devices_command(int argc, const char* const* argv);
 int scene_fields_command(int argc, const char* const* argv);
 int water_command(int argc, const char* const* argv);
+int report_command(int argc, const char* const* argv);
 
 // snell render with techniques.refraction = reference: the CPU reference
 // tracer (engine/trace) writes the same files as a GPU render (frame-NNNN.exr

@@ -19,6 +19,7 @@ commands:
   devices                       list the Vulkan devices snell can use
   water SCENE.json --out F.exr  simulate one FFT ocean patch (height/dx/dz/jacobian EXR + JSON)
   scene-fields                  list every scene field with type, default and range
+  report --out DIR              each approximation's error against its run time (JSON, Markdown, plots)
 
 `snell <command> --help` describes each command's options.
 exit codes: 0 ok, 1 internal error, 2 bad input / unsupported request, 3 validation messages (--validate)
@@ -37,6 +38,7 @@ int main(int argc, char** argv) {
     if (cmd == "render") return snell::app::render_command(argc - 1, argv + 1);
     if (cmd == "devices") return snell::app::devices_command(argc - 1, argv + 1);
     if (cmd == "water") return snell::app::water_command(argc - 1, argv + 1);
+    if (cmd == "report") return snell::app::report_command(argc - 1, argv + 1);
     if (cmd == "scene-fields") return snell::app::scene_fields_command(argc - 1, argv + 1);
     fmt::print(stderr, "snell: unknown command '{}'\n\n{}", cmd, kUsage);
     return 2;

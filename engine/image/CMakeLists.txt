@@ -10,6 +10,7 @@ add_library(snell_image STATIC
   ldr_read.cpp
   mip_chain.cpp
   jpeg_decode.cpp
-  tonemap.cpp)
+  tonemap.cpp
+  image_error.cpp)
 target_include_directories(snell_image PRIVATE ${STB_INCLUDE_DIR})
 target_link_libraries(snell_image PUBLIC snell_base glm::glm fmt::fmt OpenEXR::OpenEXR PRIVATE OpenEXR::OpenEXRCore JPEG::JPEG)

@@ -146,3 +146,15 @@ snell_cli_test(reference_opaque 2 "objects.0 \\('ball'\\).material.type = opaque
                --set objects.0.name=ball)
 snell_cli_test(reference_renders 0 "traced on the CPU" ${SNELL_BIN} render ${SCENE} --out ${TMP}/ref_ok --size 32x18
                --set techniques.refraction=reference --set water.model=none --set objects.0.material.type=mirror)
+
+# snell report --quick (what CI runs): the files, the schema, Schlick's error
+# computed again in the checker, the orderings each family promises.
+snell_cli_test(report_help 0 "--families" ${SNELL_BIN} report --help)
+snell_cli_test(report_unknown_family 2 "unknown family 'foam'; known: fresnel, refraction" ${SNELL_BIN} report
+               --out ${TMP}/report_bad --families fresnel,foam)
+snell_cli_test(report_needs_out 2 "--out DIR is required" ${SNELL_BIN} report)
+add_test(NAME cli.report_quick COMMAND ${SNELL_BIN} report --quick --validate --out ${TMP}/report)
+set_tests_properties(cli.report_quick PROPERTIES LABELS cli ENVIRONMENT "XDG_RUNTIME_DIR=/tmp" TIMEOUT 300
+                     FIXTURES_SETUP snell_report)
+add_test(NAME cli.report_quick_checks COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_report.py ${TMP}/report)
+set_tests_properties(cli.report_quick_checks PROPERTIES LABELS cli FIXTURES_REQUIRED snell_report)

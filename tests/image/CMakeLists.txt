@@ -9,7 +9,8 @@ add_executable(snell_image_tests
   test_exr_io.cpp
   test_tonemap.cpp
   test_ldr_read.cpp
-  test_mip_chain.cpp)
+  test_mip_chain.cpp
+  test_image_error.cpp)
 target_link_libraries(snell_image_tests PRIVATE snell_image snell_probe_process JPEG::JPEG GTest::gtest_main)
 target_compile_definitions(snell_image_tests PRIVATE
   SNELL_ASSETS_DIR_DEFAULT="${SNELL_ASSETS_DIR}"

@@ -12,7 +12,7 @@
 //   only when one can be seen in it (the tracer's rays through the face); "once" declares no face after the
 //   first frame, "faces-per-frame:2" two faces a frame in turn, and the
 //   ball still samples its cube (the history) every frame.
-#include "engine/image/tonemap.hpp"
+#include "engine/image/image_error.hpp"
 #include "engine/render/cube_camera.hpp"
 #include "engine/render/env_cube.hpp"
 #include "engine/render/renderer.hpp"
@@ -90,18 +90,7 @@ TEST_F(DynamicCubesGpuTest, EveryTexelSeesTheSceneWithoutItsObjectFromItsCentre)
 
 // sRGB RMSE over the pixels of ball a (`mask`).
 double rmse_on_ball(const image::FloatImage& got, const image::FloatImage& ref, const std::vector<bool>& mask) {
-  const auto a = image::tonemap_to_srgb8(got, 1.0f), b = image::tonemap_to_srgb8(ref, 1.0f);
-  double se = 0;
-  size_t count = 0;
-  for (size_t p = 0; p < size_t(got.width) * got.height; ++p) {
-    if (!mask[p]) continue;
-    for (int c = 0; c < 3; ++c) {
-      const double e = (double(a[p * 4 + c]) - b[p * 4 + c]) / 255.0;
-      se += e * e;
-    }
-    ++count;
-  }
-  return count ? std::sqrt(se / (3.0 * count)) : 1.0;
+  return image::srgb_error(got, ref, 1.0f, mask).rmse;
 }
 
 TEST_F(DynamicCubesGpuTest, ReflectingTheOtherBallIsNearerTheTracerThanTheSkyAlone) {

@@ -1,0 +1,84 @@
+#!/usr/bin/env python3
+"""check_report.py DIR: what `snell report --quick` wrote, against its schema and against
+figures computed here (Fresnel in double, written out independently of engine/optics), and
+the orderings each family's physics promises."""
+import json
+import math
+import os
+import re
+import sys
+
+out = sys.argv[1]
+d = json.load(open(os.path.join(out, "report.json")))
+families = [f["name"] for f in d["families"]]
+assert families == ["fresnel", "refraction", "planar-reflection", "cube-maps"], families
+assert d["skipped"] == [], d["skipped"]
+rows = d["rows"]
+for r in rows:
+    for k, t in (("family", str), ("setting", str), ("error", (int, float)), ("error_metric", str),
+                 ("reference", str), ("ms", (int, float)), ("timing", str), ("default", bool), ("pareto", bool)):
+        assert isinstance(r[k], t), (k, r)
+    assert math.isfinite(r["error"]) and r["error"] >= 0, r
+    assert math.isfinite(r["ms"]) and r["ms"] >= 0, r
+    assert r["error_metric"] and r["reference"] and r["timing"], r
+
+by = {f: [r for r in rows if r["family"] == f] for f in families}
+for f, rs in by.items():
+    assert rs, f
+    assert any(r["default"] for r in rs), ("no default", f)
+    # The front, recomputed: a row is on it when no other is as cheap and as near, and better in one.
+    for r in rs:
+        beaten = any(o is not r and o["ms"] <= r["ms"] and o["error"] <= r["error"] and
+                     (o["ms"] < r["ms"] or o["error"] < r["error"]) for o in rs)
+        assert r["pareto"] == (not beaten), ("pareto", r)
+    png = open(os.path.join(out, f + ".png"), "rb").read(8)
+    assert png == b"\x89PNG\r\n\x1a\n", (f, png)
+md = open(os.path.join(out, "report.md")).read()
+for f in families:
+    assert f"## {f}" in md and f"({f}.png)" in md, f
+
+
+def setting(f, name):
+    m = [r for r in by[f] if r["setting"] == name]
+    assert len(m) == 1, (f, name, [r["setting"] for r in by[f]])
+    return m[0]
+
+
+# Fresnel: unpolarised reflectance of a dielectric n from air, and Schlick's form.
+def exact(c, n):
+    s2 = (1 - c * c) / (n * n)
+    ct = math.sqrt(1 - s2)
+    rs = (c - n * ct) / (c + n * ct)
+    rp = (n * c - ct) / (n * c + ct)
+    return 0.5 * (rs * rs + rp * rp)
+
+
+angles = [math.cos(0.5 * math.pi * i / 900) for i in range(901)]
+for n in (1.333, 1.5, 2.42):
+    f0 = ((n - 1) / (n + 1)) ** 2
+    errs = [abs(f0 + (1 - f0) * (1 - c) ** 5 - exact(c, n)) for c in angles]
+    r = setting("fresnel", f"schlick n={n}")
+    assert abs(r["error"] - max(errs)) < 1e-9, (n, r["error"], max(errs))
+    assert abs(r["extra"]["mean_error"] - sum(errs) / len(errs)) < 1e-9, n
+    assert setting("fresnel", f"exact n={n}")["error"] == 0
+    cg = [r for r in by["fresnel"] if r["setting"].startswith(f"cg n={n} fitted")][0]
+    b, s, p = map(float, re.search(r"bias ([-0-9.]+), scale ([0-9.]+), power ([0-9.]+)", cg["setting"]).groups())
+    cg_max = max(abs(min(max(b + s * (1 - c) ** p, 0.0), 1.0) - exact(c, n)) for c in angles)
+    assert abs(cg["error"] - cg_max) < 2e-3, (n, cg["error"], cg_max)  # the parameters are printed rounded
+print("fresnel: Schlick's and the fitted Cg errors agree with this script's")
+
+ref = by["refraction"]
+assert setting("refraction", "reference")["error"] == 0
+assert setting("refraction", "double")["error"] < setting("refraction", "single")["error"], ref
+print("refraction: double", setting("refraction", "double")["error"], "< single", setting("refraction", "single")["error"])
+
+assert setting("planar-reflection", "full")["error"] == 0
+assert setting("planar-reflection", "1/4")["error"] >= setting("planar-reflection", "1/2")["error"] > 0
+
+none = setting("cube-maps", "none (the environment)")["error"]
+for rs in ("32", "64"):
+    e = setting("cube-maps", f"{rs} every-frame")["error"]
+    assert 0 < e < 0.5 * none, (rs, e, none)
+assert setting("cube-maps", "64 every-frame")["error"] <= setting("cube-maps", "32 every-frame")["error"]
+print("cube maps: every cube nearer than the environment alone (", none, "); 64^2 no farther than 32^2")
+print(f"report ok: {len(rows)} rows in {len(families)} families")
