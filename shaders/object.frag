@@ -48,7 +48,8 @@ layout(binding = SNELL_GLASS_BACK_BINDING) uniform sampler2D glass_back;
 // Objects with a dynamic cube map (kind.y = 1, engine/render/dynamic_cubes.hpp)
 // find it bound where the environment (binding 1) and the prefiltered
 // environment (binding 7) are: the scene around them at the scene's
-// intensity, sky and sun included, one level. Only the camera's passes.
+// intensity, sky and sun included, with box-filtered mips down to 1x1,
+// looked up at the pixel's footprint. Only the camera's passes.
 layout(constant_id = 6) const bool kDynamicCubes = false;
 // techniques.fresnel cg's clamp(bias + scale (1 - cos)^power), for glass.
 layout(constant_id = 7) const float kCgBias = 0.02;
@@ -78,11 +79,22 @@ layout(location = 0) out vec4 radiance;
 
 bool own_cube(ObjectGpu o) { return kDynamicCubes && o.kind.y == 1; }
 
+// The level of the object's own cube a lookup along d takes: the pixel's
+// footprint, but no coarser than 32^2 texels a face. At an object's outline
+// the derivatives come from helper pixels off the object, and unclamped they
+// pick the 1x1 level there (RMSE against the tracer 0.030, clamped 0.013).
+float own_cube_lod(samplerCube c, vec3 d) {
+  return min(textureQueryLod(c, d).x, max(float(textureQueryLevels(c)) - 6.0, 0.0));
+}
+
 // The light arriving along a unit direction: the object's own cube map, or
 // the environment and the sun's disk.
 vec3 seen_along(vec3 d, bool own) {
-  const vec3 c = textureLod(env_cube, d, 0.0).rgb;
-  return own ? c : c * frame.env.x + sun_disk(d);
+  // The environment cube has one level; the object's own cube is filtered
+  // over the pixel's footprint (the mips), or it aliases where a curved
+  // surface squeezes many texels into a pixel.
+  if (own) return textureLod(env_cube, d, own_cube_lod(env_cube, d)).rgb;
+  return textureLod(env_cube, d, 0.0).rgb * frame.env.x + sun_disk(d);
 }
 
 // The same along a mirror direction, from environment.parameterization's map.
@@ -219,9 +231,13 @@ void main() {
                (kDoubleRefraction && !back ? refracted_twice(o, n, v, r) : refracted_once(o, n, v, r, back));
   } else {
     const float mips = ibl.params.x;
-    // A metal's own cube map has one level: sharp at any roughness.
+    // A metal's own cube map: its box-filtered mips, the level from the
+    // roughness (roughness 1: the face's mean) or the pixel's footprint,
+    // whichever is blurrier; an approximation of the GGX prefiltering that
+    // the environment's cube has.
     const bool own = own_cube(o);
-    const vec3 spec_env = textureLod(prefiltered, r, own ? 0.0 : roughness * (mips - 1.0)).rgb * (own ? 1.0 : frame.env.x);
+    const float own_lod = max(own_cube_lod(prefiltered, r), roughness * float(textureQueryLevels(prefiltered) - 1));
+    const vec3 spec_env = textureLod(prefiltered, r, own ? own_lod : roughness * (mips - 1.0)).rgb * (own ? 1.0 : frame.env.x);
     const vec2 ab = textureLod(brdf_lut, vec2(nv, roughness), 0.0).rg;
     // Split sum: the Schlick weights A, B scale F0; the exact conductor uses F(n.v) instead.
     const vec3 spec_weight = (kind == SNELL_MAT_METAL && kFresnel == 1) ? f * (ab.x + ab.y) : f0_here * ab.x + ab.y;

@@ -7,6 +7,7 @@
 #include "passes/background_pass.hpp"
 #include "passes/cube_face_copy_pass.hpp"
 
+#include <bit>
 #include <cstring>
 
 #include <fmt/format.h>
@@ -24,6 +25,16 @@ std::vector<uint32_t> DynamicCubes::owners(const scene::Scene& s) {
 
 DynamicCubes::DynamicCubes(const vk::Context& ctx, const scene::Scene& scene)
     : far_(scene.camera.far), water_height_(scene.water.height_m), water_(scene.water.enabled) {
+  // The mips are blitted: the format must allow it, and filters linearly where it can.
+  VkFormatProperties fp{};
+  vkGetPhysicalDeviceFormatProperties(ctx.physical_device(), passes::BackgroundPass::kHdrFormat, &fp);
+  const VkFormatFeatureFlags blit = VK_FORMAT_FEATURE_BLIT_SRC_BIT | VK_FORMAT_FEATURE_BLIT_DST_BIT;
+  if ((fp.optimalTilingFeatures & blit) != blit)
+    fail(ErrorKind::Unsupported, "{}: objects.N.cube_map: '{}' cannot blit RGBA32F images, which the cube maps' mips "
+                                 "need; set every objects.N.cube_map.update to \"none\"", scene.source.string(),
+         ctx.device_name());
+  blit_filter_ = (fp.optimalTilingFeatures & VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT) ? VK_FILTER_LINEAR
+                                                                                                : VK_FILTER_NEAREST;
   for (const uint32_t i : owners(scene)) {
     const scene::Object& o = scene.objects[i];
     Cube c;
@@ -35,7 +46,8 @@ DynamicCubes::DynamicCubes(const vk::Context& ctx, const scene::Scene& scene)
     if (!update)  // the scene loader checked it
       fail(ErrorKind::Internal, "objects.{}.cube_map.update = \"{}\"", i, o.cube_map.update);
     c.update = *update;
-    const vk::ImageSpec spec{passes::BackgroundPass::kHdrFormat, c.size, c.size, 6, 1, VK_SAMPLE_COUNT_1_BIT, true,
+    c.mips = uint32_t(std::bit_width(c.size));  // down to 1x1: looked up with the pixel's footprint
+    const vk::ImageSpec spec{passes::BackgroundPass::kHdrFormat, c.size, c.size, 6, c.mips, VK_SAMPLE_COUNT_1_BIT, true,
                              VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT |
                                  VK_IMAGE_USAGE_TRANSFER_SRC_BIT};  // src: readbacks in tests
     c.image = vk::Image(ctx, spec, c.name);
@@ -53,9 +65,10 @@ std::vector<graph::ImageHandle> DynamicCubes::add(graph::Graph& g, const DrawFac
     const vk::ImageSpec& s = c.image.spec();
     // Its first frame starts from nothing and renders every face; later ones find it sampled.
     const graph::ExternalState initial = c.frames == 0 ? graph::ExternalState{} : kSampledInFragment;
-    auto cube = g.import_history(c.name, graph::ImageDesc{s.format, s.width, s.height, 6, 1, s.samples, true}, initial,
-                                 kSampledInFragment, c.image.get());
-    for (const uint32_t f : scene::cube_faces_for_frame(c.update, c.frames)) {
+    auto cube = g.import_history(c.name, graph::ImageDesc{s.format, s.width, s.height, 6, c.mips, s.samples, true},
+                                 initial, kSampledInFragment, c.image.get());
+    const std::vector<uint32_t> faces = scene::cube_faces_for_frame(c.update, c.frames);
+    for (const uint32_t f : faces) {
       const graph::NameScope scope(g, fmt::format("{}/{}", c.name, cube_face_name(f)));
       const CubeFaceCamera cam = cube_face_camera(c.centre, f, kNear, far_);
       View view;
@@ -70,6 +83,10 @@ std::vector<graph::ImageHandle> DynamicCubes::add(graph::Graph& g, const DrawFac
       std::memcpy(c.view_uniforms[f].mapped(), &u, sizeof(u));
       cube = passes::add_cube_face_copy_pass(g, target, cube, f, c.size);
       ++faces_rendered_;
+    }
+    {
+      const graph::NameScope scope(g, c.name);
+      cube = passes::add_cube_mip_passes(g, cube, faces, c.size, c.mips, blit_filter_);
     }
     ++c.frames;
     out.push_back(cube);

@@ -5,7 +5,9 @@
 // update policy renders (engine/scene/cube_update.hpp): per face
 // cube_<name>/<face>/..., the scene without the object seen from its centre
 // (the passes that `draw_face` declares: the other objects, the water, the
-// sky) into a square target, copied into the face's layer. The cube is graph
+// sky) into a square target, copied into the face's layer, whose mips are
+// then blitted down to 1x1 (the lookups filter by the pixel's footprint, and
+// a metal's roughness picks a level). The cube is graph
 // history, so the faces not rendered keep earlier frames' content, and a
 // frame that renders none declares nothing for it: a static scene with
 // "once" pays nothing after its first frame. The object's metal, mirror and
@@ -56,6 +58,7 @@ private:
     std::string name;  // cube_<object name or index>
     glm::dvec3 centre{0.0};
     uint32_t size = 0;
+    uint32_t mips = 1;  // the full chain, size down to 1
     scene::CubeUpdate update;
     vk::Image image;
     std::array<vk::Buffer, 6> view_uniforms;
@@ -66,6 +69,7 @@ private:
   double water_height_ = 0;
   bool water_ = false;
   uint32_t faces_rendered_ = 0;
+  VkFilter blit_filter_ = VK_FILTER_LINEAR;
 };
 
 } // namespace snell::render

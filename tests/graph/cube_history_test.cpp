@@ -128,3 +128,53 @@ TEST(GraphNameScope, PrefixesPassesAndCreatedResourcesAndNests) {
 
 } // namespace
 } // namespace snell::graph::test
+
+namespace snell::graph::test {
+namespace {
+
+TEST(GraphCubeHistory, AFaceMipChainIsBlittedLevelByLevel) {
+  // A face copied into mip 0 of its layer, then each mip blitted from the one
+  // above it in the same layer: each blit reads one subresource and writes
+  // the next, and the shading samples the whole cube.
+  const ImageDesc cube_desc{VK_FORMAT_R32G32B32A32_SFLOAT, 16, 16, 6, 3, VK_SAMPLE_COUNT_1_BIT, true};
+  Graph g;
+  auto cube = g.import_history("cube", cube_desc, kSampledState, kSampledState);
+  auto target = g.create_image("target", kFace);
+  auto draw = g.add_pass("draw", QueueType::Graphics);
+  target = draw.write(target, A::ColorAttachmentWrite);
+  auto copy = g.add_pass("copy", QueueType::Transfer);
+  copy.read(target, A::TransferSrc);
+  cube = copy.write(cube, A::TransferDst, Subresource{0, 1, 3, 1});
+  for (uint32_t m = 1; m < 3; ++m) {
+    auto blit = g.add_pass(fmt::format("mip{}", m), QueueType::Transfer);
+    blit.read(cube, A::TransferSrc, Subresource{m - 1, 1, 3, 1});
+    cube = blit.write(cube, A::TransferDst, Subresource{m, 1, 3, 1});
+  }
+  auto out = g.import_image("out", kFace, {}, present_final(), true);
+  auto shade = g.add_pass("shade", QueueType::Graphics);
+  shade.read(cube, A::SampledFragment);
+  shade.write(out, A::ColorAttachmentWrite);
+  const CompiledGraph cg = g.compile();
+  EXPECT_EQ(order_names(cg), (Names{"draw", "copy", "mip1", "mip2", "shade"}));
+  const uint32_t c = cube.index;
+  // mip1: mip 0 written by the copy becomes a source; mip 1 waits for last frame's sampling.
+  const auto& b1 = pass_named(cg, "mip1").image_barriers;
+  EXPECT_NE(std::find(b1.begin(), b1.end(), ib(c, one(0, 3), kXfer, kXferW, kXfer, kXferR, kXferDstL, kXferSrcL)), b1.end());
+  EXPECT_NE(std::find(b1.begin(), b1.end(), ib(c, one(1, 3), kFrag, kNoAccess, kXfer, kXferW, kReadL, kXferDstL)), b1.end());
+  // The shading: mips 0 and 1 from source, mip 2 from destination, all of layer 3; no other layer moves.
+  Bars to_shade;
+  for (const auto& b : pass_named(cg, "shade").image_barriers)
+    if (b.image == c) to_shade.push_back(b);
+  uint32_t mips_covered = 0;
+  for (const auto& b : to_shade) {
+    EXPECT_EQ(b.range.base_layer, 3u);
+    EXPECT_EQ(b.range.layer_count, 1u);
+    EXPECT_EQ(b.new_layout, kReadL);
+    EXPECT_EQ(b.old_layout, b.range.base_mip + b.range.mip_count == 3 ? kXferDstL : kXferSrcL);
+    mips_covered += b.range.mip_count;
+  }
+  EXPECT_EQ(mips_covered, 3u);  // mips 0 and 1 (sources) may share one barrier
+}
+
+} // namespace
+} // namespace snell::graph::test

@@ -171,7 +171,9 @@ TEST_F(DynamicCubesGpuTest, FacesAreScheduledByTheUpdatePolicyOnly) {
         if (has(names, face + "objects_opaque")) draws_b.push_back(render::cube_face_name(f));
       }
       EXPECT_EQ(draws_b, sees_b) << "ball b is drawn only into the faces it can be seen in";
-      EXPECT_EQ(count_prefix(names, "cube_a/"), 6u * 2u + sees_b.size());
+      // The sky and the copy in each face, ball b in two, and the mips 24^2 .. 1^2 of the 48^2 cube.
+      EXPECT_EQ(count_prefix(names, "cube_a/"), 6u * 2u + sees_b.size() + 5u);
+      for (int m = 1; m <= 5; ++m) EXPECT_TRUE(has(names, fmt::format("cube_a/mip{}", m))) << m;
     }
   }
   {  // once: the first frame renders the six faces, later frames none, and the ball still reads the cube
