@@ -90,7 +90,10 @@ glm::uvec2 env_param_extent(EnvParam p, uint64_t budget_bytes) {
       const uint32_t h = std::max(8u, uint32_t(std::sqrt(texels / 2)));
       return {2 * h, h};
     }
-    case EnvParam::Cube: break;
+    case EnvParam::Cube: {  // the face: six of them
+      const uint32_t s = std::max(8u, uint32_t(std::sqrt(texels / 6)));
+      return {s, s};
+    }
   }
   fail(ErrorKind::Internal, "env_param_extent: no map for parameterization '{}'", to_string(p));
 }

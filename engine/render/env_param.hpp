@@ -57,7 +57,8 @@ struct EnvParamMap {
 };
 
 // Image size of a map of budget_bytes at 16 bytes a texel: a square sphere
-// map, 2:1 for the paraboloid pair and the lat-long; at least 8 texels high.
+// map, 2:1 for the paraboloid pair and the lat-long, the face of a cube (six
+// faces in the budget); at least 8 texels high.
 glm::uvec2 env_param_extent(EnvParam p, uint64_t budget_bytes);
 
 // Each texel holds radiance(direction at its centre).

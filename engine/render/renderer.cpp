@@ -74,14 +74,18 @@ CubeFaces Renderer::upload_environment() {
   std::function<glm::dvec3(const glm::dvec3&)> radiance;
   image::EnvMap map;
   const SkyParams sky{glm::normalize(env.sun_direction), env.turbidity};
+  // environment.map_kib with the cube as the reflections' map sizes the cube itself.
+  const bool cube_budget = env.parameterization == EnvParam::Cube && env.map_kib > 0;
+  const uint32_t budget_face = std::min(env_param_extent(EnvParam::Cube, uint64_t(env.map_kib) * 1024).x,
+                                        ctx_.properties().limits.maxImageDimensionCube);
   if (env.type == scene::Environment::Type::Exr) {
     if (env.path.empty()) bad_input("{}: environment.type is 'exr' but environment.path is empty", scene_.source.string());
     map = image::read_envmap(env.path);
     radiance = [&map](const glm::dvec3& d) { return glm::dvec3(sample_envmap_bilinear(map, d)); };
-    cube = cube_from_radiance(cube_size_for(map), radiance);
+    cube = cube_from_radiance(cube_budget ? budget_face : cube_size_for(map), radiance);
   } else {
     radiance = [&sky](const glm::dvec3& d) { return sky_radiance(sky, d); };
-    cube = cube_from_radiance(kSkyCubeSize, radiance);
+    cube = cube_from_radiance(cube_budget ? budget_face : kSkyCubeSize, radiance);
   }
   env_mean_ = upper_hemisphere_mean(cube);
   vk::ImageSpec spec{VK_FORMAT_R32G32B32A32_SFLOAT, cube.size, cube.size, 6, 1, VK_SAMPLE_COUNT_1_BIT, true,

@@ -305,7 +305,8 @@ std::vector<Field<Scene>> build_scene_fields() {
                "the map reflections sample: cube, sphere (the seed's (x, y, z + 1) map, centred on +Z), "
                "dual-paraboloid or latlong; the sky seen directly always uses the cube"),
       row("environment.map_kib", &S::environment, &E::map_kib, integer(0, 262144),
-          "memory of a sphere, dual-paraboloid or latlong map (KiB, RGBA32F); 0 = the cube's"),
+          "memory of the reflections' map (KiB, RGBA32F): a sphere, dual-paraboloid or latlong map, or "
+          "the cube itself (six faces; the sky seen directly too); 0 = the cube's natural size"),
 
       enum_row("water.model", &S::water, &W::model, kModels, "surface model"),
       list_row<Wave>("water.waves", [](const S& s) -> const std::vector<Wave>& { return s.water.waves; },

@@ -11,7 +11,7 @@ import sys
 out = sys.argv[1]
 d = json.load(open(os.path.join(out, "report.json")))
 families = [f["name"] for f in d["families"]]
-assert families == ["fresnel", "refraction", "planar-reflection", "cube-maps"], families
+assert families == ["fft", "fresnel", "environment", "refraction", "planar-reflection", "cube-maps"], families
 assert d["skipped"] == [], d["skipped"]
 rows = d["rows"]
 for r in rows:
@@ -81,4 +81,19 @@ for rs in ("32", "64"):
     assert 0 < e < 0.5 * none, (rs, e, none)
 assert setting("cube-maps", "64 every-frame")["error"] <= setting("cube-maps", "32 every-frame")["error"]
 print("cube maps: every cube nearer than the environment alone (", none, "); 64^2 no farther than 32^2")
+# FFT: each doubling of N and each added cascade resolves more of the spectrum; the GPU field is the CPU transform's.
+fft = {r["setting"]: r for r in by["fft"]}
+for n in (64, 256):
+    assert fft[f"N={n} x 2"]["error"] < fft[f"N={n} x 1"]["error"], n
+for k in (1, 2):
+    assert fft[f"N=256 x {k}"]["error"] < fft[f"N=64 x {k}"]["error"], k
+for r in by["fft"]:
+    assert 0 < r["error"] < 0.1 and r["extra"]["height_rel_rms_one_cascade"] < 1e-5, r
+print("fft: more N and more cascades resolve more; GPU field within", max(r["extra"]["height_rel_rms_one_cascade"] for r in by["fft"]))
+# Environment maps at equal memory: more memory is nearer for every map; the sphere map is the farthest at 96 KiB.
+env = {r["setting"]: r["error"] for r in by["environment"]}
+for param in ("cube", "sphere", "dual-paraboloid", "latlong"):
+    assert env[f"{param} 1536 KiB"] < env[f"{param} 96 KiB"], param
+assert env["sphere 96 KiB"] > max(env[f"{p} 96 KiB"] for p in ("cube", "dual-paraboloid", "latlong")), env
+print("environment: more memory is nearer for each map; the sphere map is the farthest at 96 KiB")
 print(f"report ok: {len(rows)} rows in {len(families)} families")

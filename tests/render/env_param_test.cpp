@@ -92,6 +92,15 @@ TEST(EnvParam, MapsFillTheirBudget) {
       EXPECT_EQ(e.x, p == EnvParam::Sphere ? e.y : 2 * e.y) << to_string(p);
     }
   EXPECT_EQ(env_param_extent(EnvParam::Sphere, 16).y, 8u);  // a floor of 8 texels
+  // The cube: its face, six of which fill the budget.
+  for (uint64_t budget : {uint64_t(1) << 20, uint64_t(6) * 256 * 256 * 16, uint64_t(3) << 20}) {
+    const glm::uvec2 e = env_param_extent(EnvParam::Cube, budget);
+    const uint64_t bytes = 6 * uint64_t(e.x) * e.y * 16;
+    EXPECT_EQ(e.x, e.y);
+    EXPECT_LE(bytes, budget);
+    EXPECT_GT(bytes, 0.98 * double(budget));
+  }
+  EXPECT_EQ(env_param_extent(EnvParam::Cube, uint64_t(6) * 256 * 256 * 16).x, 256u);
 }
 
 // A built map gives the function it was built from back, to its resampling

@@ -20,8 +20,11 @@ namespace report {
 
 const std::vector<Family>& families() {
   static const std::vector<Family> all = {
+      {"fft", "the FFT ocean: N from 64 to 1024 x 1 to 4 cascades", fft_family},
       {"fresnel", "Schlick, Cg (fitted) and exact Fresnel for n = 1.333, 1.5, 2.42 and Schlick for five metals",
        fresnel_family},
+      {"environment", "the reflections' map at equal memory: cube, sphere, dual-paraboloid, lat-long",
+       environment_family},
       {"refraction", "glass: single and double refraction on the GPU against the reference tracer", refraction_family},
       {"planar-reflection", "the water's planar reflection at 1/4, 1/2 and full resolution", planar_reflection_family},
       {"cube-maps", "a mirror ball's dynamic cube map: resolution x update policy, and the environment alone",
