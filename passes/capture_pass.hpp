@@ -9,4 +9,9 @@ namespace snell::passes {
 graph::BufferHandle add_capture_pass(graph::Graph& g, graph::ImageHandle hdr, graph::BufferHandle readback,
                                      uint32_t width, uint32_t height);
 
+// capture_depth (transfer): the single-sample scene depth (D32, reversed Z)
+// into a buffer of width * height floats.
+graph::BufferHandle add_depth_capture_pass(graph::Graph& g, graph::ImageHandle depth, graph::BufferHandle readback,
+                                           uint32_t width, uint32_t height);
+
 } // namespace snell::passes

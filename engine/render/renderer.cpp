@@ -128,6 +128,12 @@ CubeFaces Renderer::upload_environment() {
   return cube;
 }
 
+void Renderer::set_capture_depth(bool on) {
+  depth_readback_ = on ? vk::Buffer(ctx_, VkDeviceSize(width_) * height_ * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                                    vk::MemoryUse::Readback, "capture_depth_readback")
+                       : vk::Buffer();
+}
+
 std::vector<float> Renderer::read_dynamic_cube(size_t k) {
   if (!cubes_) fail(ErrorKind::Internal, "{}: the scene has no dynamic cube map", scene_.source.string());
   return cubes_->read(ctx_, executor_, k);
@@ -232,9 +238,15 @@ FrameGraph Renderer::build_frame(double t, bool capture, const std::optional<Dis
   const auto view_uniforms = make_view_uniforms(view);
   std::memcpy(view_uniforms_.mapped(), &view_uniforms, sizeof(view_uniforms));
 
+  depth_captured_ = false;
   if (capture) {
     const auto readback = import_owned(g, "capture_readback", readback_, {}, kHostRead, true);
     passes::add_capture_pass(g, hdr, readback, width_, height_);
+    if (depth_readback_.get() && depth && !msaa) {
+      const auto dr = import_owned(g, "capture_depth_readback", depth_readback_, {}, kHostRead, true);
+      passes::add_depth_capture_pass(g, *depth, dr, width_, height_);
+      depth_captured_ = true;
+    }
   }
   graph::ImageHandle display_h;
   if (display) {
@@ -274,6 +286,11 @@ FrameCapture Renderer::capture(double t, PassTimingMode timing, std::optional<ui
   readback_.invalidate();
   out.radiance = image::FloatImage(width_, height_, 4);
   std::memcpy(out.radiance.data.data(), readback_.mapped(), out.radiance.data.size() * sizeof(float));
+  if (depth_captured_) {
+    depth_readback_.invalidate();
+    out.depth.resize(size_t(width_) * height_);
+    std::memcpy(out.depth.data(), depth_readback_.mapped(), out.depth.size() * sizeof(float));
+  }
   return out;
 }
 

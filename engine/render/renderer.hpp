@@ -51,6 +51,10 @@ struct FrameGraph {
 
 struct FrameCapture {
   image::FloatImage radiance;  // linear, RGBA float, top row first
+  // With Renderer::set_capture_depth: the scene depth (reversed Z: 0 far, 1
+  // near), one float a pixel, top row first; empty where nothing wrote depth
+  // or it is multisampled.
+  std::vector<float> depth;
   std::vector<PassTiming> passes;
   std::vector<std::string> culled;
   PassTimingMode timing = PassTimingMode::None;
@@ -85,6 +89,10 @@ public:
   // demo presents, without the present): no capture, the tonemap pass kept.
   SubmittedFrame display_frame(double t, const DisplayTarget& display, PassTimingMode timing);
 
+  // Captures also read back the scene depth (FrameCapture::depth): for the
+  // error report's geometry measurements.
+  void set_capture_depth(bool on);
+
   // Moves the camera for the next build_frame (the demo's fly camera).
   void set_camera(const scene::Camera& camera) { scene_.camera = camera; }
 
@@ -105,6 +113,8 @@ private:
   vk::UniqueSampler env_map_sampler_;
   glm::dvec3 env_mean_{0};
   vk::Buffer uniforms_, view_uniforms_, readback_;
+  vk::Buffer depth_readback_;  // set_capture_depth
+  bool depth_captured_ = false;  // the last built frame declared capture_depth
   std::unique_ptr<passes::BackgroundPass> background_pass_;
   std::unique_ptr<passes::TonemapPass> tonemap_pass_;
   // The techniques, each only when the scene needs it.

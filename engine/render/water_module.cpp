@@ -21,8 +21,10 @@ namespace {
 
 constexpr uint32_t kSurfaceResolution = 512;  // sines / Gerstner surface images
 
-// The scene's waves as the CPU reference model sees them. Scene directions
-// are compass-style (0 = +Z, 90 = +X); water::make_wave measures from +X.
+double snap(double v, double step) { return std::floor(v / step) * step; }
+
+} // namespace
+
 std::vector<water::WaveComponent> scene_waves(const scene::Water& w) {
   std::vector<water::WaveComponent> out;
   for (const auto& s : w.waves) {
@@ -32,10 +34,6 @@ std::vector<water::WaveComponent> scene_waves(const scene::Water& w) {
   }
   return out;
 }
-
-double snap(double v, double step) { return std::floor(v / step) * step; }
-
-} // namespace
 
 WaterModule::WaterModule(const vk::Context& ctx, Executor& executor, const scene::Scene& scene_,
                          VkSampleCountFlagBits samples, std::vector<std::string>& warnings, bool reflection,

@@ -29,6 +29,11 @@ class WaterSurfacePass;
 
 namespace snell::render {
 
+// The scene's waves as the CPU reference model sees them (water/sines.hpp,
+// gerstner.hpp). Scene directions are compass-style (0 = +Z, 90 = +X);
+// water::make_wave measures from +X.
+std::vector<water::WaveComponent> scene_waves(const scene::Water& w);
+
 class WaterModule {
 public:
   static bool needed(const scene::Scene& s) { return s.water.enabled; }

@@ -11,7 +11,7 @@ import sys
 out = sys.argv[1]
 d = json.load(open(os.path.join(out, "report.json")))
 families = [f["name"] for f in d["families"]]
-assert families == ["fft", "fresnel", "environment", "refraction", "planar-reflection", "cube-maps"], families
+assert families == ["fft", "grid", "fresnel", "environment", "refraction", "planar-reflection", "cube-maps"], families
 assert d["skipped"] == [], d["skipped"]
 rows = d["rows"]
 for r in rows:
@@ -96,4 +96,9 @@ for param in ("cube", "sphere", "dual-paraboloid", "latlong"):
     assert env[f"{param} 1536 KiB"] < env[f"{param} 96 KiB"], param
 assert env["sphere 96 KiB"] > max(env[f"{p} 96 KiB"] for p in ("cube", "dual-paraboloid", "latlong")), env
 print("environment: more memory is nearer for each map; the sphere map is the farthest at 96 KiB")
+# The projected grid: a coarser grid is farther from the exact surface.
+grid = {r["setting"]: r["error"] for r in by["grid"]}
+assert 0 < grid["spacing 4 px"] < grid["spacing 8 px"] < grid["spacing 16 px"] < 0.5, grid
+assert grid["spacing 4 px"] < 0.06, grid  # measured 0.035; the waves' direction reversed gives 0.43
+print("grid: the error grows with the spacing:", grid)
 print(f"report ok: {len(rows)} rows in {len(families)} families")

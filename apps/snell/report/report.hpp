@@ -54,6 +54,7 @@ std::vector<Row> planar_reflection_family(Context& c);
 std::vector<Row> cube_map_family(Context& c);
 std::vector<Row> fft_family(Context& c);
 std::vector<Row> environment_family(Context& c);
+std::vector<Row> grid_family(Context& c);
 
 // A bundled scene (scenes/NAME.json under SNELL_SOURCE_DIR, or next to the executable's repository) with overrides.
 scene::Scene bundled_scene(const std::string& name, const std::vector<std::string>& overrides);

@@ -21,6 +21,7 @@ namespace report {
 const std::vector<Family>& families() {
   static const std::vector<Family> all = {
       {"fft", "the FFT ocean: N from 64 to 1024 x 1 to 4 cascades", fft_family},
+      {"grid", "the projected grid's density: water.grid_spacing_px 2 to 32", grid_family},
       {"fresnel", "Schlick, Cg (fitted) and exact Fresnel for n = 1.333, 1.5, 2.42 and Schlick for five metals",
        fresnel_family},
       {"environment", "the reflections' map at equal memory: cube, sphere, dual-paraboloid, lat-long",
