@@ -47,8 +47,11 @@ TEST(GraphCubeHistory, OnlyTheRenderedFacesMove) {
     const auto& bars = pass_named(cg, fmt::format("face{}/copy", f)).image_barriers;
     const ImageBarrier want = ib(cube, one(0, f), kFrag, kNoAccess, kXfer, kXferW, kReadL, kXferDstL);
     EXPECT_NE(std::find(bars.begin(), bars.end(), want), bars.end()) << "face " << f;
-    for (const auto& b : bars)
-      if (b.image == cube) EXPECT_EQ(b.range, one(0, f));
+    for (const auto& b : bars) {
+      if (b.image == cube) {
+        EXPECT_EQ(b.range, one(0, f));
+      }
+    }
   }
   // The shading makes the two copies visible; the four faces kept from earlier frames need no barrier.
   Bars to_shade;
