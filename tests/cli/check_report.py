@@ -11,7 +11,8 @@ import sys
 out = sys.argv[1]
 d = json.load(open(os.path.join(out, "report.json")))
 families = [f["name"] for f in d["families"]]
-assert families == ["fft", "grid", "fresnel", "environment", "refraction", "planar-reflection", "cube-maps"], families
+assert families == ["fft", "grid", "fresnel", "environment", "refraction", "planar-reflection", "cube-maps",
+                    "huge-time", "wind", "depth"], families
 assert d["skipped"] == [], d["skipped"]
 rows = d["rows"]
 for r in rows:
@@ -20,6 +21,8 @@ for r in rows:
         assert isinstance(r[k], t), (k, r)
     assert math.isfinite(r["error"]) and r["error"] >= 0, r
     assert math.isfinite(r["ms"]) and r["ms"] >= 0, r
+    if "x" in r:
+        assert isinstance(r["x"]["value"], (int, float)) and r["x"]["label"], r
     assert r["error_metric"] and r["reference"] and r["timing"], r
 
 by = {f: [r for r in rows if r["family"] == f] for f in families}
@@ -101,4 +104,11 @@ grid = {r["setting"]: r["error"] for r in by["grid"]}
 assert 0 < grid["spacing 4 px"] < grid["spacing 8 px"] < grid["spacing 16 px"] < 0.5, grid
 assert grid["spacing 4 px"] < 0.06, grid  # measured 0.035; the waves' direction reversed gives 0.43
 print("grid: the error grows with the spacing:", grid)
+# Stiff and extreme cases stay finite and bounded: the GPU ocean within 1e-6 of the CPU transform up to
+# t = 1e8 s and within 1e-3 at 1e12 s (where double's own ulp of omega t is 1e-4 rad), at any wind and depth.
+for r in by["huge-time"]:
+    assert r["error"] < (1e-6 if r["x"]["value"] <= 1e8 + 1 else 1e-3), r
+for r in by["wind"] + by["depth"]:
+    assert r["error"] < 1e-6, r
+print("stiff: huge times, winds and depths finite and bounded")
 print(f"report ok: {len(rows)} rows in {len(families)} families")

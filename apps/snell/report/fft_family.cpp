@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <fmt/format.h>
 
@@ -35,21 +36,23 @@ double resolved_m0(const water::Spectrum& s, const std::vector<render::CascadePl
   return m0;
 }
 
-// Relative RMS of the GPU height against the CPU reference at time t.
-double height_rel_rms(const vk::Context& ctx, const water::OceanParams& p, double t) {
+} // namespace
+
+double ocean_height_rel_rms(const vk::Context& ctx, const water::OceanParams& p, double t) {
   render::Executor executor(ctx);
   const render::Ocean ocean(ctx, executor, p, "snell report");
   const auto gpu = render::read_ocean_surface(ctx, executor, ocean, t);
   const auto ref = water::evaluate_ocean(ocean.reference_grid(), t, p.choppiness);
   double num = 0, den = 0;
+  bool finite = true;
   for (size_t i = 0; i < gpu.height.size(); ++i) {
+    finite = finite && std::isfinite(gpu.height[i]);
     num += (gpu.height[i] - ref.height[i]) * (gpu.height[i] - ref.height[i]);
     den += ref.height[i] * ref.height[i];
   }
-  return den > 0 ? std::sqrt(num / den) : 0.0;
+  if (!finite) return std::numeric_limits<double>::infinity();
+  return den > 0 ? std::sqrt(num / den) : std::sqrt(num / double(gpu.height.size()));
 }
-
-} // namespace
 
 std::vector<Row> fft_family(Context& c) {
   const std::vector<int> sizes = c.quick ? std::vector<int>{64, 256} : std::vector<int>{64, 128, 256, 512, 1024};
@@ -63,7 +66,7 @@ std::vector<Row> fft_family(Context& c) {
     water::OceanParams p = params;
     p.resolution = n;
     c.progress(fmt::format("fft: N = {}, the GPU field against the double transform", n));
-    const double rel_rms = height_rel_rms(c.device, p, 12.25);
+    const double rel_rms = ocean_height_rel_rms(c.device, p, 12.25);
     for (const int k : counts) {
       c.progress(fmt::format("fft: N = {}, {} cascade(s)", n, k));
       const Measured m = measure(c.device,

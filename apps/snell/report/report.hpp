@@ -8,6 +8,7 @@
 #include "engine/image/float_image.hpp"
 #include "engine/scene/scene.hpp"
 #include "engine/vk/context.hpp"
+#include "water/ocean_params.hpp"
 
 #include <functional>
 
@@ -27,6 +28,10 @@ struct Row {
   std::string reference;     // what it is measured against
   double ms = 0;             // the setting's cost, per `timing`
   std::string timing;        // how ms was measured
+  // A stiff or extreme case: the parameter the error is plotted against
+  // (time, wind, depth) instead of ms; x_label empty for the others.
+  double x = 0;
+  std::string x_label;
   bool is_default = false;   // the setting a scene gets by default
   bool pareto = false;       // no other row of the family is both cheaper and nearer (report_pareto.hpp)
   nlohmann::json extra = nlohmann::json::object();  // the family's other figures (mean error, max, ...)
@@ -55,6 +60,12 @@ std::vector<Row> cube_map_family(Context& c);
 std::vector<Row> fft_family(Context& c);
 std::vector<Row> environment_family(Context& c);
 std::vector<Row> grid_family(Context& c);
+// Stiff and extreme cases of the FFT ocean (stiff_fft_families.cpp).
+std::vector<Row> huge_time_family(Context& c);
+std::vector<Row> wind_family(Context& c);
+std::vector<Row> depth_family(Context& c);
+// The GPU ocean's height against the double-precision CPU transform of the same amplitudes at time t.
+double ocean_height_rel_rms(const vk::Context& ctx, const water::OceanParams& p, double t);
 
 // A bundled scene (scenes/NAME.json under SNELL_SOURCE_DIR, or next to the executable's repository) with overrides.
 scene::Scene bundled_scene(const std::string& name, const std::vector<std::string>& overrides);

@@ -30,6 +30,9 @@ const std::vector<Family>& families() {
       {"planar-reflection", "the water's planar reflection at 1/4, 1/2 and full resolution", planar_reflection_family},
       {"cube-maps", "a mirror ball's dynamic cube map: resolution x update policy, and the environment alone",
        cube_map_family},
+      {"huge-time", "stiff: the FFT ocean at t = 1 s to 1e12 s", huge_time_family},
+      {"wind", "extreme: the FFT ocean at 0.5 to 40 m/s of wind", wind_family},
+      {"depth", "extreme: the FFT ocean (TMA) in 0.1 m to 10 km of water", depth_family},
   };
   return all;
 }

@@ -4,6 +4,7 @@
 #include "engine/image/atomic_write.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 
 #include <fmt/format.h>
@@ -31,8 +32,10 @@ std::string gp_text(const std::string& s) {
   return out;
 }
 
-// Only rows with a positive cost and error can sit on log axes (the reference itself has error 0).
-bool plottable(const Row& r) { return r.ms > 0 && r.error > 0; }
+// Only rows with a positive cost (or parameter) and error can sit on log
+// axes (the reference itself has error 0).
+double x_of(const Row& r) { return r.x_label.empty() ? r.ms : r.x; }
+bool plottable(const Row& r) { return x_of(r) > 0 && r.error > 0 && std::isfinite(r.error); }
 
 } // namespace
 
@@ -45,7 +48,7 @@ nlohmann::json to_json(const Report& r) {
   j["skipped"] = nlohmann::json::array();
   for (const auto& [family, why] : r.skipped) j["skipped"].push_back({{"family", family}, {"reason", why}});
   j["rows"] = nlohmann::json::array();
-  for (const Row& row : r.rows)
+  for (const Row& row : r.rows) {
     j["rows"].push_back({{"family", row.family},
                          {"setting", row.setting},
                          {"error", row.error},
@@ -56,6 +59,8 @@ nlohmann::json to_json(const Report& r) {
                          {"default", row.is_default},
                          {"pareto", row.pareto},
                          {"extra", row.extra}});
+    if (!row.x_label.empty()) j["rows"].back()["x"] = nlohmann::json{{"value", row.x}, {"label", row.x_label}};
+  }
   return j;
 }
 
@@ -88,13 +93,16 @@ void plot_family(const std::filesystem::path& dir, const Family& f, const std::v
   for (const Row& r : all)
     if (plottable(r)) rows.push_back(r);
   if (rows.empty()) return;
-  std::string dat = "# ms error setting default pareto\n";
+  // A stiff case plots its error against the parameter pushed to the
+  // extreme; a front against cost means nothing there.
+  const bool stiff = !rows.front().x_label.empty();
+  std::string dat = fmt::format("# {} error setting default pareto\n", stiff ? rows.front().x_label : "ms");
   for (const Row& r : rows)
-    dat += fmt::format("{:.9g} {:.9g} {} {} {}\n", r.ms, r.error, quoted(r.setting), r.is_default ? 1 : 0,
+    dat += fmt::format("{:.9g} {:.9g} {} {} {}\n", x_of(r), r.error, quoted(r.setting), r.is_default ? 1 : 0,
                        r.pareto ? 1 : 0);
   // The front among the rows drawn: a reference with error 0 (off the log
   // axis) would otherwise hide it.
-  std::vector<Row> front = rows;
+  std::vector<Row> front = stiff ? std::vector<Row>{} : rows;
   mark_pareto(front);
   front.erase(std::remove_if(front.begin(), front.end(), [](const Row& r) { return !r.pareto; }), front.end());
   std::sort(front.begin(), front.end(), [](const Row& a, const Row& b) { return a.ms < b.ms; });
@@ -110,14 +118,15 @@ void plot_family(const std::filesystem::path& dir, const Family& f, const std::v
       "set grid\n"
       "set key top right\n"
       "set title '{0}: {2}'\n"
-      "set xlabel 'ms ({3})'\n"
+      "set xlabel '{3}'\n"
       "set ylabel 'error ({4})'\n"
       "plot '{1}.dat' index 0 using 1:2 with points pt 7 ps 1.2 lc rgb '#3060a0' title 'settings', \\\n"
-      "     '' index 1 using 1:2 with lines lw 2 lc rgb '#d04020' title 'Pareto front', \\\n"
+      "{5}"
       "     '' index 0 using 1:($4 > 0 ? $2 : 1/0) with points pt 6 ps 3 lw 2 lc rgb '#000000' title 'default', \\\n"
       "     '' index 0 using 1:2:3 with labels offset char 0.8,0.6 left font ',8' notitle\n",
-      gp_text(f.name), gp_text(stem.string()), gp_text(f.summary), gp_text(rows.front().timing),
-      gp_text(rows.front().error_metric));
+      gp_text(f.name), gp_text(stem.string()), gp_text(f.summary),
+      gp_text(stiff ? rows.front().x_label : "ms (" + rows.front().timing + ")"), gp_text(rows.front().error_metric),
+      front.empty() ? "" : "     '' index 1 using 1:2 with lines lw 2 lc rgb '#d04020' title 'Pareto front', \\\n");
   image::write_text_atomically(stem.string() + ".gp", gp);
   const std::string cmd = fmt::format("gnuplot '{}.gp' 2>&1", stem.string());
   if (std::system(cmd.c_str()) != 0)
