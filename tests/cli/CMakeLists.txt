@@ -157,4 +157,4 @@ add_test(NAME cli.report_quick COMMAND ${SNELL_BIN} report --quick --validate --
 set_tests_properties(cli.report_quick PROPERTIES LABELS cli ENVIRONMENT "XDG_RUNTIME_DIR=/tmp" TIMEOUT 300
                      FIXTURES_SETUP snell_report)
 add_test(NAME cli.report_quick_checks COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_report.py ${TMP}/report)
-set_tests_properties(cli.report_quick_checks PROPERTIES LABELS cli FIXTURES_REQUIRED snell_report)
+set_tests_properties(cli.report_quick_checks PROPERTIES LABELS cli FIXTURES_REQUIRED snell_report SKIP_RETURN_CODE 77)
