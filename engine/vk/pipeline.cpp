@@ -185,7 +185,21 @@ PushDescriptors& PushDescriptors::uniform_buffer(uint32_t binding, VkBuffer b, V
 
 void PushDescriptors::push(const Context& ctx, VkCommandBuffer cmd, const Pipeline& p) {
   std::vector<VkWriteDescriptorSet> writes;
-  for (auto& e : entries_) {
+  for (size_t k = 0; k < entries_.size(); ++k) {
+    const auto& e = entries_[k];
+    // Consecutive elements of one image array go in one write: lavapipe
+    // (Mesa 22.3) drops dstArrayElement in pushed writes, so one write per
+    // element put every element into element 0 and left the rest empty.
+    if (!writes.empty() && k > 0) {
+      VkWriteDescriptorSet& last = writes.back();
+      const auto& prev = entries_[k - 1];
+      if (last.pImageInfo && e.type == last.descriptorType && e.binding == last.dstBinding &&
+          e.element == last.dstArrayElement + last.descriptorCount && prev.binding == e.binding &&
+          e.index == prev.index + 1) {
+        ++last.descriptorCount;
+        continue;
+      }
+    }
     VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
     w.dstBinding = e.binding;
     w.dstArrayElement = e.element;
