@@ -25,19 +25,6 @@ namespace {
 
 using namespace snell;
 
-// Relative RMS of the GPU height against the double-precision CPU reference
-// (water/ocean_reference.hpp) for the same h0 and time: the error this speed buys.
-double height_error(const vk::Context& ctx, render::Executor& executor, const render::Ocean& ocean, double t) {
-  const auto gpu = render::read_ocean_surface(ctx, executor, ocean, t);
-  const auto ref = water::evaluate_ocean(ocean.reference_grid(), t, ocean.params().choppiness);
-  double num = 0, den = 0;
-  for (size_t i = 0; i < gpu.height.size(); ++i) {
-    num += (gpu.height[i] - ref.height[i]) * (gpu.height[i] - ref.height[i]);
-    den += ref.height[i] * ref.height[i];
-  }
-  return den > 0 ? std::sqrt(num / den) : 0.0;
-}
-
 const char* kStages[] = {"ocean_spectrum", "ocean_fft_rows", "ocean_fft_cols", "ocean_combine", "ocean_combine_copy"};
 
 nlohmann::json bench_size(const vk::Context& ctx, uint32_t n, int warmup, int runs, render::PassTimingMode mode) {
@@ -71,7 +58,7 @@ nlohmann::json bench_size(const vk::Context& ctx, uint32_t n, int warmup, int ru
     total.push_back(sum);
   }
   nlohmann::json row{{"n", n}, {"wall_ms", median(wall)}, {"gpu_total_ms", median(total)},
-                     {"height_rel_rms", height_error(ctx, executor, ocean, 123.25)}};
+                     {"height_rel_rms", render::height_rel_rms(ctx, executor, ocean, 123.25)}};
   for (auto s : kStages) row[std::string(s) + "_ms"] = median(gpu[s]);
   return row;
 }

@@ -16,4 +16,8 @@ struct CameraMatrices {
 
 CameraMatrices camera_matrices(const scene::Camera& cam, double aspect);
 
+// The reversed-Z perspective camera_matrices uses (near -> 1, far -> 0, Vulkan
+// clip space with y down): focal = 1 / tan(fov_y / 2).
+glm::dmat4 reversed_z_perspective(double focal, double aspect, double near, double far);
+
 } // namespace snell::render

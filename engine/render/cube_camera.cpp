@@ -22,13 +22,8 @@ CubeFaceCamera cube_face_camera(const glm::dvec3& centre, uint32_t face, double 
     view[c][2] = -forward[c];
   }
   view[3] = glm::dvec4(-glm::dot(right, centre), -glm::dot(up, centre), glm::dot(forward, centre), 1.0);
-  // camera_matrices' reversed-Z projection at 90 degrees and aspect 1 (x = x_v / -z_v, y = -y_v / -z_v).
-  glm::dmat4 p(0.0);
-  p[0][0] = 1.0;
-  p[1][1] = -1.0;
-  p[2][2] = near / (far - near);
-  p[2][3] = -1.0;
-  p[3][2] = near * far / (far - near);
+  // camera_matrices' projection at 90 degrees and aspect 1 (x = x_v / -z_v, y = -y_v / -z_v).
+  const glm::dmat4 p = reversed_z_perspective(1.0, 1.0, near, far);
   CubeFaceCamera out;
   out.camera.view = view;
   out.camera.proj = p;

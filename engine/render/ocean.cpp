@@ -9,11 +9,14 @@
 #include "passes/ocean_combine_pass.hpp"
 #include "passes/ocean_spectrum_pass.hpp"
 #include "water/constants.hpp"
+#include "water/ocean_reference.hpp"
 #include "water/dispersion.hpp"
 #include "water/phase.hpp"
 
 #include <algorithm>
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <cstring>
 
 namespace snell::render {
@@ -203,6 +206,18 @@ OceanSurface read_surface_images(const vk::Context& ctx, Executor& executor, gra
     out.nx[i] = q[4 * i], out.ny[i] = q[4 * i + 1], out.nz[i] = q[4 * i + 2], out.jacobian[i] = q[4 * i + 3];
   }
   return out;
+}
+
+double height_rel_rms(const vk::Context& ctx, Executor& executor, const Ocean& ocean, double t) {
+  const auto gpu = read_ocean_surface(ctx, executor, ocean, t);
+  const auto ref = water::evaluate_ocean(ocean.reference_grid(), t, ocean.params().choppiness);
+  double num = 0, den = 0;
+  for (size_t i = 0; i < gpu.height.size(); ++i) {
+    if (!std::isfinite(gpu.height[i])) return std::numeric_limits<double>::infinity();
+    num += (gpu.height[i] - ref.height[i]) * (gpu.height[i] - ref.height[i]);
+    den += ref.height[i] * ref.height[i];
+  }
+  return den > 0 ? std::sqrt(num / den) : std::sqrt(num / double(std::max<size_t>(gpu.height.size(), 1)));
 }
 
 } // namespace snell::render

@@ -121,6 +121,11 @@ struct OceanSurface {
 // through a graph transfer pass into a Readback buffer (headless; waits).
 OceanSurface read_ocean_surface(const vk::Context& ctx, Executor& executor, const Ocean& ocean, double t);
 
+// Relative RMS of the GPU height at time t against the double-precision CPU
+// transform of the same amplitudes (water/ocean_reference.hpp): +inf if the
+// GPU field is not finite, the absolute RMS for a flat sea.
+double height_rel_rms(const vk::Context& ctx, Executor& executor, const Ocean& ocean, double t);
+
 // The same for any surface producer: adds the readback to g (whose passes
 // produced `surface`, n x n, with its imports bound), submits and waits.
 OceanSurface read_surface_images(const vk::Context& ctx, Executor& executor, graph::Graph& g,

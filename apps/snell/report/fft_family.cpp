@@ -41,17 +41,7 @@ double resolved_m0(const water::Spectrum& s, const std::vector<render::CascadePl
 double ocean_height_rel_rms(const vk::Context& ctx, const water::OceanParams& p, double t) {
   render::Executor executor(ctx);
   const render::Ocean ocean(ctx, executor, p, "snell report");
-  const auto gpu = render::read_ocean_surface(ctx, executor, ocean, t);
-  const auto ref = water::evaluate_ocean(ocean.reference_grid(), t, p.choppiness);
-  double num = 0, den = 0;
-  bool finite = true;
-  for (size_t i = 0; i < gpu.height.size(); ++i) {
-    finite = finite && std::isfinite(gpu.height[i]);
-    num += (gpu.height[i] - ref.height[i]) * (gpu.height[i] - ref.height[i]);
-    den += ref.height[i] * ref.height[i];
-  }
-  if (!finite) return std::numeric_limits<double>::infinity();
-  return den > 0 ? std::sqrt(num / den) : std::sqrt(num / double(gpu.height.size()));
+  return render::height_rel_rms(ctx, executor, ocean, t);
 }
 
 std::vector<Row> fft_family(Context& c) {
