@@ -94,7 +94,11 @@ void main() {
   }
   vec3 env = reflected_environment(dir);
   // Sun: a normalised Phong lobe around dir carrying the disk's irradiance.
-  float lobe = pow(max(dot(dir, frame.sun_dir.xyz), 0.0), shininess) * (shininess + 2.0) / (2.0 * PI);
+  // pow(c, n) = exp(n ln c), with ln c = -(x + x^2/2 + ...) for x = 1 - c: one
+  // exp instead of pow's log and exp. Where the lobe is above e^-20 of its peak
+  // (n x < 20) the dropped terms change it by under 2e-3 relative; beyond, both are ~0.
+  float x = 1.0 - clamp(dot(dir, frame.sun_dir.xyz), 0.0, 1.0);
+  float lobe = exp(-shininess * x * (1.0 + 0.5 * x)) * (shininess + 2.0) / (2.0 * PI);
   vec3 sun = frame.sun_color.rgb * frame.sun_dir.w * solid_angle * lobe;
   vec3 reflected = env + sun;
   if (kLocalReflection) {
