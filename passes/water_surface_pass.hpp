@@ -29,6 +29,7 @@ struct WaterComposite {
   float reflection_ripple = 0.0f;
   bool refraction = false;
   float refraction_ripple = 0.0f;
+  bool foam = false;  // water.foam.enabled on a surface whose Jacobian can fold
 };
 
 // The targets given to add(), exactly those the pass was built with.

@@ -42,6 +42,10 @@ layout(binding = 6) uniform sampler2D local_reflection;
 layout(constant_id = 9) const bool kRefraction = false;
 layout(constant_id = 10) const float kRefractionRipple = 0.03;
 layout(binding = 7) uniform sampler2D refraction_tex;  // rgb radiance, a: distance from the camera (m)
+// Foam where the surface folds (water.foam): the Jacobian of the displacement,
+// summed over the cascades as 1 + sum (J_i - 1), below frame.foam.w.
+layout(constant_id = 11) const bool kFoam = false;
+const float kFoamRamp = 0.1;  // from no foam at the threshold to full foam this far below it
 const float kNothingBelow = 0.5e6;                      // water_views.hpp kNothing / 2
 
 vec3 reflected_environment(vec3 dir) {
@@ -66,7 +70,9 @@ layout(location = 0) out vec4 radiance;
 // one sun lobe keeps CPU drivers, which run both sides of a divergent branch,
 // from paying for two of each.
 void main() {
-  vec3 n = surface_normal(base_xz);
+  const vec3 slope_fold = surface_slope_fold(base_xz);  // one fetch per cascade for both
+  vec3 n = slope_normal(slope_fold.xy);
+  const vec3 n_up = n;  // the surface's upward normal, for the foam
   vec3 v = normalize(view.camera_pos.xyz - world_pos);
   vec3 refr = frame.water_color.rgb;
   const float shininess = 1200.0;
@@ -116,5 +122,14 @@ void main() {
     vec3 t = (below.a < kNothingBelow ? local_weight : 0.0) * exp(-frame.water_absorption.rgb * d);
     refr = below.rgb * t + refr * (1.0 - t);
   }
-  radiance = vec4((1.0 - w) * refr + w * reflected, 1.0);
+  vec3 result = (1.0 - w) * refr + w * reflected;
+  if (kFoam) {
+    const float foam = clamp((frame.foam.w - (1.0 + slope_fold.z)) / kFoamRamp, 0.0, 1.0);
+    // A Lambertian white: albedo times the mean sky radiance, plus the sun's irradiance on it.
+    const float sun_cos = max(dot(n_up, frame.sun_dir.xyz), 0.0);
+    const vec3 foam_light = frame.foam.rgb + frame.water_absorption.w / PI * frame.sun_color.rgb * frame.sun_dir.w *
+                                                 solid_angle * sun_cos;
+    result = mix(result, foam_light, foam);
+  }
+  radiance = vec4(result, 1.0);
 }

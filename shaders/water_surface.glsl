@@ -38,19 +38,24 @@ vec3 surface_displacement(vec2 p) {
 #endif
 
 #ifdef SNELL_SURFACE_NORMALS
-// Slope (n.xz / n.y) of one cascade; the cascades' slopes add.
-vec2 cascade_slope(int i, sampler2D tex, vec2 p) {
-  vec3 n = textureLod(tex, cascade_uv(i, p), 0.0).xyz;  // one mip level: exact, no derivatives
-  return n.xz / max(n.y, 1e-3) * cascade_weight(i, p);
+// One fetch of a cascade's normal image: xy its slope (n.xz / n.y), z its
+// Jacobian's departure from 1 (the image's w), both faded as its displacement is.
+vec3 cascade_slope_fold(int i, sampler2D tex, vec2 p) {
+  vec4 n = textureLod(tex, cascade_uv(i, p), 0.0);  // one mip level: exact, no derivatives
+  return vec3(n.xz / max(n.y, 1e-3), n.w - 1.0) * cascade_weight(i, p);
 }
-vec3 surface_normal(vec2 p) {
+// Sum over the cascades: xy the slope (slopes add), z the Jacobian's
+// departure from 1 (J = 1 + sum (J_i - 1)). A shader that ignores z pays nothing for it.
+vec3 surface_slope_fold(vec2 p) {
   const int count = kCascades;
-  vec2 s = cascade_slope(0, normal_tex[0], p);
-  if (count > 1) s += cascade_slope(1, normal_tex[1], p);
-  if (count > 2) s += cascade_slope(2, normal_tex[2], p);
-  if (count > 3) s += cascade_slope(3, normal_tex[3], p);
-  return normalize(vec3(s.x, 1.0, s.y));
+  vec3 s = cascade_slope_fold(0, normal_tex[0], p);
+  if (count > 1) s += cascade_slope_fold(1, normal_tex[1], p);
+  if (count > 2) s += cascade_slope_fold(2, normal_tex[2], p);
+  if (count > 3) s += cascade_slope_fold(3, normal_tex[3], p);
+  return s;
 }
+vec3 slope_normal(vec2 s) { return normalize(vec3(s.x, 1.0, s.y)); }
+vec3 surface_normal(vec2 p) { return slope_normal(surface_slope_fold(p).xy); }
 #endif
 
 #endif

@@ -46,13 +46,18 @@ WaterModule::WaterModule(const vk::Context& ctx, Executor& executor, const scene
   const uint32_t cascades = fft ? uint32_t(oceans_.size()) : 1u;
   grid_pass_ = std::make_unique<passes::WaterGridPass>(ctx, cascades, fft);
   const passes::FresnelChoice fresnel = scene_fresnel(scene_.techniques);
-  surface_pass_ =
-      std::make_unique<passes::WaterSurfacePass>(ctx, cascades, fft, fresnel, uint32_t(scene_.environment.parameterization), samples,
-                                                 passes::WaterComposite{reflection, float(scene_.water.reflection_ripple),
-                                                                        refraction, float(scene_.water.refraction_ripple)});
-  if (cube_faces)
+  // Foam needs a surface that can fold: the FFT ocean with choppiness, or Gerstner waves.
+  const bool foam = scene_.water.foam_enabled && ((fft && scene_.water.choppiness > 0) || gerstner_);
+  surface_pass_ = std::make_unique<passes::WaterSurfacePass>(
+      ctx, cascades, fft, fresnel, uint32_t(scene_.environment.parameterization), samples,
+      passes::WaterComposite{reflection, float(scene_.water.reflection_ripple), refraction,
+                             float(scene_.water.refraction_ripple), foam});
+  if (cube_faces) {
+    passes::WaterComposite face;
+    face.foam = foam;
     face_surface_pass_ = std::make_unique<passes::WaterSurfacePass>(
-        ctx, cascades, fft, fresnel, uint32_t(scene_.environment.parameterization), VK_SAMPLE_COUNT_1_BIT);
+        ctx, cascades, fft, fresnel, uint32_t(scene_.environment.parameterization), VK_SAMPLE_COUNT_1_BIT, face);
+  }
   grid_ = make_grid_mesh(uint32_t(scene_.render.width), uint32_t(scene_.render.height));
 }
 

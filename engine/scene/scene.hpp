@@ -89,6 +89,12 @@ struct Water {
   // Beer-Lambert absorption per metre of water for R, G, B: pure water at
   // 650, 550 and 450 nm (Pope & Fry 1997, Applied Optics 36(33)).
   glm::dvec3 absorption{0.340, 0.0565, 0.00922};
+  // Foam where the surface folds: the Jacobian J of the displacement (the FFT
+  // ocean's and Gerstner waves'; 1 for sums of sines) below `foam_jacobian`,
+  // fully foamed 0.1 below it, shaded as a diffuse white of `foam_albedo`.
+  bool foam_enabled = true;
+  double foam_jacobian = 0.72;
+  double foam_albedo = 0.8;
 };
 
 // What an object is made of (the glass and transparency fields are parsed and

@@ -351,6 +351,11 @@ std::vector<Field<Scene>> build_scene_fields() {
           "refraction: lookup offset (fraction of the screen) per unit of surface slope"),
       row("water.absorption", &S::water, &W::absorption, per_channel(0, 100),
           "Beer-Lambert absorption per metre of water for R, G, B (default: pure water, Pope & Fry 1997)"),
+      row("water.foam.enabled", &S::water, &W::foam_enabled, boolean(),
+          "foam where the surface folds (the FFT ocean's and Gerstner waves' Jacobian; sines have none)"),
+      row("water.foam.jacobian", &S::water, &W::foam_jacobian, closed(-1, 2),
+          "foam starts where the Jacobian J falls below this, and covers fully 0.1 below it"),
+      row("water.foam.albedo", &S::water, &W::foam_albedo, closed(0, 1), "foam's diffuse albedo"),
 
       enum_row("techniques.fresnel", &S::techniques, &T::fresnel, kFresnels,
                "reflectance of the water from above and of glass from outside: schlick, exact (Fresnel "
