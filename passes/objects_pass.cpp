@@ -40,7 +40,7 @@ ObjectsPass::ObjectsPass(const vk::Context& ctx, Stage stage, const FresnelChoic
                          VkSampleCountFlagBits samples, const std::vector<ObjectPipelineKey>& keys,
                          uint32_t output, bool double_refraction, bool dynamic_cubes)
     : ctx_(ctx), stage_(stage), cull_front_(output == SNELL_OUTPUT_BACK_FACES), double_(double_refraction),
-      cubes_(dynamic_cubes) {
+      cubes_(dynamic_cubes), backdrop_(stage == Stage::Glass) {
   for (const ObjectPipelineKey& key : keys) {
     const auto [kind, alpha] = key;
     const bool blended = alpha == SNELL_ALPHA_BLEND || alpha == SNELL_ALPHA_ADDITIVE;
@@ -65,7 +65,8 @@ ObjectsPass::ObjectsPass(const vk::Context& ctx, Stage stage, const FresnelChoic
                   {SNELL_NORMAL_MAP_BINDING, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, fs},
                   {SNELL_OCCLUSION_BINDING, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, fs},
                   {SNELL_EMISSIVE_BINDING, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, fs},
-                  {SNELL_GLASS_BACK_BINDING, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, fs}};
+                  {SNELL_GLASS_BACK_BINDING, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, fs},
+                  {SNELL_BACKDROP_BINDING, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, fs}};
     // Vertex input, not pulling: the fixed-function fetch is the fast path
     // on GPUs, every mesh (analytic or glTF, repacked after its accessors
     // are checked) has this one layout, and on lavapipe the fetch compiles
@@ -93,7 +94,8 @@ ObjectsPass::ObjectsPass(const vk::Context& ctx, Stage stage, const FresnelChoic
     d.dynamic_front_face = true;  // mirrored views reverse the winding
     d.specialization = {uint32_t(fresnel.model), env_param, uint32_t(kind), uint32_t(alpha), output,
                         double_refraction ? 1u : 0u, dynamic_cubes ? 1u : 0u, std::bit_cast<uint32_t>(fresnel.cg_bias),
-                        std::bit_cast<uint32_t>(fresnel.cg_scale), std::bit_cast<uint32_t>(fresnel.cg_power)};
+                        std::bit_cast<uint32_t>(fresnel.cg_scale), std::bit_cast<uint32_t>(fresnel.cg_power),
+                        backdrop_ ? 1u : 0u};
     pipelines_.emplace_back(key, vk::make_graphics_pipeline(ctx, fmt::format("objects kind {} alpha {}", kind, alpha), d));
   }
 }
@@ -119,6 +121,8 @@ void ObjectsPass::push(const graph::PassResources& r, VkCommandBuffer cmd, const
       // Without double refraction the white stand-in, which the shader never reads there.
       .sampled(SNELL_GLASS_BACK_BINDING, r.view(double_ && o.glass_back ? *o.glass_back : o.textures.at(0)),
                in.linear_clamp)
+      // Likewise outside objects_glass.
+      .sampled(SNELL_BACKDROP_BINDING, r.view(backdrop_ && o.backdrop ? *o.backdrop : o.textures.at(0)), in.linear_clamp)
       .push(ctx_, cmd, pipelines_.front().second);  // one layout for every pipeline
 }
 
@@ -142,7 +146,7 @@ void ObjectsPass::draw(const graph::PassResources& r, VkCommandBuffer cmd, const
       push(r, cmd, in, view, o, pushed = dr);
     vkCmdDrawIndexed(cmd, dr.index_count, 1, dr.first_index, dr.vertex_offset, dr.object);
   };
-  if (stage_ == Stage::Opaque) {
+  if (stage_ != Stage::Blend) {
     // Grouped by pipeline: order does not matter under a depth test with writes.
     for (const auto& [key, pipeline] : pipelines_)
       for (const ObjectDraw& dr : draws)
@@ -163,15 +167,21 @@ ObjectsPass::Output ObjectsPass::add(graph::Graph& g, const SceneInputs& in, con
                                      const ObjectInputs& o, const std::vector<ObjectDraw>& draws,
                                      graph::ImageHandle hdr, graph::ImageHandle depth,
                                      std::optional<graph::ImageHandle> resolve_into) const {
-  const bool opaque = stage_ == Stage::Opaque;
-  auto pass = g.add_pass(opaque ? "objects_opaque" : "objects_blend", graph::QueueType::Graphics);
+  const bool opaque = stage_ == Stage::Opaque, glass = stage_ == Stage::Glass;
+  if (glass && !o.backdrop) fail(ErrorKind::Internal, "objects_glass: no glass_backdrop given");
+  auto pass = g.add_pass(opaque ? "objects_opaque" : glass ? "objects_glass" : "objects_blend", graph::QueueType::Graphics);
   read_objects(pass, in, view, o);
   if (double_) pass.read(o.inner, Access::VertexBuffer);
   if (double_ && o.glass_back) pass.read(*o.glass_back, Access::SampledFragment);
   if (cubes_)
     for (const auto& c : o.cubes) pass.read(c, Access::SampledFragment);
+  if (glass) pass.read(*o.backdrop, Access::SampledFragment);
   std::optional<graph::ImageHandle> resolved;
-  if (opaque) {
+  if (glass) {  // over the frame: loads both
+    pass.read(depth, Access::DepthStencilWrite);
+    hdr = pass.write(hdr, Access::ColorAttachmentReadWrite);
+    depth = pass.write(depth, Access::DepthStencilWrite);
+  } else if (opaque) {
     hdr = pass.write(hdr, Access::ColorAttachmentWrite);
     depth = pass.write(depth, Access::DepthStencilWrite);
   } else {
@@ -179,9 +189,13 @@ ObjectsPass::Output ObjectsPass::add(graph::Graph& g, const SceneInputs& in, con
     hdr = pass.write(hdr, Access::ColorAttachmentReadWrite);
     if (resolve_into) resolved = pass.write(*resolve_into, Access::ResolveWrite);
   }
-  pass.execute([this, in, view, o, draws, hdr, depth, resolved, opaque](const graph::PassResources& r,
-                                                                          VkCommandBuffer cmd) {
-    if (opaque) {
+  pass.execute([this, in, view, o, draws, hdr, depth, resolved, opaque, glass](const graph::PassResources& r,
+                                                                                 VkCommandBuffer cmd) {
+    if (glass) {
+      const auto z = r.attachment_use(depth);
+      begin_rendering(cmd, view.width, view.height, {r.view(hdr), VK_ATTACHMENT_LOAD_OP_LOAD, {}},
+                      {r.view(depth), VK_ATTACHMENT_LOAD_OP_LOAD, 0.0f, z.store()});
+    } else if (opaque) {
       const auto c = r.attachment_use(hdr), z = r.attachment_use(depth);
       // Where no object is, a later pass (water, background) writes: colour need not be cleared.
       begin_rendering(cmd, view.width, view.height, {r.view(hdr), c.load(VK_ATTACHMENT_LOAD_OP_DONT_CARE), {}},

@@ -18,6 +18,10 @@
 // - glass_back (techniques.refraction double) draws the glass objects' back
 //   faces before objects_opaque: their outward normal and distance, which the
 //   glass then refracts out of (Wyman 2005).
+// - objects_glass (techniques.screen_refraction) draws the glass after the
+//   background, over the frame, depth-tested and writing depth, refracting
+//   the frame as it stood before it (ObjectInputs::backdrop,
+//   passes/glass_backdrop_pass.hpp); objects_opaque then leaves the glass out.
 // All three read the frame and view constants, the environment cube and map, the
 // prefiltered cube, the BRDF table, the IBL constants, the textures, the
 // objects buffer, the vertex and index buffers.
@@ -40,6 +44,7 @@ struct ObjectInputs {
   graph::BufferHandle indices;   // uint32 triangle lists
   graph::BufferHandle inner;     // float per vertex: d_N (vertex input binding 1; 0 but for double-refracting glass)
   std::optional<graph::ImageHandle> glass_back;  // techniques.refraction double: the glass_back pass's target
+  std::optional<graph::ImageHandle> backdrop;    // objects_glass: the glass_backdrop pass's target
   graph::BufferHandle ibl;       // gpu::IblUniforms
   graph::ImageHandle prefiltered;
   graph::ImageHandle brdf_lut;
@@ -75,7 +80,8 @@ struct ObjectDraw {
 
 class ObjectsPass {
 public:
-  enum class Stage { Opaque, Blend };
+  // Glass: objects_glass, opaque pipelines drawn over the frame (it loads colour and depth).
+  enum class Stage { Opaque, Blend, Glass };
   // fresnel: techniques.fresnel, for metals (Schlick with the seed's R0, the
   // exact conductor Fresnel, or for cg Schlick's form) and for glass seen from
   // outside (as the water's; from inside it is exact, with total internal
@@ -86,7 +92,8 @@ public:
   // ObjectInputs::glass_back (techniques.refraction double). dynamic_cubes:
   // draws with a cube (ObjectDraw::cube) bind and read it, which only the
   // camera's own passes do (the cube faces, the water's views and glass_back
-  // see every object in the environment).
+  // see every object in the environment). Stage Glass: the glass refracts
+  // ObjectInputs::backdrop in screen space (kScreenRefraction).
   ObjectsPass(const vk::Context& ctx, Stage stage, const FresnelChoice& fresnel, uint32_t env_param, VkSampleCountFlagBits samples,
               const std::vector<ObjectPipelineKey>& keys, uint32_t output = 0, bool double_refraction = false,
               bool dynamic_cubes = false);
@@ -95,6 +102,7 @@ public:
   };
   // Opaque: writes hdr and depth. Blend: tests depth, blends into hdr, and
   // resolves into resolve_into when given (the returned hdr is then that).
+  // Glass: loads hdr and depth, draws over them and writes both.
   Output add(graph::Graph& g, const SceneInputs& in, const ViewInputs& view, const ObjectInputs& objects,
              const std::vector<ObjectDraw>& draws, graph::ImageHandle hdr, graph::ImageHandle depth,
              std::optional<graph::ImageHandle> resolve_into = {}) const;
@@ -120,6 +128,7 @@ private:
   bool cull_front_ = false;  // glass_back
   bool double_ = false;      // reads ObjectInputs::glass_back
   bool cubes_ = false;       // reads ObjectInputs::cubes
+  bool backdrop_ = false;    // objects_glass: reads ObjectInputs::backdrop
   std::vector<std::pair<ObjectPipelineKey, vk::Pipeline>> pipelines_;
 };
 

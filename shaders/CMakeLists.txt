@@ -11,6 +11,7 @@ snell_add_shaders(TARGET snell_shaders SOURCES
   fft_rows.comp fft_cols.comp
   fft_rows_1f.comp fft_cols_1f.comp
   env_prefilter.comp
-  object.vert object_inner.vert object.frag)
+  object.vert object_inner.vert object.frag
+  glass_backdrop.frag)
 add_library(snell_shader_headers INTERFACE)
 target_include_directories(snell_shader_headers INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -55,6 +55,11 @@ layout(constant_id = 6) const bool kDynamicCubes = false;
 layout(constant_id = 7) const float kCgBias = 0.02;
 layout(constant_id = 8) const float kCgScale = 0.98;
 layout(constant_id = 9) const float kCgPower = 5.0;
+// techniques.screen_refraction (objects_glass): the refracted ray is followed
+// through the frame as it stood before the glass (the backdrop: rgb radiance,
+// a the distance from the camera of what is drawn there, 0 = nothing).
+layout(constant_id = 10) const bool kScreenRefraction = false;
+layout(binding = SNELL_BACKDROP_BINDING) uniform sampler2D backdrop;
 
 // Glass's reflectance at cos_v = n.v, from outside per techniques.fresnel
 // (Schlick with F0 = ((n - 1) / (n + 1))^2, exact, or cg); from inside
@@ -103,6 +108,56 @@ vec3 mirrored(vec3 dir, bool own) {
   return textureLod(env_map, env_param_uv(kEnvParam, normalize(dir)), 0.0).rgb * frame.env.x + sun_disk(dir);
 }
 
+// The world point drawn at backdrop texel c, or none (w = 0) where only the environment is.
+vec4 backdrop_point(ivec2 c, out vec3 rgb) {
+  const vec4 b = texelFetch(backdrop, c, 0);
+  rgb = b.rgb;
+  if (b.a <= 0.0) return vec4(0.0);
+  const vec4 w = view.inv_view_proj * vec4((vec2(c) + 0.5) * view.viewport.zw * 2.0 - 1.0, b.a, 1.0);
+  return vec4(w.xyz / w.w, b.a);
+}
+
+// The light arriving at p along the unit direction d, p a point of the glass
+// (this pixel's surface point, or where the ray leaves the glass): with
+// kScreenRefraction what the backdrop shows where the ray meets it, else the
+// environment (seen_along). The ray is followed by fixed-point iteration:
+// guess how far along it the backdrop lies (t; the first guess what is
+// behind this pixel), project that point, and take the projection of the
+// point drawn there onto the ray as the next guess, `steps` times. A point
+// that lies in front of the glass (nearer the camera than this pixel's
+// glass, or behind p along d) is an occluder, not what the ray meets: it is
+// rejected, and so are rays that leave the screen or reach the environment,
+// which then give the environment itself. So an object in front of the glass
+// never appears in it. t: in, a guess (<= 0: none); out, the distance whose
+// projection gave the result (0: the environment). With dispersion the middle
+// channel iterates and the others look once from its t, so that channels
+// with one index are the same lookup (dispersion 0 and a dispersion too small
+// to change an index render alike).
+vec3 arriving(vec3 p, vec3 d, bool own, inout float t, int steps) {
+  if (!kScreenRefraction) return seen_along(d, own);
+  vec3 seen;
+  if (t <= 0.0) {
+    const vec4 here = backdrop_point(ivec2(gl_FragCoord.xy), seen);
+    t = here.w > 0.0 ? max(dot(here.xyz - p, d), 0.0) : length(view.camera_pos.xyz - world_pos);
+  }
+  for (int i = 0; i < steps; ++i) {
+    const vec4 clip = view.view_proj * vec4(p + t * d, 1.0);
+    const vec2 uv = clip.xy / clip.w * 0.5 + 0.5;
+    if (clip.w <= 0.0 || any(lessThan(uv, vec2(0.0))) || any(greaterThanEqual(uv, vec2(1.0)))) break;
+    const vec4 s = backdrop_point(ivec2(uv * view.viewport.xy), seen);
+    // Reversed Z: a larger depth is nearer the camera than this pixel's glass.
+    if (s.w <= 0.0 || s.w > gl_FragCoord.z || dot(s.xyz - p, d) <= 0.0) break;
+    if (i == steps - 1) return seen;  // t stays the distance that found it
+    t = dot(s.xyz - p, d);
+  }
+  t = 0.0;
+  return seen_along(d, own);
+}
+vec3 arriving(vec3 p, vec3 d, bool own) {
+  float t = 0.0;
+  return arriving(p, d, own, t, 3);
+}
+
 // Glass, techniques.refraction single: refracted once at the surface (from
 // outside, or out of it when `inside`), the environment looked up along the
 // refracted ray, one index per channel with dispersion, attenuated by the
@@ -110,18 +165,24 @@ vec3 mirrored(vec3 dir, bool own) {
 // unbent; past the critical angle the light reflects instead.
 vec3 refracted_once(ObjectGpu o, vec3 n, vec3 v, vec3 r, bool inside) {
   const bool own = own_cube(o);
-  if (o.glass.w < 0.0) return seen_along(-v, own);
+  if (o.glass.w < 0.0) return arriving(world_pos, -v, own);
   const vec3 absorb = exp(-o.glass.rgb * o.ior_k.w);  // over the material's thickness
   const float ior = o.ior_n.w, s = o.glass.w;
   if (s == 0.0) {
     vec3 t = refract(-v, n, inside ? ior : 1.0 / ior);
-    return seen_along(dot(t, t) > 0.0 ? t : r, own) * absorb;
+    return (dot(t, t) > 0.0 ? arriving(world_pos, t, own) : seen_along(r, own)) * absorb;
   }
   const vec3 iors = vec3(ior - s, ior, ior + s);
   vec3 c;
-  for (int k = 0; k < 3; ++k) {
+  float along = 0.0;  // the middle channel's, first: the others step once from it
+  for (int j = 0; j < 3; ++j) {
+    const int k = (j + 1) % 3;
     vec3 t = refract(-v, n, inside ? iors[k] : 1.0 / iors[k]);
-    c[k] = seen_along(dot(t, t) > 0.0 ? t : r, own)[k];
+    float tk = along;
+    // Where the middle channel's ray reached the environment, the others' do.
+    const bool look = dot(t, t) > 0.0 && (j == 0 || along > 0.0);
+    c[k] = (look ? arriving(world_pos, t, own, tk, j == 0 ? 3 : 1) : seen_along(dot(t, t) > 0.0 ? t : r, own))[k];
+    if (j == 0) along = tk;
   }
   return c * absorb;
 }
@@ -137,13 +198,15 @@ vec3 refracted_once(ObjectGpu o, vec3 n, vec3 v, vec3 r, bool inside) {
 vec3 refracted_twice(ObjectGpu o, vec3 n, vec3 v, vec3 r) {
   const float ior = o.ior_n.w, s = o.glass.w;
   const bool own = own_cube(o);
-  if (s < 0.0) return seen_along(-v, own);  // thin wall
+  if (s < 0.0) return arriving(world_pos, -v, own);  // thin wall
   const vec4 here = texelFetch(glass_back, ivec2(gl_FragCoord.xy), 0);
   const float d_v = here.a > 0.0 ? max(here.a - length(view.camera_pos.xyz - world_pos), 0.0) : inner;
   const float cos_i = clamp(dot(n, v), 0.0, 1.0), theta_i = acos(cos_i);
   vec3 c;
   const int channels = s == 0.0 ? 1 : 3;
-  for (int k = 0; k < channels; ++k) {
+  float along = 0.0;  // the middle channel's, first: the others step once from it
+  for (int j = 0; j < channels; ++j) {
+    const int k = (j + 1) % 3;
     const float nk = ior + float(k - 1) * s * float(channels == 3 ? 1 : 0);
     const vec3 t1 = refract(-v, n, 1.0 / nk);  // into the denser glass: always refracts
     const float theta_t = acos(clamp(-dot(n, t1), 0.0, 1.0));
@@ -159,7 +222,12 @@ vec3 refracted_twice(ObjectGpu o, vec3 n, vec3 v, vec3 r) {
     const bool tir = dot(t2, t2) == 0.0;
     const vec3 out_dir = tir ? reflect(t1, -n2) : t2;
     const float w2 = tir ? 1.0 : 1.0 - fresnel_exact(clamp(dot(n2, t1), 0.0, 1.0), nk);
-    const vec3 l = seen_along(normalize(out_dir), own) * w2 * exp(-o.glass.rgb * d);
+    const vec3 exit = world_pos + d * t1;
+    float tk = along;
+    const bool look = !tir && (j == 0 || along > 0.0);  // as in refracted_once
+    const vec3 l = (look ? arriving(exit, normalize(out_dir), own, tk, j == 0 ? 3 : 1) : seen_along(normalize(out_dir), own)) *
+                   w2 * exp(-o.glass.rgb * d);
+    if (j == 0) along = tk;
     if (channels == 1) return l;
     c[k] = l[k];
   }

@@ -50,6 +50,9 @@ vk::Buffer host_buffer(const vk::Context& ctx, const std::vector<T>& data, VkBuf
   return b;
 }
 
+// Drawn by objects_glass under techniques.screen_refraction: every glass part that is not blended.
+bool is_screen_glass(const passes::ObjectDraw& d) { return d.key.first == SNELL_MAT_GLASS; }
+
 } // namespace
 
 vk::Image prefilter_environment(const vk::Context& ctx, Executor& executor, const vk::Image& environment,
@@ -218,12 +221,23 @@ ObjectsModule::ObjectsModule(const vk::Context& ctx, Executor& executor, const s
   const auto param = uint32_t(scene.environment.parameterization);
   // The opaque pass runs even with no opaque objects: it clears the depth the
   // blended ones test against (one pipeline, no draws).
-  auto opaque_keys = keys_of(opaque_draws_);
+  // techniques.screen_refraction: the glass in a pass of its own after the
+  // background, when there is something besides it to refract.
+  std::vector<passes::ObjectDraw> glass, others;
+  for (const auto& d : opaque_draws_) (is_screen_glass(d) ? glass : others).push_back(d);
+  const bool screen = tq.screen_refraction && samples == VK_SAMPLE_COUNT_1_BIT && !glass.empty() &&
+                      (!others.empty() || scene.water.enabled);
+  auto opaque_keys = keys_of(screen ? others : opaque_draws_);
   if (opaque_keys.empty()) opaque_keys.push_back({SNELL_MAT_OPAQUE, SNELL_ALPHA_OPAQUE});
   const bool twice = !glass_draws_.empty();
   const bool dynamic = cubes > 0;
   opaque_pass_ = std::make_unique<passes::ObjectsPass>(ctx, Stage::Opaque, fresnel, param, samples, opaque_keys,
                                                        SNELL_OUTPUT_RADIANCE, twice, dynamic);
+  if (screen) {
+    screen_glass_pass_ = std::make_unique<passes::ObjectsPass>(ctx, Stage::Glass, fresnel, param, samples, keys_of(glass),
+                                                               SNELL_OUTPUT_RADIANCE, twice, dynamic);
+    backdrop_pass_ = std::make_unique<passes::GlassBackdropPass>(ctx);
+  }
   if (twice)  // the back faces' normal and distance, single-sample, for the glass to refract out of
     glass_back_pass_ = std::make_unique<passes::ObjectsPass>(ctx, Stage::Opaque, fresnel, param, VK_SAMPLE_COUNT_1_BIT,
                                                              keys_of(glass_draws_), SNELL_OUTPUT_BACK_FACES);
@@ -284,10 +298,25 @@ ObjectsModule::Output ObjectsModule::add_opaque(graph::Graph& g, const passes::S
   // Front to back, so that the depth test rejects hidden pixels before they are shaded.
   std::vector<passes::ObjectDraw> ordered;
   const auto order = objects::back_to_front(opaque_centres_, eye);
-  for (auto it = order.rbegin(); it != order.rend(); ++it) ordered.push_back(opaque_draws_[*it]);
+  for (auto it = order.rbegin(); it != order.rend(); ++it)
+    if (!screen_glass_pass_ || !is_screen_glass(opaque_draws_[*it])) ordered.push_back(opaque_draws_[*it]);
   if (glass_back_pass_)  // techniques.refraction double: the glass's back faces first
     inputs.glass_back = glass_back_pass_->add_offscreen(g, "glass_back", 0.0f, in, view, inputs, glass_draws_);
   const auto out = opaque_pass_->add(g, in, view, inputs, ordered, hdr, depth);
+  return {out.hdr, out.depth, std::move(inputs)};
+}
+
+ObjectsModule::Output ObjectsModule::add_screen_glass(graph::Graph& g, const passes::SceneInputs& in,
+                                                      const passes::ViewInputs& view, const glm::dvec3& eye,
+                                                      passes::ObjectInputs inputs, graph::ImageHandle hdr,
+                                                      graph::ImageHandle depth) const {
+  if (!screen_glass_pass_) fail(ErrorKind::Internal, "objects_glass: the objects were built without it");
+  inputs.backdrop = backdrop_pass_->add(g, view, hdr, depth);
+  std::vector<passes::ObjectDraw> ordered;  // front to back, as add_opaque
+  const auto order = objects::back_to_front(opaque_centres_, eye);
+  for (auto it = order.rbegin(); it != order.rend(); ++it)
+    if (is_screen_glass(opaque_draws_[*it])) ordered.push_back(opaque_draws_[*it]);
+  const auto out = screen_glass_pass_->add(g, in, view, inputs, ordered, hdr, depth);
   return {out.hdr, out.depth, std::move(inputs)};
 }
 

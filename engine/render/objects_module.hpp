@@ -11,6 +11,7 @@
 #include "engine/scene/scene.hpp"
 #include "engine/vk/memory.hpp"
 #include "engine/gltf/gltf_model.hpp"
+#include "passes/glass_backdrop_pass.hpp"
 #include "passes/objects_pass.hpp"
 
 #include <limits>
@@ -52,6 +53,17 @@ public:
                        const glm::dvec3& eye, const glm::dmat4& view_proj, const passes::ObjectInputs& inputs,
                        uint32_t without, graph::ImageHandle hdr, graph::ImageHandle depth) const;
   bool has_blended() const { return !blend_draws_.empty(); }
+  // techniques.screen_refraction applies: a single-sample scene with glass
+  // and something else for it to refract (another object that is not
+  // blended, or water). add_opaque then leaves the glass out.
+  bool has_screen_glass() const { return screen_glass_pass_ != nullptr; }
+  // The glass over the frame (after the background, before the blended
+  // objects): glass_backdrop copies the frame, then objects_glass draws the
+  // glass front to back from `eye`, refracting that copy. `inputs`: as
+  // add_opaque returned them.
+  Output add_screen_glass(graph::Graph& g, const passes::SceneInputs& in, const passes::ViewInputs& view,
+                          const glm::dvec3& eye, passes::ObjectInputs inputs, graph::ImageHandle hdr,
+                          graph::ImageHandle depth) const;
   // The blended objects over everything, back to front from `eye`, testing
   // depth and reading what add_opaque imported (Output::inputs); resolves
   // into resolve_into when given. Returns the final HDR image.
@@ -97,6 +109,9 @@ private:
   // techniques.refraction double: the closed glass volumes and their back-face pass.
   std::unique_ptr<passes::ObjectsPass> glass_back_pass_;
   std::vector<passes::ObjectDraw> glass_draws_;  // in any order: glass_back tests and writes depth
+  // techniques.screen_refraction: the glass's own pass and the copy it refracts.
+  std::unique_ptr<passes::ObjectsPass> screen_glass_pass_;
+  std::unique_ptr<passes::GlassBackdropPass> backdrop_pass_;
   // The water's views, by WaterViewKind, each only when draws() says so.
   std::unique_ptr<passes::ObjectsPass> water_view_passes_[2];
   std::unique_ptr<passes::ObjectsPass> cube_face_pass_;  // objects.N.cube_map: the other objects in its faces

@@ -228,7 +228,11 @@ FrameGraph Renderer::build_frame(double t, bool capture, const std::optional<Dis
   const bool blended = objects_ && objects_->has_blended();
   const auto resolve = [&](bool last) { return msaa && last ? std::optional(hdr) : std::nullopt; };
   if (target) {
-    const auto behind = background_pass_->add_behind(g, in, vin, *target, *depth, resolve(!blended));
+    auto behind = background_pass_->add_behind(g, in, vin, *target, *depth, resolve(!blended));
+    if (objects_ && objects_->has_screen_glass()) {  // single-sample: nothing to resolve
+      auto o = objects_->add_screen_glass(g, in, vin, view.camera.position, object_inputs, behind, *depth);
+      behind = o.hdr, depth = o.depth;
+    }
     hdr = blended ? objects_->add_blended(g, in, vin, view.camera.position, object_inputs, behind, *depth, resolve(true)) : behind;
   } else {
     hdr = background_pass_->add(g, in, vin, hdr);

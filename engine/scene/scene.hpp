@@ -163,6 +163,12 @@ struct Techniques {
   // engine/trace, for scenes of analytic shapes in an environment).
   enum class Refraction { Single, Double, Reference } refraction = Refraction::Single;
   int reference_samples = 3;  // reference: samples per pixel side (a box filter over n x n)
+  // Glass refracts what is drawn behind it (the other objects, the water) as
+  // well as the environment: the refracted ray is followed in screen space
+  // through a copy of the frame before the glass, rejecting what lies in
+  // front of the glass (passes/glass_backdrop_pass.hpp). Single-sample
+  // frames with glass and something else to see only.
+  bool screen_refraction = true;
 };
 
 struct Render {

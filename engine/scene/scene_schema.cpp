@@ -370,6 +370,9 @@ std::vector<Field<Scene>> build_scene_fields() {
                "analytic glass, mirrors and smooth metals in an environment, no water)"),
       row("techniques.reference.samples", &S::techniques, &T::reference_samples, integer(1, 8),
           "reference: samples per pixel side (n x n per pixel, box filter)"),
+      row("techniques.screen_refraction", &S::techniques, &T::screen_refraction, boolean(),
+          "glass also refracts the objects and water drawn behind it, followed in screen space with depth "
+          "rejection (single-sample frames); false: the environment (or its cube map) only"),
 
       row("render.width", &S::render, &R::width, integer(1, 16384), "image width (px)"),
       row("render.height", &S::render, &R::height, integer(1, 16384), "image height (px)"),

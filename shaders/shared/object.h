@@ -37,6 +37,7 @@ namespace snell::gpu {
 #define SNELL_OUTPUT_DISTANCE 1    // colour, alpha the distance (water_refraction)
 #define SNELL_OUTPUT_BACK_FACES 2  // outward normal and distance of back faces (glass_back)
 #define SNELL_GLASS_BACK_BINDING 15
+#define SNELL_BACKDROP_BINDING 16  // objects_glass: the frame behind the glass (rgb) and its depth (a; 0 = none)
 
 // ObjectGpu.kind.x
 #define SNELL_MAT_OPAQUE 0

@@ -12,9 +12,10 @@
 //   GPU looks the map up through its resampled cube);
 // - a sphere of index 1.0 shows the environment behind it;
 // - dispersion = 0 renders bit-identical to a dispersion too small to change
-//   any index in single precision (the per-channel path);
+//   any index in single precision (the per-channel path), with and without
+//   water behind the glass (which it then refracts in screen space);
 // - no NaN or Inf at indices 1.0, 1.0001 and 4, at grazing incidence or with
-//   the camera inside the glass, single or double;
+//   the camera inside the glass, single or double, and double over water;
 // - glass_back is scheduled only for double refraction of a scene with glass.
 #include "engine/image/tonemap.hpp"
 #include "engine/render/renderer.hpp"
@@ -180,31 +181,36 @@ TEST_F(GlassGpuTest, IndexOneShowsTheEnvironmentBehind) {
 }
 
 TEST_F(GlassGpuTest, ZeroDispersionIsTheNonDispersivePath) {
-  for (const char* mode : {"single", "double"}) {
-    SCOPED_TRACE(mode);
-    const std::string m = std::string("techniques.refraction=") + mode;
-    const auto zero = gpu(glass({m, "objects.0.material.dispersion=0"}));
-    const auto tiny = gpu(glass({m, "objects.0.material.dispersion=1e-9"}));  // the per-channel path, same indices
-    EXPECT_EQ(zero.data, tiny.data);
-    const auto some = gpu(glass({m, "objects.0.material.dispersion=2"}));
-    EXPECT_NE(zero.data, some.data);
-  }
+  // With water the glass also refracts it in screen space (techniques.screen_refraction).
+  for (const char* water : {"water.model=none", "water.model=sines"})
+    for (const char* mode : {"single", "double"}) {
+      SCOPED_TRACE(std::string(mode) + ", " + water);
+      const std::string m = std::string("techniques.refraction=") + mode;
+      const auto zero = gpu(glass({m, water, "objects.0.material.dispersion=0"}));
+      const auto tiny = gpu(glass({m, water, "objects.0.material.dispersion=1e-9"}));  // the per-channel path, same indices
+      EXPECT_EQ(zero.data, tiny.data);
+      const auto some = gpu(glass({m, water, "objects.0.material.dispersion=2"}));
+      EXPECT_NE(zero.data, some.data);
+    }
 }
 
 TEST_F(GlassGpuTest, ExtremeIndicesGrazingAndInsideStayFinite) {
-  for (const char* mode : {"single", "double"}) {
-    const std::string m = std::string("techniques.refraction=") + mode;
+  for (const char* mode : {"single", "double", "double,water"}) {
+    // double,water: with water behind the glass, refracted in screen space (techniques.screen_refraction).
+    const bool water = std::string(mode) == "double,water";
+    const std::string m = std::string("techniques.refraction=") + (water ? "double" : mode);
+    const std::string w = water ? "water.model=sines" : "water.model=none";
     for (const char* ior : {"1", "1.0001", "4"})
       for (const char* disp : {"0", "5"}) {
         SCOPED_TRACE(std::string(mode) + " ior " + ior + " dispersion " + disp);
-        EXPECT_TRUE(rgb_stats(gpu(glass({m, std::string("objects.0.material.ior=") + ior,
+        EXPECT_TRUE(rgb_stats(gpu(glass({m, w, std::string("objects.0.material.ior=") + ior,
                                          std::string("objects.0.material.dispersion=") + disp}, 64, 36)))
                         .finite);
       }
     // Grazing: the camera level with the sphere's edge; inside: at its centre.
     SCOPED_TRACE(mode);
-    EXPECT_TRUE(rgb_stats(gpu(glass({m, "camera.position=[-2.1,1.0,-5]", "camera.target=[-2.1,1.0,0]"}, 64, 36))).finite);
-    EXPECT_TRUE(rgb_stats(gpu(glass({m, "camera.position=[-1.1,1.0,0]", "camera.target=[0,1.0,3]"}, 64, 36))).finite);
+    EXPECT_TRUE(rgb_stats(gpu(glass({m, w, "camera.position=[-2.1,1.0,-5]", "camera.target=[-2.1,1.0,0]"}, 64, 36))).finite);
+    EXPECT_TRUE(rgb_stats(gpu(glass({m, w, "camera.position=[-1.1,1.0,0]", "camera.target=[0,1.0,3]"}, 64, 36))).finite);
   }
 }
 
