@@ -13,5 +13,6 @@ add_library(snell_passes STATIC
   fft_pass.cpp
   env_prefilter_pass.cpp
   objects_pass.cpp
-  glass_backdrop_pass.cpp)
+  glass_backdrop_pass.cpp
+  mirror_mask_pass.cpp)
 target_link_libraries(snell_passes PUBLIC snell_graph snell_vk snell_shaders snell_shader_headers snell_objects glm::glm)

@@ -38,9 +38,10 @@ void read_objects(graph::PassBuilder& pass, const SceneInputs& in, const ViewInp
 
 ObjectsPass::ObjectsPass(const vk::Context& ctx, Stage stage, const FresnelChoice& fresnel, uint32_t env_param,
                          VkSampleCountFlagBits samples, const std::vector<ObjectPipelineKey>& keys,
-                         uint32_t output, bool double_refraction, bool dynamic_cubes)
+                         uint32_t output, bool double_refraction, bool dynamic_cubes, bool planar_mirrors,
+                         bool masked)
     : ctx_(ctx), stage_(stage), cull_front_(output == SNELL_OUTPUT_BACK_FACES), double_(double_refraction),
-      cubes_(dynamic_cubes), backdrop_(stage == Stage::Glass) {
+      cubes_(dynamic_cubes), backdrop_(stage == Stage::Glass), mirrors_(planar_mirrors), masked_(masked) {
   for (const ObjectPipelineKey& key : keys) {
     const auto [kind, alpha] = key;
     const bool blended = alpha == SNELL_ALPHA_BLEND || alpha == SNELL_ALPHA_ADDITIVE;
@@ -66,7 +67,8 @@ ObjectsPass::ObjectsPass(const vk::Context& ctx, Stage stage, const FresnelChoic
                   {SNELL_OCCLUSION_BINDING, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, fs},
                   {SNELL_EMISSIVE_BINDING, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, fs},
                   {SNELL_GLASS_BACK_BINDING, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, fs},
-                  {SNELL_BACKDROP_BINDING, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, fs}};
+                  {SNELL_BACKDROP_BINDING, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, fs},
+                  {SNELL_MIRROR_VIEW_BINDING, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, fs}};
     // Vertex input, not pulling: the fixed-function fetch is the fast path
     // on GPUs, every mesh (analytic or glTF, repacked after its accessors
     // are checked) has this one layout, and on lavapipe the fetch compiles
@@ -83,7 +85,8 @@ ObjectsPass::ObjectsPass(const vk::Context& ctx, Stage stage, const FresnelChoic
       d.vertex_attributes.push_back({5, 1, VK_FORMAT_R32_SFLOAT, 0});
     }
     d.color_formats = {BackgroundPass::kHdrFormat};
-    d.depth_format = kSceneDepthFormat;
+    d.depth_format = masked ? kMirrorDepthFormat : kSceneDepthFormat;
+    if (masked) d.stencil = vk::GraphicsPipelineDesc::Stencil::Equal;
     d.samples = samples;
     d.depth_test = true;
     d.depth_write = !blended;  // blended objects test against everything, hide nothing
@@ -95,7 +98,7 @@ ObjectsPass::ObjectsPass(const vk::Context& ctx, Stage stage, const FresnelChoic
     d.specialization = {uint32_t(fresnel.model), env_param, uint32_t(kind), uint32_t(alpha), output,
                         double_refraction ? 1u : 0u, dynamic_cubes ? 1u : 0u, std::bit_cast<uint32_t>(fresnel.cg_bias),
                         std::bit_cast<uint32_t>(fresnel.cg_scale), std::bit_cast<uint32_t>(fresnel.cg_power),
-                        backdrop_ ? 1u : 0u};
+                        backdrop_ ? 1u : 0u, planar_mirrors ? 1u : 0u};
     pipelines_.emplace_back(key, vk::make_graphics_pipeline(ctx, fmt::format("objects kind {} alpha {}", kind, alpha), d));
   }
 }
@@ -123,6 +126,8 @@ void ObjectsPass::push(const graph::PassResources& r, VkCommandBuffer cmd, const
                in.linear_clamp)
       // Likewise outside objects_glass.
       .sampled(SNELL_BACKDROP_BINDING, r.view(backdrop_ && o.backdrop ? *o.backdrop : o.textures.at(0)), in.linear_clamp)
+      .sampled(SNELL_MIRROR_VIEW_BINDING,
+               r.view(mirrors_ && dr.mirror >= 0 ? o.mirrors.at(size_t(dr.mirror)) : o.textures.at(0)), in.linear_clamp)
       .push(ctx_, cmd, pipelines_.front().second);  // one layout for every pipeline
 }
 
@@ -142,7 +147,8 @@ void ObjectsPass::draw(const graph::PassResources& r, VkCommandBuffer cmd, const
                                  : cull_front_                             ? VK_CULL_MODE_FRONT_BIT
                                                                            : VK_CULL_MODE_BACK_BIT;
     if (culling != cull) vkCmdSetCullMode(cmd, cull), culling = cull;
-    if (dr.textures != pushed.textures || dr.samplers != pushed.samplers || (cubes_ && dr.cube != pushed.cube))
+    if (dr.textures != pushed.textures || dr.samplers != pushed.samplers || (cubes_ && dr.cube != pushed.cube) ||
+        (mirrors_ && dr.mirror != pushed.mirror))
       push(r, cmd, in, view, o, pushed = dr);
     vkCmdDrawIndexed(cmd, dr.index_count, 1, dr.first_index, dr.vertex_offset, dr.object);
   };
@@ -175,6 +181,8 @@ ObjectsPass::Output ObjectsPass::add(graph::Graph& g, const SceneInputs& in, con
   if (double_ && o.glass_back) pass.read(*o.glass_back, Access::SampledFragment);
   if (cubes_)
     for (const auto& c : o.cubes) pass.read(c, Access::SampledFragment);
+  if (mirrors_)
+    for (const auto& m : o.mirrors) pass.read(m, Access::SampledFragment);
   if (glass) pass.read(*o.backdrop, Access::SampledFragment);
   std::optional<graph::ImageHandle> resolved;
   if (glass) {  // over the frame: loads both
@@ -225,6 +233,28 @@ graph::ImageHandle ObjectsPass::add_offscreen(graph::Graph& g, const std::string
     begin_rendering(cmd, view.width, view.height,
                     {r.view(target), VK_ATTACHMENT_LOAD_OP_CLEAR, {{0.0f, 0.0f, 0.0f, clear_alpha}}},
                     {r.view(depth), VK_ATTACHMENT_LOAD_OP_CLEAR, 0.0f, VK_ATTACHMENT_STORE_OP_DONT_CARE});
+    set_front_face(cmd, view);
+    if (!draws.empty()) draw(r, cmd, in, view, o, draws);
+    vkCmdEndRendering(cmd);
+  });
+  return target;
+}
+
+graph::ImageHandle ObjectsPass::add_masked(graph::Graph& g, const std::string& name, const SceneInputs& in,
+                                           const ViewInputs& view, const ObjectInputs& o,
+                                           const std::vector<ObjectDraw>& draws, graph::ImageHandle mask) const {
+  if (!masked_) fail(ErrorKind::Internal, "{}: drawn by an objects pass built without the stencil test", name);
+  auto target = g.create_image(name, {BackgroundPass::kHdrFormat, view.width, view.height});
+  auto pass = g.add_pass(name, graph::QueueType::Graphics);
+  read_objects(pass, in, view, o);
+  pass.read(mask, Access::DepthStencilWrite);  // loads the mirror's outline
+  target = pass.write(target, Access::ColorAttachmentWrite);
+  mask = pass.write(mask, Access::DepthStencilWrite);
+  pass.execute([this, in, view, o, draws, target, mask](const graph::PassResources& r, VkCommandBuffer cmd) {
+    DepthTarget z{r.view(mask), VK_ATTACHMENT_LOAD_OP_LOAD, 0.0f, VK_ATTACHMENT_STORE_OP_DONT_CARE};
+    z.stencil = true;
+    begin_rendering(cmd, view.width, view.height, {r.view(target), VK_ATTACHMENT_LOAD_OP_CLEAR, {{0.0f, 0.0f, 0.0f, 0.0f}}},
+                    z);
     set_front_face(cmd, view);
     if (!draws.empty()) draw(r, cmd, in, view, o, draws);
     vkCmdEndRendering(cmd);

@@ -22,6 +22,11 @@
 //   background, over the frame, depth-tested and writing depth, refracting
 //   the frame as it stood before it (ObjectInputs::backdrop,
 //   passes/glass_backdrop_pass.hpp); objects_opaque then leaves the glass out.
+// - mirror_view (a planar mirror, engine/render/planar_mirrors.hpp): the
+//   other objects seen from the camera mirrored in the mirror's plane,
+//   single-sample, only where mirror_mask marked the mirror in the stencil
+//   (the seed's stencil method), into a target cleared to transparent that
+//   the mirror then shows (ObjectInputs::mirrors).
 // All three read the frame and view constants, the environment cube and map, the
 // prefiltered cube, the BRDF table, the IBL constants, the textures, the
 // objects buffer, the vertex and index buffers.
@@ -54,6 +59,9 @@ struct ObjectInputs {
   // The dynamic cube maps this frame (engine/render/dynamic_cubes.hpp), by
   // ObjectDraw::cube; empty where none exists or in the passes that draw them.
   std::vector<graph::ImageHandle> cubes;
+  // The planar mirrors' views this frame (mirror_view: premultiplied, alpha
+  // the coverage), by ObjectDraw::mirror; empty in the passes that draw them.
+  std::vector<graph::ImageHandle> mirrors;
 };
 
 // The pipeline a draw uses: material kind (SNELL_MAT_*) and alpha handling (SNELL_ALPHA_*).
@@ -76,6 +84,8 @@ struct ObjectDraw {
   // The owner's dynamic cube map (ObjectInputs::cubes), which it reflects and
   // refracts instead of the environment; -1: none (or not metal, mirror, glass).
   int32_t cube = -1;
+  // The owner's planar mirror view (ObjectInputs::mirrors); -1: none.
+  int32_t mirror = -1;
 };
 
 class ObjectsPass {
@@ -94,9 +104,12 @@ public:
   // camera's own passes do (the cube faces, the water's views and glass_back
   // see every object in the environment). Stage Glass: the glass refracts
   // ObjectInputs::backdrop in screen space (kScreenRefraction).
+  // planar_mirrors: draws with a mirror view (ObjectDraw::mirror) bind and
+  // read it (the camera's own passes). masked: the pipelines test the stencil
+  // of a kMirrorDepthFormat image (add_masked).
   ObjectsPass(const vk::Context& ctx, Stage stage, const FresnelChoice& fresnel, uint32_t env_param, VkSampleCountFlagBits samples,
               const std::vector<ObjectPipelineKey>& keys, uint32_t output = 0, bool double_refraction = false,
-              bool dynamic_cubes = false);
+              bool dynamic_cubes = false, bool planar_mirrors = false, bool masked = false);
   struct Output {
     graph::ImageHandle hdr, depth;
   };
@@ -118,6 +131,14 @@ public:
                                    const ViewInputs& view, const ObjectInputs& objects,
                                    const std::vector<ObjectDraw>& draws) const;
 
+  // mirror_view (`name`; an Opaque-stage pass built masked): the draws seen
+  // from `view`, only where `mask`'s stencil is 1 (mirror_mask), depth-tested
+  // in it, into a target of the view's size named `name` cleared to
+  // transparent. Returns the target.
+  graph::ImageHandle add_masked(graph::Graph& g, const std::string& name, const SceneInputs& in, const ViewInputs& view,
+                                const ObjectInputs& objects, const std::vector<ObjectDraw>& draws,
+                                graph::ImageHandle mask) const;
+
 private:
   void draw(const graph::PassResources& r, VkCommandBuffer cmd, const SceneInputs& in, const ViewInputs& view,
             const ObjectInputs& o, const std::vector<ObjectDraw>& draws) const;
@@ -129,6 +150,8 @@ private:
   bool double_ = false;      // reads ObjectInputs::glass_back
   bool cubes_ = false;       // reads ObjectInputs::cubes
   bool backdrop_ = false;    // objects_glass: reads ObjectInputs::backdrop
+  bool mirrors_ = false;     // reads ObjectInputs::mirrors
+  bool masked_ = false;      // add_masked: the stencil-tested pipelines
   std::vector<std::pair<ObjectPipelineKey, vk::Pipeline>> pipelines_;
 };
 

@@ -27,9 +27,10 @@ void begin_rendering(VkCommandBuffer cmd, uint32_t w, uint32_t h, const ColorTar
   VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
   ri.renderArea = {{0, 0}, {w, h}};
   ri.layerCount = 1;
-  ri.colorAttachmentCount = 1;
-  ri.pColorAttachments = &ca;
+  ri.colorAttachmentCount = color.view ? 1 : 0;
+  ri.pColorAttachments = color.view ? &ca : nullptr;
   ri.pDepthAttachment = depth.view ? &da : nullptr;
+  ri.pStencilAttachment = depth.view && depth.stencil ? &da : nullptr;
   vkCmdBeginRendering(cmd, &ri);
   VkViewport vp{0, 0, float(w), float(h), 0, 1};
   VkRect2D sc{{0, 0}, {w, h}};

@@ -17,11 +17,13 @@ namespace snell::passes {
 // are multisampled, and the last pass to draw resolves colour into the
 // single-sample HDR target.
 constexpr VkFormat kSceneDepthFormat = VK_FORMAT_D32_SFLOAT;
+// Depth and stencil: the planar mirrors' views (the mirror's outline in the stencil).
+constexpr VkFormat kMirrorDepthFormat = VK_FORMAT_D32_SFLOAT_S8_UINT;
 graph::ImageHandle create_scene_depth(graph::Graph& g, const ViewInputs& view,
                                       VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT);
 
 struct ColorTarget {
-  VkImageView view;
+  VkImageView view;  // VK_NULL_HANDLE: the pass has no colour attachment
   VkAttachmentLoadOp load;
   VkClearColorValue clear;
   VkImageView resolve = VK_NULL_HANDLE;  // a single-sample target the samples are averaged into at the end
@@ -33,6 +35,7 @@ struct DepthTarget {
   float clear = 0.0f;
   VkAttachmentStoreOp store = VK_ATTACHMENT_STORE_OP_DONT_CARE;  // STORE when a later pass tests against it
   VkImageLayout layout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;  // as the graph's access declares it
+  bool stencil = false;  // the view's stencil aspect too (kMirrorDepthFormat), loaded and stored as the depth; cleared to 0
 };
 void begin_rendering(VkCommandBuffer cmd, uint32_t w, uint32_t h, const ColorTarget& color, const DepthTarget& depth = {});
 

@@ -60,6 +60,12 @@ layout(constant_id = 9) const float kCgPower = 5.0;
 // a the distance from the camera of what is drawn there, 0 = nothing).
 layout(constant_id = 10) const bool kScreenRefraction = false;
 layout(binding = SNELL_BACKDROP_BINDING) uniform sampler2D backdrop;
+// Planar mirrors (engine/render/planar_mirrors.hpp): a mirror with kind.w = 1
+// shows its mirror_view at this pixel, the other objects as the mirrored
+// camera saw them, premultiplied with their coverage in alpha; the
+// environment behind them. Only the camera's passes.
+layout(constant_id = 11) const bool kPlanarMirrors = false;
+layout(binding = SNELL_MIRROR_VIEW_BINDING) uniform sampler2D mirror_view;
 
 // Glass's reflectance at cos_v = n.v, from outside per techniques.fresnel
 // (Schlick with F0 = ((n - 1) / (n + 1))^2, exact, or cg); from inside
@@ -294,6 +300,10 @@ void main() {
   if (kind == SNELL_MAT_MIRROR || kind == SNELL_MAT_GLASS) {
     // Sharp: the environment itself along r, and the sun's disk in it.
     color = f * mirrored(r, own_cube(o));
+    if (kPlanarMirrors && o.kind.w == 1) {  // the seed's composite: local.rgb + (1 - local.a) env
+      const vec4 local = texelFetch(mirror_view, ivec2(gl_FragCoord.xy), 0);
+      color = f * local.rgb + (1.0 - local.a) * color;
+    }
     if (kind == SNELL_MAT_GLASS)
       color += (1.0 - f) * o.texture.z *
                (kDoubleRefraction && !back ? refracted_twice(o, n, v, r) : refracted_once(o, n, v, r, back));

@@ -110,6 +110,20 @@ ObjectsModule::ObjectsModule(const vk::Context& ctx, Executor& executor, const s
   int32_t cubes = 0;
   for (size_t i = 0; i < scene.objects.size(); ++i)
     if (scene.objects[i].cube_map.enabled()) cube_slot[i] = cubes++;
+  // The planar mirrors (techniques.planar_mirrors), in scene order: slot k is mirrors_[k].
+  std::vector<int32_t> mirror_slot(scene.objects.size(), -1);
+  for (size_t i = 0; i < scene.objects.size(); ++i) {
+    const auto& o = scene.objects[i];
+    if (!scene.techniques.planar_mirrors || o.shape != scene::Object::Shape::Plane ||
+        o.material.type != scene::Material::Type::Mirror)
+      continue;
+    mirror_slot[i] = int32_t(mirrors_.size());
+    PlanarMirror m;
+    m.owner = uint32_t(i);
+    m.uniforms = vk::Buffer(ctx, sizeof(gpu::ViewUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, vk::MemoryUse::Upload,
+                            fmt::format("mirror{}_view", mirrors_.size()));
+    mirrors_.push_back(std::move(m));
+  }
   uint32_t owner = 0;  // the scene object whose parts add_part receives
   auto add_part = [&](ObjectPart&& part) {
     const auto& m = part.mesh;
@@ -134,10 +148,18 @@ ObjectsModule::ObjectsModule(const vk::Context& ctx, Executor& executor, const s
     const bool reflects = kind == SNELL_MAT_METAL || kind == SNELL_MAT_MIRROR || kind == SNELL_MAT_GLASS;
     const int32_t cube = reflects ? cube_slot[owner] : -1;
     part.gpu.kind.y = cube >= 0 ? 1 : 0;
+    const int32_t mirror = kind == SNELL_MAT_MIRROR ? mirror_slot[owner] : -1;
+    part.gpu.kind.w = mirror >= 0 ? 1 : 0;
     gpu.push_back(part.gpu);
     const passes::ObjectDraw d{uint32_t(indices.size()), uint32_t(m.indices.size()), int32_t(vertices.size()),
                                uint32_t(gpu.size() - 1), {part.gpu.kind.x, part.gpu.kind.z}, part.textures,
-                               part.samplers, part.double_sided, owner, cube};
+                               part.samplers, part.double_sided, owner, cube, mirror};
+    if (mirror >= 0) {  // the plane y = 0 of the part, in the world
+      auto& m = mirrors_[size_t(mirror)];
+      const glm::dvec3 n = glm::normalize(glm::dvec3(glm::dmat3(glm::dmat4(part.gpu.normal_model)) * glm::dvec3(0, 1, 0)));
+      m.plane = Plane{n, glm::dot(n, glm::dvec3(part.gpu.model * glm::vec4(0, 0, 0, 1)))};
+      m.parts.push_back(d);
+    }
     const bool blended = d.key.second == SNELL_ALPHA_BLEND || d.key.second == SNELL_ALPHA_ADDITIVE;
     (blended ? blend_draws_ : opaque_draws_).push_back(d);
     (blended ? blend_centres_ : opaque_centres_).push_back(centre);
@@ -231,8 +253,9 @@ ObjectsModule::ObjectsModule(const vk::Context& ctx, Executor& executor, const s
   if (opaque_keys.empty()) opaque_keys.push_back({SNELL_MAT_OPAQUE, SNELL_ALPHA_OPAQUE});
   const bool twice = !glass_draws_.empty();
   const bool dynamic = cubes > 0;
+  const bool planar = !mirrors_.empty();
   opaque_pass_ = std::make_unique<passes::ObjectsPass>(ctx, Stage::Opaque, fresnel, param, samples, opaque_keys,
-                                                       SNELL_OUTPUT_RADIANCE, twice, dynamic);
+                                                       SNELL_OUTPUT_RADIANCE, twice, dynamic, planar);
   if (screen) {
     screen_glass_pass_ = std::make_unique<passes::ObjectsPass>(ctx, Stage::Glass, fresnel, param, samples, keys_of(glass),
                                                                SNELL_OUTPUT_RADIANCE, twice, dynamic);
@@ -249,6 +272,12 @@ ObjectsModule::ObjectsModule(const vk::Context& ctx, Executor& executor, const s
   water_view_draws_ = opaque_draws_;
   for (auto& d : water_view_draws_)
     if (d.key.second == SNELL_ALPHA_COVERAGE) d.key.second = SNELL_ALPHA_MASK;
+  if (planar) {  // the mirrors' views: the same single-sample draws, stencil-tested
+    mirror_mask_pass_ = std::make_unique<passes::MirrorMaskPass>(ctx);
+    mirror_view_pass_ = std::make_unique<passes::ObjectsPass>(ctx, Stage::Opaque, fresnel, param, VK_SAMPLE_COUNT_1_BIT,
+                                                              keys_of(water_view_draws_), SNELL_OUTPUT_RADIANCE, false,
+                                                              false, false, true);
+  }
   // The cube maps' faces: the same single-sample draws, every object in the environment.
   if (dynamic && !water_view_draws_.empty())
     cube_face_pass_ = std::make_unique<passes::ObjectsPass>(ctx, Stage::Opaque, fresnel, param, VK_SAMPLE_COUNT_1_BIT,
@@ -318,6 +347,34 @@ ObjectsModule::Output ObjectsModule::add_screen_glass(graph::Graph& g, const pas
     if (is_screen_glass(opaque_draws_[*it])) ordered.push_back(opaque_draws_[*it]);
   const auto out = screen_glass_pass_->add(g, in, view, inputs, ordered, hdr, depth);
   return {out.hdr, out.depth, std::move(inputs)};
+}
+
+std::vector<graph::ImageHandle> ObjectsModule::add_mirror_views(graph::Graph& g, const passes::SceneInputs& in,
+                                                                const passes::ViewInputs& view, const View& main,
+                                                                const passes::ObjectInputs& inputs) const {
+  std::vector<graph::ImageHandle> out;
+  for (size_t k = 0; k < mirrors_.size(); ++k) {
+    const PlanarMirror& m = mirrors_[k];
+    Plane front = m.plane;  // the side the camera is on
+    if (glm::dot(front.normal, main.camera.position) < front.offset) front = Plane{-front.normal, -front.offset};
+    const auto cam = mirrored_camera(main.camera, front);
+    View mv = main;
+    if (cam) mv.camera = *cam;
+    const auto u = make_view_uniforms(mv);
+    std::memcpy(m.uniforms.mapped(), &u, sizeof(u));
+    const std::string name = fmt::format("mirror{}", k);
+    const passes::ViewInputs vin{import_owned(g, name + "_view_constants", m.uniforms, kHostWritten, {}), view.width,
+                                 view.height, true};
+    std::vector<passes::ObjectDraw> ordered;  // the other objects, front to back from the mirrored eye
+    if (cam) {
+      const auto order = objects::back_to_front(opaque_centres_, cam->position);
+      for (auto it = order.rbegin(); it != order.rend(); ++it)
+        if (water_view_draws_[*it].owner != m.owner) ordered.push_back(water_view_draws_[*it]);
+    }
+    const auto mask = mirror_mask_pass_->add(g, name, view, inputs, m.parts);
+    out.push_back(mirror_view_pass_->add_masked(g, name + "_view", in, vin, inputs, ordered, mask));
+  }
+  return out;
 }
 
 ObjectsModule::Output ObjectsModule::add_cube_face(graph::Graph& g, const passes::SceneInputs& in,

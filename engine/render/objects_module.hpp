@@ -6,12 +6,15 @@
 // objects_blend (only when some object blends) after the background. A scene
 // without objects builds none of it.
 #include "engine/render/env_cube.hpp"
+#include "engine/render/mirror.hpp"
+#include "engine/render/view.hpp"
 #include "engine/render/executor.hpp"
 #include "engine/render/water_views.hpp"
 #include "engine/scene/scene.hpp"
 #include "engine/vk/memory.hpp"
 #include "engine/gltf/gltf_model.hpp"
 #include "passes/glass_backdrop_pass.hpp"
+#include "passes/mirror_mask_pass.hpp"
 #include "passes/objects_pass.hpp"
 
 #include <limits>
@@ -53,6 +56,17 @@ public:
                        const glm::dvec3& eye, const glm::dmat4& view_proj, const passes::ObjectInputs& inputs,
                        uint32_t without, graph::ImageHandle hdr, graph::ImageHandle depth) const;
   bool has_blended() const { return !blend_draws_.empty(); }
+  // techniques.planar_mirrors: the scene has a plane-shaped mirror.
+  bool has_planar_mirrors() const { return !mirrors_.empty(); }
+  // Each planar mirror's view of this frame for the camera's `main` view
+  // (`view` its inputs), before objects_opaque: mirror<k>_mask marks the
+  // mirror's outline in a stencil, then mirror<k>_view draws the other
+  // objects seen from the camera mirrored in the mirror's plane (its oblique
+  // near plane on the mirror) inside it. A camera behind the mirror sees its
+  // other side mirror. Returns the views by mirror (ObjectInputs::mirrors).
+  std::vector<graph::ImageHandle> add_mirror_views(graph::Graph& g, const passes::SceneInputs& in,
+                                                   const passes::ViewInputs& view, const View& main,
+                                                   const passes::ObjectInputs& inputs) const;
   // techniques.screen_refraction applies: a single-sample scene with glass
   // and something else for it to refract (another object that is not
   // blended, or water). add_opaque then leaves the glass out.
@@ -112,6 +126,16 @@ private:
   // techniques.screen_refraction: the glass's own pass and the copy it refracts.
   std::unique_ptr<passes::ObjectsPass> screen_glass_pass_;
   std::unique_ptr<passes::GlassBackdropPass> backdrop_pass_;
+  // techniques.planar_mirrors: each plane-shaped mirror, its mask and view passes.
+  struct PlanarMirror {
+    uint32_t owner = 0;                     // objects.N
+    Plane plane;                            // its front: the side of its +Y normal
+    std::vector<passes::ObjectDraw> parts;  // the mirror's own draws (the mask)
+    vk::Buffer uniforms;                    // the mirrored view's ViewUniforms
+  };
+  std::vector<PlanarMirror> mirrors_;
+  std::unique_ptr<passes::MirrorMaskPass> mirror_mask_pass_;
+  std::unique_ptr<passes::ObjectsPass> mirror_view_pass_;
   // The water's views, by WaterViewKind, each only when draws() says so.
   std::unique_ptr<passes::ObjectsPass> water_view_passes_[2];
   std::unique_ptr<passes::ObjectsPass> cube_face_pass_;  // objects.N.cube_map: the other objects in its faces

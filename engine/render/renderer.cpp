@@ -203,6 +203,7 @@ FrameGraph Renderer::build_frame(double t, bool capture, const std::optional<Dis
   }
   if (objects_) {
     geometry_targets();
+    if (objects_->has_planar_mirrors()) object_inputs.mirrors = objects_->add_mirror_views(g, in, vin, view, object_inputs);
     auto o = objects_->add_opaque(g, in, vin, view.camera.position, std::move(object_inputs), *target, *depth);
     target = o.hdr, depth = o.depth;
     object_inputs = std::move(o.inputs);

@@ -169,6 +169,11 @@ struct Techniques {
   // front of the glass (passes/glass_backdrop_pass.hpp). Single-sample
   // frames with glass and something else to see only.
   bool screen_refraction = true;
+  // A mirror whose shape is a plane reflects the other objects through a view
+  // from the camera mirrored in its plane, drawn only inside the mirror's
+  // outline (the seed's stencil method; engine/render/planar_mirrors.hpp);
+  // false: the environment (or its cube map) only, as other mirrors.
+  bool planar_mirrors = true;
 };
 
 struct Render {

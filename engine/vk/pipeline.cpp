@@ -1,5 +1,6 @@
 #include "engine/vk/pipeline.hpp"
 #include "engine/vk/check.hpp"
+#include "engine/vk/memory.hpp"
 
 namespace snell::vk {
 namespace {
@@ -112,9 +113,22 @@ Pipeline make_graphics_pipeline(const Context& ctx, const std::string& name, con
   ds.depthTestEnable = d.depth_test;
   ds.depthWriteEnable = d.depth_write;
   ds.depthCompareOp = d.depth_compare;
+  if (d.stencil != GraphicsPipelineDesc::Stencil::None) {
+    const bool mark = d.stencil == GraphicsPipelineDesc::Stencil::Mark;
+    VkStencilOpState st{};
+    st.failOp = VK_STENCIL_OP_KEEP;
+    st.passOp = mark ? VK_STENCIL_OP_REPLACE : VK_STENCIL_OP_KEEP;
+    st.depthFailOp = VK_STENCIL_OP_KEEP;
+    st.compareOp = mark ? VK_COMPARE_OP_ALWAYS : VK_COMPARE_OP_EQUAL;
+    st.compareMask = 0xFF;
+    st.writeMask = mark ? 0xFF : 0;
+    st.reference = 1;
+    ds.stencilTestEnable = VK_TRUE;
+    ds.front = ds.back = st;
+  }
   std::vector<VkPipelineColorBlendAttachmentState> blends(d.color_formats.size());
   for (auto& b : blends) {
-    b.colorWriteMask = 0xF;
+    b.colorWriteMask = d.color_write ? 0xF : 0;
     if (d.blend) {
       b.blendEnable = VK_TRUE;
       b.srcColorBlendFactor = VK_BLEND_FACTOR_ONE;
@@ -140,6 +154,7 @@ Pipeline make_graphics_pipeline(const Context& ctx, const std::string& name, con
   ri.colorAttachmentCount = uint32_t(d.color_formats.size());
   ri.pColorAttachmentFormats = d.color_formats.data();
   ri.depthAttachmentFormat = d.depth_format;
+  if (has_stencil(d.depth_format)) ri.stencilAttachmentFormat = d.depth_format;
 
   VkGraphicsPipelineCreateInfo ci{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO, &ri};
   ci.stageCount = 2;

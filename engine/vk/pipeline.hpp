@@ -48,6 +48,10 @@ struct GraphicsPipelineDesc {
   bool dynamic_cull_mode = false;
   bool depth_test = false;
   bool depth_write = false;
+  // Stencil (a depth format with stencil): Mark writes reference 1 wherever
+  // a fragment passes the depth test; Equal draws only where the stencil is 1.
+  enum class Stencil { None, Mark, Equal } stencil = Stencil::None;
+  bool color_write = true;          // false: the colour attachments are left as they are
   VkCompareOp depth_compare = VK_COMPARE_OP_GREATER_OR_EQUAL; // reversed-Z
   bool blend = false;               // premultiplied-alpha "over"
   bool additive = false;            // with blend: src + dst instead

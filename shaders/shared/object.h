@@ -37,6 +37,7 @@ namespace snell::gpu {
 #define SNELL_OUTPUT_DISTANCE 1    // colour, alpha the distance (water_refraction)
 #define SNELL_OUTPUT_BACK_FACES 2  // outward normal and distance of back faces (glass_back)
 #define SNELL_GLASS_BACK_BINDING 15
+#define SNELL_MIRROR_VIEW_BINDING 17  // a planar mirror's view (mirror_view: premultiplied, alpha the coverage)
 #define SNELL_BACKDROP_BINDING 16  // objects_glass: the frame behind the glass (rgb) and its depth (a; 0 = none)
 
 // ObjectGpu.kind.x
@@ -54,7 +55,8 @@ struct ObjectGpu {
   vec4 ior_n;         // rgb: n per channel (metals, exact conductor Fresnel); w: dielectric ior (glass)
   vec4 ior_k;         // rgb: k per channel; w: metallic (opaque), thickness in m (glass)
   vec4 texture;       // x: SNELL_TEX_*; y: checker squares across [0, 1]; z: transmission (glass); w: alpha cutoff
-  ivec4 kind;         // x: SNELL_MAT_*; y: 1 = reflects its dynamic cube map (metal, mirror, glass); z: SNELL_ALPHA_*
+  ivec4 kind;         // x: SNELL_MAT_*; y: 1 = reflects its dynamic cube map (metal, mirror, glass); z: SNELL_ALPHA_*;
+                      // w: 1 = a planar mirror that shows its mirror_view
   vec4 emissive;      // rgb: emitted radiance (glTF factor x strength); w: normal map scale
   vec4 maps;          // x: 1 = metal-rough texture, y: 1 = normal map, z: occlusion strength (0: none), w: 1 = emissive texture
   vec4 uv_xform[2];   // rows of the 2x3 texture transform (KHR_texture_transform): uv' = (dot(r0, (uv, 1)), dot(r1, (uv, 1)))

@@ -1,0 +1,65 @@
+#include "passes/mirror_mask_pass.hpp"
+#include "passes/render_targets.hpp"
+
+#include "engine/objects/mesh.hpp"
+#include "shaders/object.vert.spv.h"
+#include "shaders/shared/object.h"
+#include "shaders/shared/view.h"
+#include "shaders/stencil_mark.frag.spv.h"
+
+#include <cstddef>
+
+namespace snell::passes {
+
+using graph::Access;
+
+MirrorMaskPass::MirrorMaskPass(const vk::Context& ctx)
+    : pipeline_([&] {
+        vk::GraphicsPipelineDesc d;
+        d.vertex_spirv = snell_spv_object_vert;
+        d.fragment_spirv = snell_spv_stencil_mark_frag;
+        const auto vs = VK_SHADER_STAGE_VERTEX_BIT;
+        d.bindings = {{SNELL_VIEW_BINDING, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, vs},
+                      {SNELL_OBJECTS_BINDING, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, vs}};
+        using V = objects::Vertex;
+        d.vertex_bindings = {{0, sizeof(V), VK_VERTEX_INPUT_RATE_VERTEX}};
+        d.vertex_attributes = {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, uint32_t(offsetof(V, position))},
+                               {1, 0, VK_FORMAT_R32G32B32_SFLOAT, uint32_t(offsetof(V, normal))},
+                               {2, 0, VK_FORMAT_R32G32_SFLOAT, uint32_t(offsetof(V, uv))},
+                               {3, 0, VK_FORMAT_R32G32B32A32_SFLOAT, uint32_t(offsetof(V, tangent))},
+                               {4, 0, VK_FORMAT_R32G32B32A32_SFLOAT, uint32_t(offsetof(V, color))}};
+        d.depth_format = kMirrorDepthFormat;
+        d.stencil = vk::GraphicsPipelineDesc::Stencil::Mark;
+        return vk::make_graphics_pipeline(ctx, "mirror_mask", d);
+      }()),
+      ctx_(ctx) {}
+
+graph::ImageHandle MirrorMaskPass::add(graph::Graph& g, const std::string& name, const ViewInputs& view,
+                                       const ObjectInputs& o, const std::vector<ObjectDraw>& draws) const {
+  auto mask = g.create_image(name + "_depth", {kMirrorDepthFormat, view.width, view.height});
+  auto pass = g.add_pass(name + "_mask", graph::QueueType::Graphics);
+  pass.read(view.uniforms, Access::UniformBufferRead);
+  pass.read(o.objects, Access::StorageBufferReadVertex);
+  pass.read(o.vertices, Access::VertexBuffer);
+  pass.read(o.indices, Access::IndexBuffer);
+  mask = pass.write(mask, Access::DepthStencilWrite);
+  pass.execute([this, view, o, draws, mask](const graph::PassResources& r, VkCommandBuffer cmd) {
+    DepthTarget z{r.view(mask), VK_ATTACHMENT_LOAD_OP_CLEAR, 0.0f, VK_ATTACHMENT_STORE_OP_STORE};
+    z.stencil = true;
+    begin_rendering(cmd, view.width, view.height, {VK_NULL_HANDLE, VK_ATTACHMENT_LOAD_OP_DONT_CARE, {}}, z);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.pipeline);
+    vk::PushDescriptors()
+        .uniform_buffer(SNELL_VIEW_BINDING, r.buffer(view.uniforms))
+        .storage_buffer(SNELL_OBJECTS_BINDING, r.buffer(o.objects))
+        .push(ctx_, cmd, pipeline_);
+    const VkBuffer vb = r.buffer(o.vertices);
+    const VkDeviceSize offset = 0;
+    vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &offset);
+    vkCmdBindIndexBuffer(cmd, r.buffer(o.indices), 0, VK_INDEX_TYPE_UINT32);
+    for (const ObjectDraw& d : draws) vkCmdDrawIndexed(cmd, d.index_count, 1, d.first_index, d.vertex_offset, d.object);
+    vkCmdEndRendering(cmd);
+  });
+  return mask;
+}
+
+} // namespace snell::passes
