@@ -37,11 +37,11 @@ void read_objects(graph::PassBuilder& pass, const SceneInputs& in, const ViewInp
 } // namespace
 
 ObjectsPass::ObjectsPass(const vk::Context& ctx, Stage stage, const FresnelChoice& fresnel, uint32_t env_param,
-                         VkSampleCountFlagBits samples, const std::vector<ObjectPipelineKey>& keys,
-                         uint32_t output, bool double_refraction, bool dynamic_cubes, bool planar_mirrors,
-                         bool masked)
-    : ctx_(ctx), stage_(stage), cull_front_(output == SNELL_OUTPUT_BACK_FACES), double_(double_refraction),
-      cubes_(dynamic_cubes), backdrop_(stage == Stage::Glass), mirrors_(planar_mirrors), masked_(masked) {
+                         VkSampleCountFlagBits samples, const std::vector<ObjectPipelineKey>& keys, const Options& opt)
+    : ctx_(ctx), stage_(stage), cull_front_(opt.output == SNELL_OUTPUT_BACK_FACES), double_(opt.double_refraction),
+      cubes_(opt.dynamic_cubes), backdrop_(stage == Stage::Glass), mirrors_(opt.planar_mirrors), masked_(opt.masked) {
+  const uint32_t output = opt.output;
+  const bool double_refraction = opt.double_refraction, dynamic_cubes = opt.dynamic_cubes, masked = opt.masked;
   for (const ObjectPipelineKey& key : keys) {
     const auto [kind, alpha] = key;
     const bool blended = alpha == SNELL_ALPHA_BLEND || alpha == SNELL_ALPHA_ADDITIVE;
@@ -98,7 +98,7 @@ ObjectsPass::ObjectsPass(const vk::Context& ctx, Stage stage, const FresnelChoic
     d.specialization = {uint32_t(fresnel.model), env_param, uint32_t(kind), uint32_t(alpha), output,
                         double_refraction ? 1u : 0u, dynamic_cubes ? 1u : 0u, std::bit_cast<uint32_t>(fresnel.cg_bias),
                         std::bit_cast<uint32_t>(fresnel.cg_scale), std::bit_cast<uint32_t>(fresnel.cg_power),
-                        backdrop_ ? 1u : 0u, planar_mirrors ? 1u : 0u};
+                        backdrop_ ? 1u : 0u, opt.planar_mirrors ? 1u : 0u, opt.fog ? 1u : 0u};
     pipelines_.emplace_back(key, vk::make_graphics_pipeline(ctx, fmt::format("objects kind {} alpha {}", kind, alpha), d));
   }
 }

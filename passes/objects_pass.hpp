@@ -92,24 +92,27 @@ class ObjectsPass {
 public:
   // Glass: objects_glass, opaque pipelines drawn over the frame (it loads colour and depth).
   enum class Stage { Opaque, Blend, Glass };
+  // What a pass's pipelines do besides shading the draws' materials.
+  struct Options {
+    uint32_t output = 0;  // SNELL_OUTPUT_* (shaders/shared/object.h); back faces are drawn with front faces culled
+    bool double_refraction = false;  // glass samples ObjectInputs::glass_back (techniques.refraction double)
+    // Draws with a cube (ObjectDraw::cube) bind and read it, which only the
+    // camera's own passes do (the cube faces, the water's views and
+    // glass_back see every object in the environment).
+    bool dynamic_cubes = false;
+    bool planar_mirrors = false;  // draws with a mirror view (ObjectDraw::mirror) read it: the camera's passes
+    bool masked = false;          // the pipelines test the stencil of a kMirrorDepthFormat image (add_masked)
+    bool fog = false;             // environment.fog_density over what is drawn: the camera's passes
+  };
   // fresnel: techniques.fresnel, for metals (Schlick with the seed's R0, the
   // exact conductor Fresnel, or for cg Schlick's form) and for glass seen from
   // outside (as the water's; from inside it is exact, with total internal
   // reflection); env_param as WaterSurfacePass.
-  // keys: the pipelines to build (for Blend, alpha handling blend or additive only).
-  // output: SNELL_OUTPUT_* (shaders/shared/object.h); back faces are drawn
-  // with front faces culled. double_refraction: glass samples
-  // ObjectInputs::glass_back (techniques.refraction double). dynamic_cubes:
-  // draws with a cube (ObjectDraw::cube) bind and read it, which only the
-  // camera's own passes do (the cube faces, the water's views and glass_back
-  // see every object in the environment). Stage Glass: the glass refracts
-  // ObjectInputs::backdrop in screen space (kScreenRefraction).
-  // planar_mirrors: draws with a mirror view (ObjectDraw::mirror) bind and
-  // read it (the camera's own passes). masked: the pipelines test the stencil
-  // of a kMirrorDepthFormat image (add_masked).
+  // keys: the pipelines to build (for Blend, alpha handling blend or additive
+  // only). Stage Glass: the glass refracts ObjectInputs::backdrop in screen
+  // space (kScreenRefraction).
   ObjectsPass(const vk::Context& ctx, Stage stage, const FresnelChoice& fresnel, uint32_t env_param, VkSampleCountFlagBits samples,
-              const std::vector<ObjectPipelineKey>& keys, uint32_t output = 0, bool double_refraction = false,
-              bool dynamic_cubes = false, bool planar_mirrors = false, bool masked = false);
+              const std::vector<ObjectPipelineKey>& keys, const Options& options);
   struct Output {
     graph::ImageHandle hdr, depth;
   };

@@ -47,7 +47,8 @@ WaterSurfacePass::WaterSurfacePass(const vk::Context& ctx, uint32_t cascades, bo
                             std::bit_cast<uint32_t>(composite.reflection_ripple),
                             composite.refraction ? 1u : 0u,
                             std::bit_cast<uint32_t>(composite.refraction_ripple),
-                            composite.foam ? 1u : 0u};
+                            composite.foam ? 1u : 0u,
+                            composite.fog ? 1u : 0u};
         return vk::make_graphics_pipeline(ctx, "water_surface", d);
       }()),
       ctx_(ctx), cascades_(cascades), composite_(composite) {}

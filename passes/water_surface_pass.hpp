@@ -30,6 +30,7 @@ struct WaterComposite {
   bool refraction = false;
   float refraction_ripple = 0.0f;
   bool foam = false;  // water.foam.enabled on a surface whose Jacobian can fold
+  bool fog = false;   // environment.fog_density > 0 (the camera's pass)
 };
 
 // The targets given to add(), exactly those the pass was built with.

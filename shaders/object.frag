@@ -66,6 +66,10 @@ layout(binding = SNELL_BACKDROP_BINDING) uniform sampler2D backdrop;
 // environment behind them. Only the camera's passes.
 layout(constant_id = 11) const bool kPlanarMirrors = false;
 layout(binding = SNELL_MIRROR_VIEW_BINDING) uniform sampler2D mirror_view;
+// environment.fog_density (the camera's passes): what is drawn at distance d
+// keeps T = exp(-density d) of its light and gains (1 - T) of the fog's
+// (FrameUniforms::fog); additive light is only attenuated.
+layout(constant_id = 12) const bool kFog = false;
 
 // Glass's reflectance at cos_v = n.v, from outside per techniques.fresnel
 // (Schlick with F0 = ((n - 1) / (n + 1))^2, exact, or cg); from inside
@@ -98,9 +102,18 @@ float own_cube_lod(samplerCube c, vec3 d) {
   return min(textureQueryLod(c, d).x, max(float(textureQueryLevels(c)) - 6.0, 0.0));
 }
 
+// Glass: this pixel's roughness (set in main); 0 = sharp.
+float g_rough = 0.0;
+
 // The light arriving along a unit direction: the object's own cube map, or
-// the environment and the sun's disk.
+// the environment and the sun's disk. Rough glass (g_rough > 0) sees the
+// prefiltered environment at its roughness's level instead (frosted; the
+// sun's disk spread by it is left out), or its own cube's mips.
 vec3 seen_along(vec3 d, bool own) {
+  if (g_rough > 0.0) {
+    if (own) return textureLod(prefiltered, d, max(own_cube_lod(prefiltered, d), g_rough * float(textureQueryLevels(prefiltered) - 1))).rgb;
+    return textureLod(prefiltered, d, g_rough * (ibl.params.x - 1.0)).rgb * frame.env.x;
+  }
   // The environment cube has one level; the object's own cube is filtered
   // over the pixel's footprint (the mips), or it aliases where a curved
   // surface squeezes many texels into a pixel.
@@ -110,7 +123,7 @@ vec3 seen_along(vec3 d, bool own) {
 
 // The same along a mirror direction, from environment.parameterization's map.
 vec3 mirrored(vec3 dir, bool own) {
-  if (kEnvParam == 0 || own) return seen_along(dir, own);
+  if (kEnvParam == 0 || own || g_rough > 0.0) return seen_along(dir, own);
   return textureLod(env_map, env_param_uv(kEnvParam, normalize(dir)), 0.0).rgb * frame.env.x + sun_disk(dir);
 }
 
@@ -140,7 +153,7 @@ vec4 backdrop_point(ivec2 c, out vec3 rgb) {
 // with one index are the same lookup (dispersion 0 and a dispersion too small
 // to change an index render alike).
 vec3 arriving(vec3 p, vec3 d, bool own, inout float t, int steps) {
-  if (!kScreenRefraction) return seen_along(d, own);
+  if (!kScreenRefraction || g_rough > 0.0) return seen_along(d, own);  // frosted: the prefiltered environment
   vec3 seen;
   if (t <= 0.0) {
     const vec4 here = backdrop_point(ivec2(gl_FragCoord.xy), seen);
@@ -297,7 +310,9 @@ void main() {
     f = schlick3(nv, f0_here);
 
   vec3 color;
-  if (kind == SNELL_MAT_MIRROR || kind == SNELL_MAT_GLASS) {
+  // A rough mirror is a metal of reflectance 1 (the prefiltered environment and the sun's GGX lobe).
+  if ((kind == SNELL_MAT_MIRROR && roughness == 0.0) || kind == SNELL_MAT_GLASS) {
+    if (kind == SNELL_MAT_GLASS) g_rough = roughness;
     // Sharp: the environment itself along r, and the sun's disk in it.
     color = f * mirrored(r, own_cube(o));
     if (kPlanarMirrors && o.kind.w == 1) {  // the seed's composite: local.rgb + (1 - local.a) env
@@ -319,7 +334,7 @@ void main() {
     const vec2 ab = textureLod(brdf_lut, vec2(nv, roughness), 0.0).rg;
     // Split sum: the Schlick weights A, B scale F0; the exact conductor uses F(n.v) instead.
     const vec3 spec_weight = (kind == SNELL_MAT_METAL && kFresnel == 1) ? f * (ab.x + ab.y) : f0_here * ab.x + ab.y;
-    const float metallic = kind == SNELL_MAT_METAL ? 1.0 : metal_opaque;
+    const float metallic = kind == SNELL_MAT_METAL || kind == SNELL_MAT_MIRROR ? 1.0 : metal_opaque;
     const vec3 diffuse = albedo * (1.0 - metallic) * (1.0 - f) * sh_irradiance(n) * frame.env.x / PI;
     color = ao * (spec_weight * spec_env + diffuse);
     // The sun: GGX with Smith visibility, carrying the disk's irradiance.
@@ -336,6 +351,10 @@ void main() {
     }
   }
   color += o.emissive.rgb * (o.maps.w > 0.5 ? texture(emissive_tex, tuv).rgb : vec3(1.0));
+  if (kFog) {
+    const float t = exp(-frame.fog.w * length(view.camera_pos.xyz - world_pos));
+    color = kAlpha == SNELL_ALPHA_ADDITIVE ? color * t : mix(frame.fog.rgb, color, t);
+  }
   if (kAlpha == SNELL_ALPHA_BLEND) radiance = vec4(color * alpha, alpha);         // premultiplied over
   else if (kAlpha == SNELL_ALPHA_ADDITIVE) radiance = vec4(color * alpha, 0.0);   // adds, covers nothing
   else if (kAlpha == SNELL_ALPHA_COVERAGE) radiance = vec4(color, alpha);         // alpha -> sample mask

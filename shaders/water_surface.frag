@@ -46,6 +46,8 @@ layout(binding = 7) uniform sampler2D refraction_tex;  // rgb radiance, a: dista
 // summed over the cascades as 1 + sum (J_i - 1), below frame.foam.w.
 layout(constant_id = 11) const bool kFoam = false;
 const float kFoamRamp = 0.1;  // from no foam at the threshold to full foam this far below it
+// environment.fog_density (the camera's pass): as object.frag's kFog.
+layout(constant_id = 12) const bool kFog = false;
 const float kNothingBelow = 0.5e6;                      // water_views.hpp kNothing / 2
 
 vec3 reflected_environment(vec3 dir) {
@@ -131,5 +133,6 @@ void main() {
                                                  solid_angle * sun_cos;
     result = mix(result, foam_light, foam);
   }
+  if (kFog) result = mix(frame.fog.rgb, result, exp(-frame.fog.w * length(view.camera_pos.xyz - world_pos)));
   radiance = vec4(result, 1.0);
 }

@@ -68,8 +68,7 @@ gpu::ObjectGpu object_gpu(const scene::Object& o) {
   if (m.type == T::Metal) f0 = metal_r0(m);
   if (m.type == T::Opaque) f0 = glm::mix(glm::dvec3(0.04), m.base_color, m.metallic);  // glTF metal-rough
   if (m.type == T::Glass) f0 = glm::dvec3(std::pow((m.ior - 1) / (m.ior + 1), 2.0));
-  if (m.type == T::Mirror) f0 = glm::dvec3(1.0), roughness = 0.0;
-  if (m.type == T::Glass) roughness = 0.0;
+  if (m.type == T::Mirror) f0 = glm::dvec3(1.0);
   g.f0 = glm::vec4(glm::vec3(f0), float(roughness));
   const auto ior = metal_ior(m);
   g.ior_n = glm::vec4(float(ior[0].x), float(ior[1].x), float(ior[2].x), float(m.ior));

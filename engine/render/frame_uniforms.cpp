@@ -32,6 +32,7 @@ gpu::FrameUniforms make_frame_uniforms(const scene::Scene& s, const FrameLayout&
   u.water_absorption = glm::vec4(glm::vec3(s.water.absorption), float(s.water.foam_albedo));
   // A Lambertian white under a sky of mean radiance L: albedo L; the sun is added in the shader.
   u.foam = glm::vec4(glm::vec3(s.water.foam_albedo * l.env_mean * env.intensity), float(s.water.foam_jacobian));
+  u.fog = glm::vec4(glm::vec3(l.env_mean * env.intensity), float(env.fog_density));
   return u;
 }
 

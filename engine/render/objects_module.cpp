@@ -115,8 +115,8 @@ ObjectsModule::ObjectsModule(const vk::Context& ctx, Executor& executor, const s
   for (size_t i = 0; i < scene.objects.size(); ++i) {
     const auto& o = scene.objects[i];
     if (!scene.techniques.planar_mirrors || o.shape != scene::Object::Shape::Plane ||
-        o.material.type != scene::Material::Type::Mirror)
-      continue;
+        o.material.type != scene::Material::Type::Mirror || o.material.roughness > 0)
+      continue;  // a rough mirror reflects the prefiltered environment, as a metal
     mirror_slot[i] = int32_t(mirrors_.size());
     PlanarMirror m;
     m.owner = uint32_t(i);
@@ -254,19 +254,24 @@ ObjectsModule::ObjectsModule(const vk::Context& ctx, Executor& executor, const s
   const bool twice = !glass_draws_.empty();
   const bool dynamic = cubes > 0;
   const bool planar = !mirrors_.empty();
-  opaque_pass_ = std::make_unique<passes::ObjectsPass>(ctx, Stage::Opaque, fresnel, param, samples, opaque_keys,
-                                                       SNELL_OUTPUT_RADIANCE, twice, dynamic, planar);
+  // The camera's own passes: dynamic cubes, planar mirrors and fog apply there only.
+  const bool fog = scene.environment.fog_density > 0;
+  opaque_pass_ = std::make_unique<passes::ObjectsPass>(
+      ctx, Stage::Opaque, fresnel, param, samples, opaque_keys,
+      passes::ObjectsPass::Options{.double_refraction = twice, .dynamic_cubes = dynamic, .planar_mirrors = planar, .fog = fog});
   if (screen) {
-    screen_glass_pass_ = std::make_unique<passes::ObjectsPass>(ctx, Stage::Glass, fresnel, param, samples, keys_of(glass),
-                                                               SNELL_OUTPUT_RADIANCE, twice, dynamic);
+    screen_glass_pass_ = std::make_unique<passes::ObjectsPass>(
+        ctx, Stage::Glass, fresnel, param, samples, keys_of(glass),
+        passes::ObjectsPass::Options{.double_refraction = twice, .dynamic_cubes = dynamic, .fog = fog});
     backdrop_pass_ = std::make_unique<passes::GlassBackdropPass>(ctx);
   }
   if (twice)  // the back faces' normal and distance, single-sample, for the glass to refract out of
     glass_back_pass_ = std::make_unique<passes::ObjectsPass>(ctx, Stage::Opaque, fresnel, param, VK_SAMPLE_COUNT_1_BIT,
-                                                             keys_of(glass_draws_), SNELL_OUTPUT_BACK_FACES);
+                                                             keys_of(glass_draws_),
+                                                             passes::ObjectsPass::Options{.output = SNELL_OUTPUT_BACK_FACES});
   if (!blend_draws_.empty())
     blend_pass_ = std::make_unique<passes::ObjectsPass>(ctx, Stage::Blend, fresnel, param, samples, keys_of(blend_draws_),
-                                                        SNELL_OUTPUT_RADIANCE, false, dynamic);
+                                                        passes::ObjectsPass::Options{.dynamic_cubes = dynamic, .fog = fog});
   // The water's views: one sample, so alpha-to-coverage has no samples to
   // cover and is tested as a mask at the object's cutoff, writing alpha 1.
   water_view_draws_ = opaque_draws_;
@@ -275,23 +280,22 @@ ObjectsModule::ObjectsModule(const vk::Context& ctx, Executor& executor, const s
   if (planar) {  // the mirrors' views: the same single-sample draws, stencil-tested
     mirror_mask_pass_ = std::make_unique<passes::MirrorMaskPass>(ctx);
     mirror_view_pass_ = std::make_unique<passes::ObjectsPass>(ctx, Stage::Opaque, fresnel, param, VK_SAMPLE_COUNT_1_BIT,
-                                                              keys_of(water_view_draws_), SNELL_OUTPUT_RADIANCE, false,
-                                                              false, false, true);
+                                                              keys_of(water_view_draws_),
+                                                              passes::ObjectsPass::Options{.masked = true});
   }
   // The cube maps' faces: the same single-sample draws, every object in the environment.
   if (dynamic && !water_view_draws_.empty())
     cube_face_pass_ = std::make_unique<passes::ObjectsPass>(ctx, Stage::Opaque, fresnel, param, VK_SAMPLE_COUNT_1_BIT,
-                                                            keys_of(water_view_draws_));
+                                                            keys_of(water_view_draws_), passes::ObjectsPass::Options{});
   const auto& w = scene.water;
   const bool wanted[2] = {w.enabled && w.reflection_enabled && highest_y_ > w.height_m,
                           w.enabled && w.refraction_enabled && lowest_y_ < w.height_m};
   for (int k = 0; k < 2; ++k)
     if (wanted[k])
-      water_view_passes_[k] = std::make_unique<passes::ObjectsPass>(ctx, Stage::Opaque, fresnel, param,
-                                                                    VK_SAMPLE_COUNT_1_BIT, keys_of(water_view_draws_),
-                                                                    WaterViewKind(k) == WaterViewKind::Refraction
-                                                                        ? SNELL_OUTPUT_DISTANCE
-                                                                        : SNELL_OUTPUT_RADIANCE);
+      water_view_passes_[k] = std::make_unique<passes::ObjectsPass>(
+          ctx, Stage::Opaque, fresnel, param, VK_SAMPLE_COUNT_1_BIT, keys_of(water_view_draws_),
+          passes::ObjectsPass::Options{.output = WaterViewKind(k) == WaterViewKind::Refraction ? SNELL_OUTPUT_DISTANCE
+                                                                                              : SNELL_OUTPUT_RADIANCE});
 }
 
 ObjectsModule::~ObjectsModule() = default;

@@ -51,7 +51,7 @@ WaterModule::WaterModule(const vk::Context& ctx, Executor& executor, const scene
   surface_pass_ = std::make_unique<passes::WaterSurfacePass>(
       ctx, cascades, fft, fresnel, uint32_t(scene_.environment.parameterization), samples,
       passes::WaterComposite{reflection, float(scene_.water.reflection_ripple), refraction,
-                             float(scene_.water.refraction_ripple), foam});
+                             float(scene_.water.refraction_ripple), foam, scene_.environment.fog_density > 0});
   if (cube_faces) {
     passes::WaterComposite face;
     face.foam = foam;

@@ -43,6 +43,11 @@ struct Environment {
   // built from the same source at map_kib KiB (0: the cube's own size).
   enum class Parameterization { Cube, Sphere, DualParaboloid, LatLong } parameterization = Parameterization::Cube;
   int map_kib = 0;
+  // Distance fog: what is drawn at distance d keeps exp(-fog_density d) of
+  // its light and gains the rest of the mean sky radiance (the light the fog
+  // scatters toward the eye); the sky itself is not fogged. Shaded in the
+  // camera's own passes (object.frag, water_surface.frag: kFog); 0: none.
+  double fog_density = 0;  // per metre
 };
 
 struct Wave {

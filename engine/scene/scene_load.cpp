@@ -219,6 +219,12 @@ Scene load_scene_json(const json& j, const std::string& origin, const std::vecto
     o.path = resolve_path(o.path, base_dir, origin, fmt::format("objects.{}.path", i));
     if (o.material.texture != "checker")
       o.material.texture = resolve_path(o.material.texture, base_dir, origin, fmt::format("objects.{}.material.texture", i));
+    // Glass and mirrors are sharp unless a roughness is given (the field's default is the opaque materials').
+    using T = Material::Type;
+    const json& entry = doc.at("objects").at(i);
+    const json* material = entry.is_object() ? detail::value_at(entry, "material") : nullptr;
+    const bool given = material && detail::value_at(*material, "roughness");
+    if ((o.material.type == T::Glass || o.material.type == T::Mirror) && !given) o.material.roughness = 0.0;
   }
   if (s.water.model == Water::Model::None) s.water.enabled = false;  // one switch for the renderer
   check_cross_fields(s, origin);

@@ -307,6 +307,9 @@ std::vector<Field<Scene>> build_scene_fields() {
       row("environment.map_kib", &S::environment, &E::map_kib, integer(0, 262144),
           "memory of the reflections' map (KiB, RGBA32F): a sphere, dual-paraboloid or latlong map, or "
           "the cube itself (six faces; the sky seen directly too); 0 = the cube's natural size"),
+      row("environment.fog_density", &S::environment, &E::fog_density, closed(0, 10),
+          "distance fog per metre: a surface at d keeps exp(-density d) of its light and gains the rest of the mean "
+          "sky radiance; the sky is not fogged; 0 = none"),
 
       enum_row("water.model", &S::water, &W::model, kModels, "surface model"),
       list_row<Wave>("water.waves", [](const S& s) -> const std::vector<Wave>& { return s.water.waves; },
@@ -419,7 +422,9 @@ std::vector<Field<Object>> build_object_fields() {
                 "from the axis' positive end)"),
       material_enum("type", &M::type, kMaterialTypes, "opaque, metal, mirror, glass or transparent"),
       material_row("base_color", &M::base_color, colour(), "linear RGB albedo (opaque) or tint (transparent)"),
-      material_row("roughness", &M::roughness, closed(0, 1), "GGX perceptual roughness (opaque, metal)"),
+      material_row("roughness", &M::roughness, closed(0, 1),
+                   "GGX perceptual roughness; glass and mirror: 0 (sharp) unless given, else the prefiltered "
+                   "environment at its level (frosted glass, a brushed mirror)"),
       material_row("metallic", &M::metallic, closed(0, 1), "opaque: 0 dielectric .. 1 metal (glTF metal-rough)"),
       material_enum("metal", &M::metal, kMetals,
                     "metal: published complex IOR per channel (gold, silver, copper: Johnson & Christy 1972; iron: "

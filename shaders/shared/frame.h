@@ -24,11 +24,12 @@ struct FrameUniforms {
   vec4 water_color;      // rgb: radiance scattered up from the water body (stands in for refraction); w: F0
   vec4 water_absorption; // rgb: Beer-Lambert absorption per metre of water; w: foam albedo
   vec4 foam;             // rgb: foam's radiance under the sky (albedo x mean sky radiance); w: the Jacobian where it starts
+  vec4 fog;              // rgb: the light distance fog scatters toward the eye (mean sky radiance); w: density per metre
   vec4 cascades[SNELL_MAX_CASCADES]; // per surface cascade: x: image side (m), yz: image centre (x, z), w: 1 = tiles (FFT), 0 = fades at its edge
 };
 
 #ifdef __cplusplus
-static_assert(sizeof(FrameUniforms) == 11 * 16, "std140 layout of FrameUniforms");
+static_assert(sizeof(FrameUniforms) == 12 * 16, "std140 layout of FrameUniforms");
 }
 #endif
 #endif

@@ -56,8 +56,8 @@ TEST(MaterialParams, CustomIndexOpaqueMirrorAndGlass) {
 
   scene::Object m;
   m.material.type = M::Type::Mirror;
-  m.material.roughness = 0.7;  // a mirror is sharp whatever the field says
-  EXPECT_EQ(object_gpu(m).f0, glm::vec4(1, 1, 1, 0));
+  m.material.roughness = 0.7;  // a brushed mirror: reflectance 1, its roughness kept (the loader makes mirrors sharp by default)
+  EXPECT_EQ(object_gpu(m).f0, glm::vec4(1, 1, 1, 0.7f));
 
   scene::Object gl;
   gl.material.type = M::Type::Glass;

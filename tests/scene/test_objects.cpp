@@ -241,6 +241,18 @@ TEST(SceneObjects, PathsResolveLikeTheEnvironment) {
                   {"objects.0.path", "$models/a.glb", "unknown variable"});
 }
 
+TEST(SceneObjects, GlassAndMirrorsAreSharpUnlessARoughnessIsGiven) {
+  const Scene s = load_scene_json(json::object(), "g.json",
+                                  {"objects.0.material.type=glass", "objects.1.material.type=mirror",
+                                   "objects.2.material.type=glass", "objects.2.material.roughness=0.3",
+                                   "objects.3.material.type=metal", "objects.4.material.type=opaque"});
+  EXPECT_EQ(s.objects[0].material.roughness, 0.0);
+  EXPECT_EQ(s.objects[1].material.roughness, 0.0);
+  EXPECT_EQ(s.objects[2].material.roughness, 0.3);
+  EXPECT_EQ(s.objects[3].material.roughness, 0.5);  // the field's default
+  EXPECT_EQ(s.objects[4].material.roughness, 0.5);
+}
+
 TEST(SceneObjects, RoundTripsThroughSceneToJson) {
   const Scene s = load_scene_json(json::object(), "r.json",
                                   {"objects.0.shape=box", "objects.0.size=[1,2,3]", "objects.0.rotation_deg=[0,45,0]",
