@@ -2,7 +2,7 @@
 add_executable(snell snell/main.cpp snell/render_command.cpp snell/info_commands.cpp
   snell/water_command.cpp snell/reference_command.cpp
   snell/report/report_command.cpp snell/report/report_measure.cpp snell/report/report_output.cpp
-  snell/report/report_pareto.cpp snell/report/fresnel_family.cpp snell/report/refraction_family.cpp
+  snell/report/report_pareto.cpp snell/report/fresnel_family.cpp snell/report/refraction_family.cpp snell/report/screen_refraction_family.cpp
   snell/report/planar_reflection_family.cpp snell/report/cube_map_family.cpp snell/report/fft_family.cpp
   snell/report/environment_family.cpp snell/report/grid_family.cpp snell/report/stiff_fft_families.cpp)
 target_link_libraries(snell PRIVATE snell_render snell_trace snell_optics snell_objects snell_water snell_scene snell_image fmt::fmt)

@@ -98,7 +98,7 @@ ObjectsPass::ObjectsPass(const vk::Context& ctx, Stage stage, const FresnelChoic
     d.specialization = {uint32_t(fresnel.model), env_param, uint32_t(kind), uint32_t(alpha), output,
                         double_refraction ? 1u : 0u, dynamic_cubes ? 1u : 0u, std::bit_cast<uint32_t>(fresnel.cg_bias),
                         std::bit_cast<uint32_t>(fresnel.cg_scale), std::bit_cast<uint32_t>(fresnel.cg_power),
-                        backdrop_ ? 1u : 0u, opt.planar_mirrors ? 1u : 0u, opt.fog ? 1u : 0u};
+                        backdrop_ ? 1u : 0u, opt.planar_mirrors ? 1u : 0u, opt.fog ? 1u : 0u, opt.screen_steps};
     pipelines_.emplace_back(key, vk::make_graphics_pipeline(ctx, fmt::format("objects kind {} alpha {}", kind, alpha), d));
   }
 }

@@ -103,6 +103,7 @@ public:
     bool planar_mirrors = false;  // draws with a mirror view (ObjectDraw::mirror) read it: the camera's passes
     bool masked = false;          // the pipelines test the stencil of a kMirrorDepthFormat image (add_masked)
     bool fog = false;             // environment.fog_density over what is drawn: the camera's passes
+    uint32_t screen_steps = 3;    // Stage Glass: techniques.screen_refraction_steps
   };
   // fresnel: techniques.fresnel, for metals (Schlick with the seed's R0, the
   // exact conductor Fresnel, or for cg Schlick's form) and for glass seen from

@@ -70,6 +70,8 @@ layout(binding = SNELL_MIRROR_VIEW_BINDING) uniform sampler2D mirror_view;
 // keeps T = exp(-density d) of its light and gains (1 - T) of the fog's
 // (FrameUniforms::fog); additive light is only attenuated.
 layout(constant_id = 12) const bool kFog = false;
+// techniques.screen_refraction_steps: the fixed-point steps along a refracted ray.
+layout(constant_id = 13) const int kScreenSteps = 3;
 
 // Glass's reflectance at cos_v = n.v, from outside per techniques.fresnel
 // (Schlick with F0 = ((n - 1) / (n + 1))^2, exact, or cg); from inside
@@ -174,7 +176,7 @@ vec3 arriving(vec3 p, vec3 d, bool own, inout float t, int steps) {
 }
 vec3 arriving(vec3 p, vec3 d, bool own) {
   float t = 0.0;
-  return arriving(p, d, own, t, 3);
+  return arriving(p, d, own, t, kScreenSteps);
 }
 
 // Glass, techniques.refraction single: refracted once at the surface (from
@@ -200,7 +202,7 @@ vec3 refracted_once(ObjectGpu o, vec3 n, vec3 v, vec3 r, bool inside) {
     float tk = along;
     // Where the middle channel's ray reached the environment, the others' do.
     const bool look = dot(t, t) > 0.0 && (j == 0 || along > 0.0);
-    c[k] = (look ? arriving(world_pos, t, own, tk, j == 0 ? 3 : 1) : seen_along(dot(t, t) > 0.0 ? t : r, own))[k];
+    c[k] = (look ? arriving(world_pos, t, own, tk, j == 0 ? kScreenSteps : 1) : seen_along(dot(t, t) > 0.0 ? t : r, own))[k];
     if (j == 0) along = tk;
   }
   return c * absorb;
@@ -244,7 +246,7 @@ vec3 refracted_twice(ObjectGpu o, vec3 n, vec3 v, vec3 r) {
     const vec3 exit = world_pos + d * t1;
     float tk = along;
     const bool look = !tir && (j == 0 || along > 0.0);  // as in refracted_once
-    const vec3 l = (look ? arriving(exit, normalize(out_dir), own, tk, j == 0 ? 3 : 1) : seen_along(normalize(out_dir), own)) *
+    const vec3 l = (look ? arriving(exit, normalize(out_dir), own, tk, j == 0 ? kScreenSteps : 1) : seen_along(normalize(out_dir), own)) *
                    w2 * exp(-o.glass.rgb * d);
     if (j == 0) along = tk;
     if (channels == 1) return l;

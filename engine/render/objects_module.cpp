@@ -262,7 +262,10 @@ ObjectsModule::ObjectsModule(const vk::Context& ctx, Executor& executor, const s
   if (screen) {
     screen_glass_pass_ = std::make_unique<passes::ObjectsPass>(
         ctx, Stage::Glass, fresnel, param, samples, keys_of(glass),
-        passes::ObjectsPass::Options{.double_refraction = twice, .dynamic_cubes = dynamic, .fog = fog});
+        passes::ObjectsPass::Options{.double_refraction = twice,
+                                     .dynamic_cubes = dynamic,
+                                     .fog = fog,
+                                     .screen_steps = uint32_t(tq.screen_refraction_steps)});
     backdrop_pass_ = std::make_unique<passes::GlassBackdropPass>(ctx);
   }
   if (twice)  // the back faces' normal and distance, single-sample, for the glass to refract out of

@@ -174,6 +174,7 @@ struct Techniques {
   // front of the glass (passes/glass_backdrop_pass.hpp). Single-sample
   // frames with glass and something else to see only.
   bool screen_refraction = true;
+  int screen_refraction_steps = 3;  // fixed-point steps along each refracted ray (the report's error against steps)
   // A mirror whose shape is a plane reflects the other objects through a view
   // from the camera mirrored in its plane, drawn only inside the mirror's
   // outline (the seed's stencil method; engine/render/planar_mirrors.hpp);

@@ -376,6 +376,8 @@ std::vector<Field<Scene>> build_scene_fields() {
       row("techniques.screen_refraction", &S::techniques, &T::screen_refraction, boolean(),
           "glass also refracts the objects and water drawn behind it, followed in screen space with depth "
           "rejection (single-sample frames); false: the environment (or its cube map) only"),
+      row("techniques.screen_refraction_steps", &S::techniques, &T::screen_refraction_steps, integer(1, 16),
+          "screen refraction: fixed-point steps along each refracted ray (snell report's screen-refraction family)"),
       row("techniques.planar_mirrors", &S::techniques, &T::planar_mirrors, boolean(),
           "plane-shaped mirrors reflect the other objects through a mirrored view drawn inside the mirror's "
           "outline (the stencil method); false: the environment (or its cube map) only"),

@@ -150,7 +150,7 @@ snell_cli_test(reference_renders 0 "traced on the CPU" ${SNELL_BIN} render ${SCE
 # snell report --quick (what CI runs): the files, the schema, Schlick's error
 # computed again in the checker, the orderings each family promises.
 snell_cli_test(report_help 0 "--families" ${SNELL_BIN} report --help)
-snell_cli_test(report_unknown_family 2 "unknown family 'foam'; known: fft, grid, fresnel, environment, refraction, planar-reflection, cube-maps, huge-time" ${SNELL_BIN} report
+snell_cli_test(report_unknown_family 2 "unknown family 'foam'; known: fft, grid, fresnel, environment, refraction, screen-refraction, planar-reflection, cube-maps" ${SNELL_BIN} report
                --out ${TMP}/report_bad --families fresnel,foam)
 snell_cli_test(report_needs_out 2 "--out DIR is required" ${SNELL_BIN} report)
 add_test(NAME cli.report_quick COMMAND ${SNELL_BIN} report --quick --validate --out ${TMP}/report)

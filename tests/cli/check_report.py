@@ -15,8 +15,8 @@ if d["skipped"]:
     print("skipped families:", d["skipped"])
     sys.exit(1 if os.environ.get("SNELL_REQUIRE_ASSETS") == "1" else 77)
 families = [f["name"] for f in d["families"]]
-assert families == ["fft", "grid", "fresnel", "environment", "refraction", "planar-reflection", "cube-maps",
-                    "huge-time", "wind", "depth"], families
+assert families == ["fft", "grid", "fresnel", "environment", "refraction", "screen-refraction", "planar-reflection",
+                    "cube-maps", "huge-time", "wind", "depth"], families
 rows = d["rows"]
 for r in rows:
     for k, t in (("family", str), ("setting", str), ("error", (int, float)), ("error_metric", str),
@@ -77,6 +77,11 @@ ref = by["refraction"]
 assert setting("refraction", "reference")["error"] == 0
 assert setting("refraction", "double")["error"] < setting("refraction", "single")["error"], ref
 print("refraction: double", setting("refraction", "double")["error"], "< single", setting("refraction", "single")["error"])
+# Looking through the pane finds the gold ball the tracer sees; the environment alone does not.
+assert setting("screen-refraction", "3 steps")["error"] < 0.8 * setting("screen-refraction", "environment only")["error"]
+assert setting("screen-refraction", "3 steps")["default"]
+print("screen-refraction: 3 steps", setting("screen-refraction", "3 steps")["error"], "< environment only",
+      setting("screen-refraction", "environment only")["error"])
 
 assert setting("planar-reflection", "full")["error"] == 0
 assert setting("planar-reflection", "1/4")["error"] >= setting("planar-reflection", "1/2")["error"] > 0

@@ -55,6 +55,7 @@ const std::vector<Family>& families();
 // Families, one file each.
 std::vector<Row> fresnel_family(Context& c);
 std::vector<Row> refraction_family(Context& c);
+std::vector<Row> screen_refraction_family(Context& c);
 std::vector<Row> planar_reflection_family(Context& c);
 std::vector<Row> cube_map_family(Context& c);
 std::vector<Row> fft_family(Context& c);

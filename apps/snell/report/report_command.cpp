@@ -27,6 +27,8 @@ const std::vector<Family>& families() {
       {"environment", "the reflections' map at equal memory: cube, sphere, dual-paraboloid, lat-long",
        environment_family},
       {"refraction", "glass: single and double refraction on the GPU against the reference tracer", refraction_family},
+      {"screen-refraction", "glass looking through to the objects behind it: 1 to 8 steps along each ray, or none",
+       screen_refraction_family},
       {"planar-reflection", "the water's planar reflection at 1/4, 1/2 and full resolution", planar_reflection_family},
       {"cube-maps", "a mirror ball's dynamic cube map: resolution x update policy, and the environment alone",
        cube_map_family},
