@@ -1,13 +1,10 @@
 #include "passes/mirror_mask_pass.hpp"
 #include "passes/render_targets.hpp"
 
-#include "engine/objects/mesh.hpp"
 #include "shaders/object.vert.spv.h"
 #include "shaders/shared/object.h"
 #include "shaders/shared/view.h"
 #include "shaders/stencil_mark.frag.spv.h"
-
-#include <cstddef>
 
 namespace snell::passes {
 
@@ -21,13 +18,7 @@ MirrorMaskPass::MirrorMaskPass(const vk::Context& ctx)
         const auto vs = VK_SHADER_STAGE_VERTEX_BIT;
         d.bindings = {{SNELL_VIEW_BINDING, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, vs},
                       {SNELL_OBJECTS_BINDING, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, vs}};
-        using V = objects::Vertex;
-        d.vertex_bindings = {{0, sizeof(V), VK_VERTEX_INPUT_RATE_VERTEX}};
-        d.vertex_attributes = {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, uint32_t(offsetof(V, position))},
-                               {1, 0, VK_FORMAT_R32G32B32_SFLOAT, uint32_t(offsetof(V, normal))},
-                               {2, 0, VK_FORMAT_R32G32_SFLOAT, uint32_t(offsetof(V, uv))},
-                               {3, 0, VK_FORMAT_R32G32B32A32_SFLOAT, uint32_t(offsetof(V, tangent))},
-                               {4, 0, VK_FORMAT_R32G32B32A32_SFLOAT, uint32_t(offsetof(V, color))}};
+        set_object_vertex_input(d);
         d.depth_format = kMirrorDepthFormat;
         d.stencil = vk::GraphicsPipelineDesc::Stencil::Mark;
         return vk::make_graphics_pipeline(ctx, "mirror_mask", d);

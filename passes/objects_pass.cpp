@@ -36,6 +36,16 @@ void read_objects(graph::PassBuilder& pass, const SceneInputs& in, const ViewInp
 
 } // namespace
 
+void set_object_vertex_input(vk::GraphicsPipelineDesc& d) {
+  using V = objects::Vertex;
+  d.vertex_bindings = {{0, sizeof(V), VK_VERTEX_INPUT_RATE_VERTEX}};
+  d.vertex_attributes = {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, uint32_t(offsetof(V, position))},
+                         {1, 0, VK_FORMAT_R32G32B32_SFLOAT, uint32_t(offsetof(V, normal))},
+                         {2, 0, VK_FORMAT_R32G32_SFLOAT, uint32_t(offsetof(V, uv))},
+                         {3, 0, VK_FORMAT_R32G32B32A32_SFLOAT, uint32_t(offsetof(V, tangent))},
+                         {4, 0, VK_FORMAT_R32G32B32A32_SFLOAT, uint32_t(offsetof(V, color))}};
+}
+
 ObjectsPass::ObjectsPass(const vk::Context& ctx, Stage stage, const FresnelChoice& fresnel, uint32_t env_param,
                          VkSampleCountFlagBits samples, const std::vector<ObjectPipelineKey>& keys, const Options& opt)
     : ctx_(ctx), stage_(stage), cull_front_(opt.output == SNELL_OUTPUT_BACK_FACES), double_(opt.double_refraction),
@@ -73,13 +83,7 @@ ObjectsPass::ObjectsPass(const vk::Context& ctx, Stage stage, const FresnelChoic
     // on GPUs, every mesh (analytic or glTF, repacked after its accessors
     // are checked) has this one layout, and on lavapipe the fetch compiles
     // into the vertex shader either way.
-    using V = objects::Vertex;
-    d.vertex_bindings = {{0, sizeof(V), VK_VERTEX_INPUT_RATE_VERTEX}};
-    d.vertex_attributes = {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, uint32_t(offsetof(V, position))},
-                           {1, 0, VK_FORMAT_R32G32B32_SFLOAT, uint32_t(offsetof(V, normal))},
-                           {2, 0, VK_FORMAT_R32G32_SFLOAT, uint32_t(offsetof(V, uv))},
-                           {3, 0, VK_FORMAT_R32G32B32A32_SFLOAT, uint32_t(offsetof(V, tangent))},
-                           {4, 0, VK_FORMAT_R32G32B32A32_SFLOAT, uint32_t(offsetof(V, color))}};
+    set_object_vertex_input(d);
     if (double_refraction) {  // d_N, a stream of its own that only these pipelines read
       d.vertex_bindings.push_back({1, sizeof(float), VK_VERTEX_INPUT_RATE_VERTEX});
       d.vertex_attributes.push_back({5, 1, VK_FORMAT_R32_SFLOAT, 0});

@@ -22,12 +22,12 @@
 //   background, over the frame, depth-tested and writing depth, refracting
 //   the frame as it stood before it (ObjectInputs::backdrop,
 //   passes/glass_backdrop_pass.hpp); objects_opaque then leaves the glass out.
-// - mirror_view (a planar mirror, engine/render/planar_mirrors.hpp): the
+// - mirror_view (a planar mirror, ObjectsModule::add_mirror_views): the
 //   other objects seen from the camera mirrored in the mirror's plane,
 //   single-sample, only where mirror_mask marked the mirror in the stencil
 //   (the seed's stencil method), into a target cleared to transparent that
 //   the mirror then shows (ObjectInputs::mirrors).
-// All three read the frame and view constants, the environment cube and map, the
+// All of them read the frame and view constants, the environment cube and map, the
 // prefiltered cube, the BRDF table, the IBL constants, the textures, the
 // objects buffer, the vertex and index buffers.
 #include "engine/vk/pipeline.hpp"
@@ -63,6 +63,9 @@ struct ObjectInputs {
   // the coverage), by ObjectDraw::mirror; empty in the passes that draw them.
   std::vector<graph::ImageHandle> mirrors;
 };
+
+// The objects' one vertex layout (objects::Vertex) as vertex input binding 0.
+void set_object_vertex_input(vk::GraphicsPipelineDesc& d);
 
 // The pipeline a draw uses: material kind (SNELL_MAT_*) and alpha handling (SNELL_ALPHA_*).
 using ObjectPipelineKey = std::pair<int, int>;

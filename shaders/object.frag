@@ -57,10 +57,10 @@ layout(constant_id = 8) const float kCgScale = 0.98;
 layout(constant_id = 9) const float kCgPower = 5.0;
 // techniques.screen_refraction (objects_glass): the refracted ray is followed
 // through the frame as it stood before the glass (the backdrop: rgb radiance,
-// a the distance from the camera of what is drawn there, 0 = nothing).
+// a the scene depth drawn there, reversed Z, 0 = nothing).
 layout(constant_id = 10) const bool kScreenRefraction = false;
 layout(binding = SNELL_BACKDROP_BINDING) uniform sampler2D backdrop;
-// Planar mirrors (engine/render/planar_mirrors.hpp): a mirror with kind.w = 1
+// Planar mirrors (ObjectsModule::add_mirror_views): a mirror with kind.w = 1
 // shows its mirror_view at this pixel, the other objects as the mirrored
 // camera saw them, premultiplied with their coverage in alpha; the
 // environment behind them. Only the camera's passes.

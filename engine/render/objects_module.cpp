@@ -297,8 +297,9 @@ ObjectsModule::ObjectsModule(const vk::Context& ctx, Executor& executor, const s
     if (wanted[k])
       water_view_passes_[k] = std::make_unique<passes::ObjectsPass>(
           ctx, Stage::Opaque, fresnel, param, VK_SAMPLE_COUNT_1_BIT, keys_of(water_view_draws_),
-          passes::ObjectsPass::Options{.output = WaterViewKind(k) == WaterViewKind::Refraction ? SNELL_OUTPUT_DISTANCE
-                                                                                              : SNELL_OUTPUT_RADIANCE});
+          passes::ObjectsPass::Options{.output = uint32_t(WaterViewKind(k) == WaterViewKind::Refraction
+                                                              ? SNELL_OUTPUT_DISTANCE
+                                                              : SNELL_OUTPUT_RADIANCE)});
 }
 
 ObjectsModule::~ObjectsModule() = default;

@@ -175,10 +175,11 @@ struct Techniques {
   // frames with glass and something else to see only.
   bool screen_refraction = true;
   int screen_refraction_steps = 3;  // fixed-point steps along each refracted ray (the report's error against steps)
-  // A mirror whose shape is a plane reflects the other objects through a view
-  // from the camera mirrored in its plane, drawn only inside the mirror's
-  // outline (the seed's stencil method; engine/render/planar_mirrors.hpp);
-  // false: the environment (or its cube map) only, as other mirrors.
+  // A sharp mirror whose shape is a plane reflects the other objects through
+  // a view from the camera mirrored in its plane, drawn only inside the
+  // mirror's outline (the seed's stencil method; ObjectsModule::
+  // add_mirror_views); false: the environment (or its cube map) only, as
+  // other mirrors.
   bool planar_mirrors = true;
 };
 

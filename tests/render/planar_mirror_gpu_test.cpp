@@ -10,6 +10,8 @@
 //   sphere behind it leaves every mirror pixel as it is without the sphere;
 // - the passes exist only for a plane-shaped mirror with the switch on.
 #include "engine/render/renderer.hpp"
+#include "tests/render/ray_box.hpp"
+#include "tests/render/ray_sphere.hpp"
 #include "tests/render/render_test_util.hpp"
 #include "tests/support/vulkan_fixture.hpp"
 
@@ -51,25 +53,12 @@ scene::Scene make(glm::dvec3 eye, glm::dvec3 target, const std::vector<std::stri
   return scene::load_scene_text(text, "planar_mirror.json", set);
 }
 
-bool hits_sphere(glm::dvec3 o, glm::dvec3 d, glm::dvec3 c, double r) {
-  const glm::dvec3 oc = o - c;
-  const double b = glm::dot(oc, d), disc = b * b - (glm::dot(oc, oc) - r * r);
-  return disc >= 0 && -b + std::sqrt(disc) > 0;
-}
-bool hits_box(glm::dvec3 o, glm::dvec3 d, glm::dvec3 c, glm::dvec3 half) {
-  double lo = 0, hi = 1e30;
-  for (int a = 0; a < 3; ++a) {
-    const double t1 = (c[a] - half[a] - o[a]) / d[a], t2 = (c[a] + half[a] - o[a]) / d[a];
-    lo = std::max(lo, std::min(t1, t2)), hi = std::min(hi, std::max(t1, t2));
-  }
-  return lo <= hi;
-}
 // The ray meets the mirror `inset` inside its outline, before anything in front of it.
 bool on_mirror(glm::dvec3 d, double inset) {
   const double t = (kMirrorZ - kEye.z) / d.z;
   const glm::dvec3 p = kEye + t * d;
   return t > 0 && std::abs(p.x) < kHalfW - inset && std::abs(p.y - kMirrorY) < kHalfH - inset &&
-         !hits_sphere(kEye, d, kRed, kRedR) && !hits_box(kEye, d, kBoxC, kBoxH);
+         !hit_sphere(kEye, d, kRed, kRedR) && !hits_box(kEye, d, kBoxC, kBoxH);
 }
 // Every ray through the pixel's 3x3 neighbourhood meets the mirror clear of its outline.
 bool well_inside(const scene::Camera& c, int w, int h, int x, int y) {

@@ -16,6 +16,7 @@
 #include "engine/image/tonemap.hpp"
 #include "engine/render/renderer.hpp"
 #include "engine/trace/reference_tracer.hpp"
+#include "tests/render/ray_box.hpp"
 #include "tests/render/render_test_util.hpp"
 #include "tests/support/vulkan_fixture.hpp"
 
@@ -50,16 +51,6 @@ scene::Scene make(const std::vector<std::string>& objects, std::vector<std::stri
   set.push_back(fmt::format("render.width={}", w));
   set.push_back(fmt::format("render.height={}", h));
   return scene::load_scene_text(fmt::format("{{ {}, \"objects\": [{}] }}", kCamera, list), "screen_refraction.json", set);
-}
-
-// Whether the ray from eye along d meets the axis-aligned box (slabs).
-bool hits_box(glm::dvec3 eye, glm::dvec3 d, glm::dvec3 centre, glm::dvec3 half) {
-  double lo = 0, hi = 1e30;
-  for (int a = 0; a < 3; ++a) {
-    const double t1 = (centre[a] - half[a] - eye[a]) / d[a], t2 = (centre[a] + half[a] - eye[a]) / d[a];
-    lo = std::max(lo, std::min(t1, t2)), hi = std::min(hi, std::max(t1, t2));
-  }
-  return lo <= hi;
 }
 
 class ScreenRefractionGpuTest : public VulkanTest {
