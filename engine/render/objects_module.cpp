@@ -50,10 +50,9 @@ vk::Buffer host_buffer(const vk::Context& ctx, const std::vector<T>& data, VkBuf
   return b;
 }
 
-// Drawn by objects_glass under techniques.screen_refraction: every glass part that is not blended.
-bool is_screen_glass(const passes::ObjectDraw& d) { return d.key.first == SNELL_MAT_GLASS; }
-
 } // namespace
+
+bool ObjectsModule::is_screen_glass(const passes::ObjectDraw& d) { return d.key.first == SNELL_MAT_GLASS; }
 
 vk::Image prefilter_environment(const vk::Context& ctx, Executor& executor, const vk::Image& environment,
                                 VkSampler sampler, uint32_t samples) {
@@ -341,48 +340,6 @@ ObjectsModule::Output ObjectsModule::add_opaque(graph::Graph& g, const passes::S
     inputs.glass_back = glass_back_pass_->add_offscreen(g, "glass_back", 0.0f, in, view, inputs, glass_draws_);
   const auto out = opaque_pass_->add(g, in, view, inputs, ordered, hdr, depth);
   return {out.hdr, out.depth, std::move(inputs)};
-}
-
-ObjectsModule::Output ObjectsModule::add_screen_glass(graph::Graph& g, const passes::SceneInputs& in,
-                                                      const passes::ViewInputs& view, const glm::dvec3& eye,
-                                                      passes::ObjectInputs inputs, graph::ImageHandle hdr,
-                                                      graph::ImageHandle depth) const {
-  if (!screen_glass_pass_) fail(ErrorKind::Internal, "objects_glass: the objects were built without it");
-  inputs.backdrop = backdrop_pass_->add(g, view, hdr, depth);
-  std::vector<passes::ObjectDraw> ordered;  // front to back, as add_opaque
-  const auto order = objects::back_to_front(opaque_centres_, eye);
-  for (auto it = order.rbegin(); it != order.rend(); ++it)
-    if (is_screen_glass(opaque_draws_[*it])) ordered.push_back(opaque_draws_[*it]);
-  const auto out = screen_glass_pass_->add(g, in, view, inputs, ordered, hdr, depth);
-  return {out.hdr, out.depth, std::move(inputs)};
-}
-
-std::vector<graph::ImageHandle> ObjectsModule::add_mirror_views(graph::Graph& g, const passes::SceneInputs& in,
-                                                                const passes::ViewInputs& view, const View& main,
-                                                                const passes::ObjectInputs& inputs) const {
-  std::vector<graph::ImageHandle> out;
-  for (size_t k = 0; k < mirrors_.size(); ++k) {
-    const PlanarMirror& m = mirrors_[k];
-    Plane front = m.plane;  // the side the camera is on
-    if (glm::dot(front.normal, main.camera.position) < front.offset) front = Plane{-front.normal, -front.offset};
-    const auto cam = mirrored_camera(main.camera, front);
-    View mv = main;
-    if (cam) mv.camera = *cam;
-    const auto u = make_view_uniforms(mv);
-    std::memcpy(m.uniforms.mapped(), &u, sizeof(u));
-    const std::string name = fmt::format("mirror{}", k);
-    const passes::ViewInputs vin{import_owned(g, name + "_view_constants", m.uniforms, kHostWritten, {}), view.width,
-                                 view.height, true};
-    std::vector<passes::ObjectDraw> ordered;  // the other objects, front to back from the mirrored eye
-    if (cam) {
-      const auto order = objects::back_to_front(opaque_centres_, cam->position);
-      for (auto it = order.rbegin(); it != order.rend(); ++it)
-        if (water_view_draws_[*it].owner != m.owner) ordered.push_back(water_view_draws_[*it]);
-    }
-    const auto mask = mirror_mask_pass_->add(g, name, view, inputs, m.parts);
-    out.push_back(mirror_view_pass_->add_masked(g, name + "_view", in, vin, inputs, ordered, mask));
-  }
-  return out;
 }
 
 ObjectsModule::Output ObjectsModule::add_cube_face(graph::Graph& g, const passes::SceneInputs& in,

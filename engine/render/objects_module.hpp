@@ -110,6 +110,8 @@ public:
   const std::vector<std::string>& warnings() const { return warnings_; }
 
 private:
+  // Drawn by objects_glass under techniques.screen_refraction: every glass part that is not blended.
+  static bool is_screen_glass(const passes::ObjectDraw& d);
   const vk::Context& ctx_;
   vk::Buffer vertices_, indices_, inner_, objects_, ibl_;
   vk::Image prefiltered_, brdf_lut_;

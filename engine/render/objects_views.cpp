@@ -1,0 +1,60 @@
+// The objects module's passes over the camera's frame beyond its opaque and
+// blended ones (objects_module.hpp): the glass looking through to what is
+// drawn behind it (techniques.screen_refraction) and the planar mirrors'
+// views (techniques.planar_mirrors).
+#include "engine/render/objects_module.hpp"
+#include "engine/core/error.hpp"
+#include "engine/objects/blend_order.hpp"
+#include "engine/render/external_states.hpp"
+#include "engine/render/graph_import.hpp"
+
+#include <cstring>
+
+#include <fmt/format.h>
+#include <glm/geometric.hpp>
+
+namespace snell::render {
+
+ObjectsModule::Output ObjectsModule::add_screen_glass(graph::Graph& g, const passes::SceneInputs& in,
+                                                      const passes::ViewInputs& view, const glm::dvec3& eye,
+                                                      passes::ObjectInputs inputs, graph::ImageHandle hdr,
+                                                      graph::ImageHandle depth) const {
+  if (!screen_glass_pass_) fail(ErrorKind::Internal, "objects_glass: the objects were built without it");
+  inputs.backdrop = backdrop_pass_->add(g, view, hdr, depth);
+  std::vector<passes::ObjectDraw> ordered;  // front to back, as add_opaque
+  const auto order = objects::back_to_front(opaque_centres_, eye);
+  for (auto it = order.rbegin(); it != order.rend(); ++it)
+    if (is_screen_glass(opaque_draws_[*it])) ordered.push_back(opaque_draws_[*it]);
+  const auto out = screen_glass_pass_->add(g, in, view, inputs, ordered, hdr, depth);
+  return {out.hdr, out.depth, std::move(inputs)};
+}
+
+std::vector<graph::ImageHandle> ObjectsModule::add_mirror_views(graph::Graph& g, const passes::SceneInputs& in,
+                                                                const passes::ViewInputs& view, const View& main,
+                                                                const passes::ObjectInputs& inputs) const {
+  std::vector<graph::ImageHandle> out;
+  for (size_t k = 0; k < mirrors_.size(); ++k) {
+    const PlanarMirror& m = mirrors_[k];
+    Plane front = m.plane;  // the side the camera is on
+    if (glm::dot(front.normal, main.camera.position) < front.offset) front = Plane{-front.normal, -front.offset};
+    const auto cam = mirrored_camera(main.camera, front);
+    View mv = main;
+    if (cam) mv.camera = *cam;
+    const auto u = make_view_uniforms(mv);
+    std::memcpy(m.uniforms.mapped(), &u, sizeof(u));
+    const std::string name = fmt::format("mirror{}", k);
+    const passes::ViewInputs vin{import_owned(g, name + "_view_constants", m.uniforms, kHostWritten, {}), view.width,
+                                 view.height, true};
+    std::vector<passes::ObjectDraw> ordered;  // the other objects, front to back from the mirrored eye
+    if (cam) {
+      const auto order = objects::back_to_front(opaque_centres_, cam->position);
+      for (auto it = order.rbegin(); it != order.rend(); ++it)
+        if (water_view_draws_[*it].owner != m.owner) ordered.push_back(water_view_draws_[*it]);
+    }
+    const auto mask = mirror_mask_pass_->add(g, name, view, inputs, m.parts);
+    out.push_back(mirror_view_pass_->add_masked(g, name + "_view", in, vin, inputs, ordered, mask));
+  }
+  return out;
+}
+
+} // namespace snell::render
