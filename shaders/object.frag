@@ -68,7 +68,7 @@ layout(constant_id = 11) const bool kPlanarMirrors = false;
 layout(binding = SNELL_MIRROR_VIEW_BINDING) uniform sampler2D mirror_view;
 // environment.fog_density (the camera's passes): what is drawn at distance d
 // keeps T = exp(-density d) of its light and gains (1 - T) of the fog's
-// (FrameUniforms::fog); additive light is only attenuated.
+// (FrameUniforms::sky_fog); additive light is only attenuated.
 layout(constant_id = 12) const bool kFog = false;
 // techniques.screen_refraction_steps: the fixed-point steps along a refracted ray.
 layout(constant_id = 13) const int kScreenSteps = 3;
@@ -354,8 +354,8 @@ void main() {
   }
   color += o.emissive.rgb * (o.maps.w > 0.5 ? texture(emissive_tex, tuv).rgb : vec3(1.0));
   if (kFog) {
-    const float t = exp(-frame.fog.w * length(view.camera_pos.xyz - world_pos));
-    color = kAlpha == SNELL_ALPHA_ADDITIVE ? color * t : mix(frame.fog.rgb, color, t);
+    const float t = exp(-frame.sky_fog.w * length(view.camera_pos.xyz - world_pos));
+    color = kAlpha == SNELL_ALPHA_ADDITIVE ? color * t : mix(frame.sky_fog.rgb, color, t);
   }
   if (kAlpha == SNELL_ALPHA_BLEND) radiance = vec4(color * alpha, alpha);         // premultiplied over
   else if (kAlpha == SNELL_ALPHA_ADDITIVE) radiance = vec4(color * alpha, 0.0);   // adds, covers nothing

@@ -43,7 +43,7 @@ layout(constant_id = 9) const bool kRefraction = false;
 layout(constant_id = 10) const float kRefractionRipple = 0.03;
 layout(binding = 7) uniform sampler2D refraction_tex;  // rgb radiance, a: distance from the camera (m)
 // Foam where the surface folds (water.foam): the Jacobian of the displacement,
-// summed over the cascades as 1 + sum (J_i - 1), below frame.foam.w.
+// summed over the cascades as 1 + sum (J_i - 1), below frame.foam.y.
 layout(constant_id = 11) const bool kFoam = false;
 const float kFoamRamp = 0.1;  // from no foam at the threshold to full foam this far below it
 // environment.fog_density (the camera's pass): as object.frag's kFog.
@@ -126,13 +126,13 @@ void main() {
   }
   vec3 result = (1.0 - w) * refr + w * reflected;
   if (kFoam) {
-    const float foam = clamp((frame.foam.w - (1.0 + slope_fold.z)) / kFoamRamp, 0.0, 1.0);
+    const float foam = clamp((frame.foam.y - (1.0 + slope_fold.z)) / kFoamRamp, 0.0, 1.0);
     // A Lambertian white: albedo times the mean sky radiance, plus the sun's irradiance on it.
     const float sun_cos = max(dot(n_up, frame.sun_dir.xyz), 0.0);
-    const vec3 foam_light = frame.foam.rgb + frame.water_absorption.w / PI * frame.sun_color.rgb * frame.sun_dir.w *
+    const vec3 foam_light = frame.foam.x * frame.sky_fog.rgb + frame.foam.x / PI * frame.sun_color.rgb * frame.sun_dir.w *
                                                  solid_angle * sun_cos;
     result = mix(result, foam_light, foam);
   }
-  if (kFog) result = mix(frame.fog.rgb, result, exp(-frame.fog.w * length(view.camera_pos.xyz - world_pos)));
+  if (kFog) result = mix(frame.sky_fog.rgb, result, exp(-frame.sky_fog.w * length(view.camera_pos.xyz - world_pos)));
   radiance = vec4(result, 1.0);
 }

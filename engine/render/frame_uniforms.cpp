@@ -29,10 +29,9 @@ gpu::FrameUniforms make_frame_uniforms(const scene::Scene& s, const FrameLayout&
   // F0 of water at normal incidence, ((n - 1) / (n + 1))^2 for n = 1.333: 0.020373.
   const double n_water = 1.333, f0 = std::pow((n_water - 1.0) / (n_water + 1.0), 2.0);
   u.water_color = glm::vec4(glm::vec3(albedo * l.env_mean * env.intensity), float(f0));
-  u.water_absorption = glm::vec4(glm::vec3(s.water.absorption), float(s.water.foam_albedo));
-  // A Lambertian white under a sky of mean radiance L: albedo L; the sun is added in the shader.
-  u.foam = glm::vec4(glm::vec3(s.water.foam_albedo * l.env_mean * env.intensity), float(s.water.foam_jacobian));
-  u.fog = glm::vec4(glm::vec3(l.env_mean * env.intensity), float(env.fog_density));
+  u.water_absorption = glm::vec4(glm::vec3(s.water.absorption), 0.0f);
+  u.foam = glm::vec4(float(s.water.foam_albedo), float(s.water.foam_jacobian), 0.0f, 0.0f);
+  u.sky_fog = glm::vec4(glm::vec3(l.env_mean * env.intensity), float(env.fog_density));
   return u;
 }
 

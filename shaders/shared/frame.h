@@ -22,9 +22,10 @@ struct FrameUniforms {
   vec4 water;            // x: mean water height (m), y: number of surface cascades (0..4), z: 1 = scene has water,
                          // w: unused
   vec4 water_color;      // rgb: radiance scattered up from the water body (stands in for refraction); w: F0
-  vec4 water_absorption; // rgb: Beer-Lambert absorption per metre of water; w: foam albedo
-  vec4 foam;             // rgb: foam's radiance under the sky (albedo x mean sky radiance); w: the Jacobian where it starts
-  vec4 fog;              // rgb: the light distance fog scatters toward the eye (mean sky radiance); w: density per metre
+  vec4 water_absorption; // rgb: Beer-Lambert absorption per metre of water; w: unused
+  vec4 foam;             // x: foam albedo, y: the Jacobian where it starts; zw: unused
+  vec4 sky_fog;          // rgb: the mean sky radiance (the light fog scatters toward the eye, and foam's sky light);
+                         // w: fog density per metre
   vec4 cascades[SNELL_MAX_CASCADES]; // per surface cascade: x: image side (m), yz: image centre (x, z), w: 1 = tiles (FFT), 0 = fades at its edge
 };
 
