@@ -16,6 +16,7 @@ add_library(snell_water STATIC
   ocean_reference.cpp
   phase.cpp
   gerstner.cpp
+  gerstner_query.cpp
   sines.cpp
   projected_grid.cpp
   grid_mesh.cpp

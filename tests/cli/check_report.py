@@ -16,7 +16,7 @@ if d["skipped"]:
     sys.exit(1 if os.environ.get("SNELL_REQUIRE_ASSETS") == "1" else 77)
 families = [f["name"] for f in d["families"]]
 assert families == ["fft", "grid", "fresnel", "environment", "refraction", "screen-refraction", "planar-reflection",
-                    "cube-maps", "huge-time", "wind", "depth"], families
+                    "cube-maps", "huge-time", "wind", "depth", "gerstner-query"], families
 rows = d["rows"]
 for r in rows:
     for k, t in (("family", str), ("setting", str), ("error", (int, float)), ("error_metric", str),
@@ -119,4 +119,14 @@ for r in by["huge-time"]:
 for r in by["wind"] + by["depth"]:
     assert r["error"] < 1e-6, r
 print("stiff: huge times, winds and depths finite and bounded")
+# The Gerstner height query: Newton reaches the height (within 1e-5 m of a 1 m wave; the cusps of S = 1 are
+# the hardest) in 64 steps at every steepness, and the fixed point after 16 steps is worse the steeper the wave.
+gq = {r["setting"]: r["error"] for r in by["gerstner-query"]}
+steep = sorted({r["extra"]["steepness"] for r in by["gerstner-query"]})
+for s in steep:
+    assert gq[f"newton S={s:g} k=64"] < 1e-5, (s, gq)
+    assert gq[f"newton S={s:g} k=16"] <= gq[f"fixed-point S={s:g} k=16"], (s, gq)
+fixed16 = [gq[f"fixed-point S={s:g} k=16"] for s in steep]
+assert fixed16 == sorted(fixed16) and fixed16[-1] > 100 * gq[f"newton S={steep[-1]:g} k=16"], fixed16
+print("gerstner-query: Newton converges at every steepness; the fixed point stiffens:", fixed16)
 print(f"report ok: {len(rows)} rows in {len(families)} families")
