@@ -244,7 +244,7 @@ graph::ImageHandle ObjectsPass::add_offscreen(graph::Graph& g, const std::string
   return target;
 }
 
-graph::ImageHandle ObjectsPass::add_masked(graph::Graph& g, const std::string& name, const SceneInputs& in,
+ObjectsPass::Output ObjectsPass::add_masked(graph::Graph& g, const std::string& name, const SceneInputs& in,
                                            const ViewInputs& view, const ObjectInputs& o,
                                            const std::vector<ObjectDraw>& draws, graph::ImageHandle mask) const {
   if (!masked_) fail(ErrorKind::Internal, "{}: drawn by an objects pass built without the stencil test", name);
@@ -255,15 +255,16 @@ graph::ImageHandle ObjectsPass::add_masked(graph::Graph& g, const std::string& n
   target = pass.write(target, Access::ColorAttachmentWrite);
   mask = pass.write(mask, Access::DepthStencilWrite);
   pass.execute([this, in, view, o, draws, target, mask](const graph::PassResources& r, VkCommandBuffer cmd) {
-    DepthTarget z{r.view(mask), VK_ATTACHMENT_LOAD_OP_LOAD, 0.0f, VK_ATTACHMENT_STORE_OP_DONT_CARE};
+    DepthTarget z{r.view(mask), VK_ATTACHMENT_LOAD_OP_LOAD, 0.0f, r.attachment_use(mask).store()};
     z.stencil = true;
     begin_rendering(cmd, view.width, view.height, {r.view(target), VK_ATTACHMENT_LOAD_OP_CLEAR, {{0.0f, 0.0f, 0.0f, 0.0f}}},
                     z);
     set_front_face(cmd, view);
+    set_view_scissor(cmd, view);  // the mirror's bounds
     if (!draws.empty()) draw(r, cmd, in, view, o, draws);
     vkCmdEndRendering(cmd);
   });
-  return target;
+  return {target, mask};
 }
 
 } // namespace snell::passes

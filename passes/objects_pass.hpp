@@ -141,8 +141,9 @@ public:
   // mirror_view (`name`; an Opaque-stage pass built masked): the draws seen
   // from `view`, only where `mask`'s stencil is 1 (mirror_mask), depth-tested
   // in it, into a target of the view's size named `name` cleared to
-  // transparent. Returns the target.
-  graph::ImageHandle add_masked(graph::Graph& g, const std::string& name, const SceneInputs& in, const ViewInputs& view,
+  // transparent. Returns the target and the mask (stored when a later pass
+  // draws into the view: the water).
+  Output add_masked(graph::Graph& g, const std::string& name, const SceneInputs& in, const ViewInputs& view,
                                 const ObjectInputs& objects, const std::vector<ObjectDraw>& draws,
                                 graph::ImageHandle mask) const;
 

@@ -42,6 +42,10 @@ void set_front_face(VkCommandBuffer cmd, const ViewInputs& view) {
   vkCmdSetFrontFace(cmd, view.mirrored ? VK_FRONT_FACE_CLOCKWISE : VK_FRONT_FACE_COUNTER_CLOCKWISE);
 }
 
+void set_view_scissor(VkCommandBuffer cmd, const ViewInputs& view) {
+  if (view.scissor) vkCmdSetScissor(cmd, 0, 1, &*view.scissor);
+}
+
 void begin_rendering_over(VkCommandBuffer cmd, const graph::PassResources& r, uint32_t w, uint32_t h,
                           graph::ImageHandle hdr, graph::ImageHandle depth, std::optional<graph::ImageHandle> resolved) {
   const ColorTarget color{r.view(hdr), VK_ATTACHMENT_LOAD_OP_LOAD, {}, resolved ? r.view(*resolved) : VK_NULL_HANDLE,

@@ -42,6 +42,8 @@ void begin_rendering(VkCommandBuffer cmd, uint32_t w, uint32_t h, const ColorTar
 // The front face for the view (pipelines with a dynamic front face): counter-
 // clockwise, or clockwise for a mirrored view, whose winding is reversed.
 void set_front_face(VkCommandBuffer cmd, const ViewInputs& view);
+// The scissor of ViewInputs::scissor, after begin_rendering (which sets the whole target).
+void set_view_scissor(VkCommandBuffer cmd, const ViewInputs& view);
 
 // Drawing over what earlier passes drew (the background behind, blended
 // objects in front): colour loaded, depth loaded and only tested (read-only

@@ -5,6 +5,8 @@
 #include "engine/graph/graph.hpp"
 #include "engine/vk/context.hpp"
 
+#include <optional>
+
 namespace snell::passes {
 
 struct SceneInputs {
@@ -24,6 +26,10 @@ struct ViewInputs {
   // A reflection's view (engine/render/mirror.hpp): its transform has
   // determinant -1, so counter-clockwise triangles arrive clockwise.
   bool mirrored = false;
+  // The part of the targets the view can show (a planar mirror's outline's
+  // bounds on the camera's screen, in pixels): the passes that draw it
+  // scissor to it (set_view_scissor). Unset: all of them.
+  std::optional<VkRect2D> scissor;
 };
 
 // The reads every pass that shades for a view declares: the frame and view

@@ -17,7 +17,7 @@ using graph::Access;
 
 WaterSurfacePass::WaterSurfacePass(const vk::Context& ctx, uint32_t cascades, bool tiles, const FresnelChoice& fresnel,
                                    uint32_t env_param, VkSampleCountFlagBits samples,
-                                   const WaterComposite& composite)
+                                   const WaterComposite& composite, bool masked)
     : pipeline_([&] {
         vk::GraphicsPipelineDesc d;
         d.vertex_spirv = snell_spv_water_surface_vert;
@@ -32,7 +32,8 @@ WaterSurfacePass::WaterSurfacePass(const vk::Context& ctx, uint32_t cascades, bo
                       {7, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
                       {SNELL_VIEW_BINDING, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, vf}};
         d.color_formats = {BackgroundPass::kHdrFormat};
-        d.depth_format = kSceneDepthFormat;
+        d.depth_format = masked ? kMirrorDepthFormat : kSceneDepthFormat;
+        if (masked) d.stencil = vk::GraphicsPipelineDesc::Stencil::Equal;
         d.samples = samples;
         d.depth_test = true;
         d.depth_write = true;
@@ -51,7 +52,7 @@ WaterSurfacePass::WaterSurfacePass(const vk::Context& ctx, uint32_t cascades, bo
                             composite.fog ? 1u : 0u};
         return vk::make_graphics_pipeline(ctx, "water_surface", d);
       }()),
-      ctx_(ctx), cascades_(cascades), composite_(composite) {}
+      ctx_(ctx), cascades_(cascades), composite_(composite), masked_(masked) {}
 
 WaterSurfacePass::Output WaterSurfacePass::add(graph::Graph& g, const SceneInputs& in, const ViewInputs& view,
                                                const std::vector<SurfaceImages>& surfaces, const Grid& grid,
@@ -63,6 +64,8 @@ WaterSurfacePass::Output WaterSurfacePass::add(graph::Graph& g, const SceneInput
       views.refraction.has_value() != composite_.refraction)
     fail(ErrorKind::Internal, "water_surface: built for reflection {} refraction {}, given {} and {}",
          composite_.local_reflection, composite_.refraction, views.reflection.has_value(), views.refraction.has_value());
+  if (masked_ && hdr.version == 0)
+    fail(ErrorKind::Internal, "water_surface: a mirror's water draws over its view, which has not been drawn");
   auto pass = g.add_pass("water_surface", graph::QueueType::Graphics);
   read_scene(pass, in, view);
   pass.read(grid.vertices, Access::StorageBufferReadVertex);
@@ -83,8 +86,10 @@ WaterSurfacePass::Output WaterSurfacePass::add(graph::Graph& g, const SceneInput
     // Pixels without water are written by the background pass, behind this
     // one: as the first to draw, it neither clears nor loads colour.
     const auto c = r.attachment_use(hdr), z = r.attachment_use(depth);
-    begin_rendering(cmd, view.width, view.height, {r.view(hdr), c.load(VK_ATTACHMENT_LOAD_OP_DONT_CARE), {}},
-                    {r.view(depth), z.load(VK_ATTACHMENT_LOAD_OP_CLEAR), 0.0f, z.store()});
+    DepthTarget zt{r.view(depth), z.load(VK_ATTACHMENT_LOAD_OP_CLEAR), 0.0f, z.store()};
+    zt.stencil = masked_;  // a mirror's view: the stencil holds its outline
+    begin_rendering(cmd, view.width, view.height, {r.view(hdr), c.load(VK_ATTACHMENT_LOAD_OP_DONT_CARE), {}}, zt);
+    set_view_scissor(cmd, view);  // a mirror's view: its bounds
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.pipeline);
     vk::PushDescriptors d;
     d.uniform_buffer(0, r.buffer(in.uniforms))

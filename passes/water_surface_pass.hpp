@@ -8,7 +8,8 @@
 // constants, the environment, the grid vertices, the index buffer and the
 // normal images; writes the HDR radiance target where the water is (it is the
 // first to draw: the background fills the rest behind it) and a transient
-// depth buffer.
+// depth buffer. Also drawn over what a cube face or a planar mirror's view
+// (masked: its stencil, within ViewInputs::scissor) already holds.
 #include "engine/vk/pipeline.hpp"
 #include "passes/fresnel_choice.hpp"
 #include "passes/scene_inputs.hpp"
@@ -42,9 +43,12 @@ class WaterSurfacePass {
 public:
   // cascades: 1..SNELL_MAX_CASCADES; tiles: the images tile (FFT) rather than fade at their edge.
   // env_param: the map reflections sample (0 the cube, 1 sphere, 2 dual-paraboloid, 3 latlong; SceneInputs::env_map).
+  // masked: a planar mirror's view (techniques.planar_mirrors): the depth is
+  // kMirrorDepthFormat and the water is drawn only where its stencil holds
+  // the mirror's outline (add's depth is then that mask, and its hdr the view).
   WaterSurfacePass(const vk::Context& ctx, uint32_t cascades, bool tiles, const FresnelChoice& fresnel = {},
                    uint32_t env_param = 0, VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT,
-                   const WaterComposite& composite = {});
+                   const WaterComposite& composite = {}, bool masked = false);
   struct Grid {
     graph::BufferHandle vertices;  // gpu::GridVertex per grid vertex (water_grid)
     graph::BufferHandle indices;   // uint32 triangle list (water::grid_triangle_indices)
@@ -68,6 +72,7 @@ private:
   const vk::Context& ctx_;
   uint32_t cascades_;
   WaterComposite composite_;
+  bool masked_ = false;
 };
 
 } // namespace snell::passes

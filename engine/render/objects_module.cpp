@@ -158,6 +158,10 @@ ObjectsModule::ObjectsModule(const vk::Context& ctx, Executor& executor, const s
       const glm::dvec3 n = glm::normalize(glm::dvec3(glm::dmat3(glm::dmat4(part.gpu.normal_model)) * glm::dvec3(0, 1, 0)));
       m.plane = Plane{n, glm::dot(n, glm::dvec3(part.gpu.model * glm::vec4(0, 0, 0, 1)))};
       m.parts.push_back(d);
+      for (int c = 0; c < 8; ++c) {
+        const glm::vec3 corner(c & 1 ? hi.x : lo.x, c & 2 ? hi.y : lo.y, c & 4 ? hi.z : lo.z);
+        m.corners.emplace_back(part.gpu.model * glm::vec4(corner, 1.0f));
+      }
     }
     const bool blended = d.key.second == SNELL_ALPHA_BLEND || d.key.second == SNELL_ALPHA_ADDITIVE;
     (blended ? blend_draws_ : opaque_draws_).push_back(d);

@@ -17,6 +17,7 @@
 #include "passes/mirror_mask_pass.hpp"
 #include "passes/objects_pass.hpp"
 
+#include <functional>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -62,11 +63,20 @@ public:
   // (`view` its inputs), before objects_opaque: mirror<k>_mask marks the
   // mirror's outline in a stencil, then mirror<k>_view draws the other
   // objects seen from the camera mirrored in the mirror's plane (its oblique
-  // near plane on the mirror) inside it. A camera behind the mirror sees its
-  // other side mirror. Returns the views by mirror (ObjectInputs::mirrors).
+  // near plane on the mirror) inside it, and `more` draws the rest the view
+  // shows (the water) into it, under the name scope mirror<k>. A camera
+  // behind the mirror sees its other side mirror. Returns the views by
+  // mirror (ObjectInputs::mirrors).
+  // `more`: given the view's inputs, its View (the mirrored camera; what it
+  // projects into the View's grid reaches the view constants, written
+  // after it), the view's target and its mask (depth and stencil,
+  // kMirrorDepthFormat), returns the target as it left it.
+  using MirrorViewMore = std::function<graph::ImageHandle(const passes::ViewInputs&, View&, graph::ImageHandle target,
+                                                          graph::ImageHandle mask)>;
   std::vector<graph::ImageHandle> add_mirror_views(graph::Graph& g, const passes::SceneInputs& in,
                                                    const passes::ViewInputs& view, const View& main,
-                                                   const passes::ObjectInputs& inputs) const;
+                                                   const passes::ObjectInputs& inputs,
+                                                   const MirrorViewMore& more = {}) const;
   // techniques.screen_refraction applies: a single-sample scene with glass
   // and something else for it to refract (another object that is not
   // blended, or water). add_opaque then leaves the glass out.
@@ -133,6 +143,7 @@ private:
     uint32_t owner = 0;                     // objects.N
     Plane plane;                            // its front: the side of its +Y normal
     std::vector<passes::ObjectDraw> parts;  // the mirror's own draws (the mask)
+    std::vector<glm::dvec3> corners;        // its parts' bounds' corners in the world (its view's scissor)
     vk::Buffer uniforms;                    // the mirrored view's ViewUniforms
   };
   std::vector<PlanarMirror> mirrors_;

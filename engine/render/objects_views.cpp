@@ -7,6 +7,7 @@
 #include "engine/objects/blend_order.hpp"
 #include "engine/render/external_states.hpp"
 #include "engine/render/graph_import.hpp"
+#include "engine/render/screen_bounds.hpp"
 
 #include <cstring>
 
@@ -31,7 +32,8 @@ ObjectsModule::Output ObjectsModule::add_screen_glass(graph::Graph& g, const pas
 
 std::vector<graph::ImageHandle> ObjectsModule::add_mirror_views(graph::Graph& g, const passes::SceneInputs& in,
                                                                 const passes::ViewInputs& view, const View& main,
-                                                                const passes::ObjectInputs& inputs) const {
+                                                                const passes::ObjectInputs& inputs,
+                                                                const MirrorViewMore& more) const {
   std::vector<graph::ImageHandle> out;
   for (size_t k = 0; k < mirrors_.size(); ++k) {
     const PlanarMirror& m = mirrors_[k];
@@ -40,11 +42,12 @@ std::vector<graph::ImageHandle> ObjectsModule::add_mirror_views(graph::Graph& g,
     const auto cam = mirrored_camera(main.camera, front);
     View mv = main;
     if (cam) mv.camera = *cam;
-    const auto u = make_view_uniforms(mv);
-    std::memcpy(m.uniforms.mapped(), &u, sizeof(u));
     const std::string name = fmt::format("mirror{}", k);
-    const passes::ViewInputs vin{import_owned(g, name + "_view_constants", m.uniforms, kHostWritten, {}), view.width,
-                                 view.height, true};
+    passes::ViewInputs vin{import_owned(g, name + "_view_constants", m.uniforms, kHostWritten, {}), view.width,
+                           view.height, true};
+    // Its passes shade only within the mirror's bounds on the camera's screen.
+    if (const auto r = screen_bounds(main.camera.view_proj, m.corners, view.width, view.height))
+      vin.scissor = VkRect2D{{int32_t(r->x), int32_t(r->y)}, {r->width, r->height}};
     std::vector<passes::ObjectDraw> ordered;  // the other objects, front to back from the mirrored eye
     if (cam) {
       const auto order = objects::back_to_front(opaque_centres_, cam->position);
@@ -52,7 +55,15 @@ std::vector<graph::ImageHandle> ObjectsModule::add_mirror_views(graph::Graph& g,
         if (water_view_draws_[*it].owner != m.owner) ordered.push_back(water_view_draws_[*it]);
     }
     const auto mask = mirror_mask_pass_->add(g, name, view, inputs, m.parts);
-    out.push_back(mirror_view_pass_->add_masked(g, name + "_view", in, vin, inputs, ordered, mask));
+    auto seen = mirror_view_pass_->add_masked(g, name + "_view", in, vin, inputs, ordered, mask);
+    if (more && cam) {
+      const graph::NameScope scope(g, name);
+      seen.hdr = more(vin, mv, seen.hdr, seen.depth);
+    }
+    // After `more`: the water projects its grid into mv.
+    const auto u = make_view_uniforms(mv);
+    std::memcpy(m.uniforms.mapped(), &u, sizeof(u));
+    out.push_back(seen.hdr);
   }
   return out;
 }

@@ -61,7 +61,8 @@ Renderer::Renderer(const vk::Context& ctx, const scene::Scene& scene, VkFormat d
     if (objects_ && objects_->draws(WaterViewKind::Refraction))
       water_refraction_ = std::make_unique<WaterView>(ctx, scene_, WaterViewKind::Refraction);
     water_ = std::make_unique<WaterModule>(ctx, executor_, scene_, samples(), warnings_, water_reflection_ != nullptr,
-                                           water_refraction_ != nullptr, DynamicCubes::needed(scene_));
+                                           water_refraction_ != nullptr, DynamicCubes::needed(scene_),
+                                           objects_ && objects_->has_planar_mirrors());
   }
   if (objects_ && DynamicCubes::needed(scene_)) cubes_ = std::make_unique<DynamicCubes>(ctx, scene_);
 }
@@ -203,7 +204,17 @@ FrameGraph Renderer::build_frame(double t, bool capture, const std::optional<Dis
   }
   if (objects_) {
     geometry_targets();
-    if (objects_->has_planar_mirrors()) object_inputs.mirrors = objects_->add_mirror_views(g, in, vin, view, object_inputs);
+    if (objects_->has_planar_mirrors()) {
+      ObjectsModule::MirrorViewMore water_in_mirror;  // the water a mirror sees, over its objects
+      if (water_)
+        water_in_mirror = [&](const passes::ViewInputs& mv_in, View& mv, graph::ImageHandle t, graph::ImageHandle mask) {
+          mv.may_see_underside = mv.camera.position.y <= water_->volume().height_m + water_->volume().up_m;
+          mv.under_water = mv.camera.position.y < scene_.water.height_m;
+          const auto w = water_->add_mirror(g, in, mv_in, mv, view.camera.proj, surfaces, t, mask);
+          return w.hdr ? *w.hdr : t;
+        };
+      object_inputs.mirrors = objects_->add_mirror_views(g, in, vin, view, object_inputs, water_in_mirror);
+    }
     auto o = objects_->add_opaque(g, in, vin, view.camera.position, std::move(object_inputs), *target, *depth);
     target = o.hdr, depth = o.depth;
     object_inputs = std::move(o.inputs);

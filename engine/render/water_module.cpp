@@ -37,7 +37,7 @@ std::vector<water::WaveComponent> scene_waves(const scene::Water& w) {
 
 WaterModule::WaterModule(const vk::Context& ctx, Executor& executor, const scene::Scene& scene_,
                          VkSampleCountFlagBits samples, std::vector<std::string>& warnings, bool reflection,
-                         bool refraction, bool cube_faces)
+                         bool refraction, bool cube_faces, bool mirror_views)
     : ctx_(ctx), gerstner_(scene_.water.model == scene::Water::Model::Gerstner),
       grid_spacing_px_(scene_.water.grid_spacing_px) {
   const bool fft = scene_.water.model == scene::Water::Model::Fft;
@@ -52,12 +52,15 @@ WaterModule::WaterModule(const vk::Context& ctx, Executor& executor, const scene
       ctx, cascades, fft, fresnel, uint32_t(scene_.environment.parameterization), samples,
       passes::WaterComposite{reflection, float(scene_.water.reflection_ripple), refraction,
                              float(scene_.water.refraction_ripple), foam, scene_.environment.fog_density > 0});
-  if (cube_faces) {
-    passes::WaterComposite face;
-    face.foam = foam;
-    face_surface_pass_ = std::make_unique<passes::WaterSurfacePass>(
-        ctx, cascades, fft, fresnel, uint32_t(scene_.environment.parameterization), VK_SAMPLE_COUNT_1_BIT, face);
-  }
+  passes::WaterComposite env_only;  // cube faces and mirrors' views reflect the environment only, without fog
+  env_only.foam = foam;
+  const auto param = uint32_t(scene_.environment.parameterization);
+  if (cube_faces)
+    face_surface_pass_ = std::make_unique<passes::WaterSurfacePass>(ctx, cascades, fft, fresnel, param,
+                                                                    VK_SAMPLE_COUNT_1_BIT, env_only);
+  if (mirror_views)
+    mirror_surface_pass_ = std::make_unique<passes::WaterSurfacePass>(ctx, cascades, fft, fresnel, param,
+                                                                      VK_SAMPLE_COUNT_1_BIT, env_only, true);
   grid_ = make_grid_mesh(uint32_t(scene_.render.width), uint32_t(scene_.render.height));
 }
 
@@ -151,13 +154,15 @@ WaterModule::Output WaterModule::draw(graph::Graph& g, const passes::SceneInputs
                                       View& view, const std::vector<passes::SurfaceImages>& surfaces,
                                       const GridMesh& mesh, const passes::WaterSurfacePass& pass,
                                       const std::function<std::pair<graph::ImageHandle, graph::ImageHandle>()>& targets,
-                                      const std::function<passes::WaterViews()>& views) {
+                                      const std::function<passes::WaterViews()>& views,
+                                      const std::optional<glm::dmat4>& grid_view_proj) {
   Output out;
   const auto& cam = view.camera;
-  const auto grid = water::build_projected_grid(cam.view_proj, cam.position, volume_);
+  const glm::dmat4 vp = grid_view_proj.value_or(cam.view_proj);
+  const auto grid = water::build_projected_grid(vp, cam.position, volume_);
   view.grid = water::to_gpu(grid, volume_, cam.position, mesh.dims);
   out.drawn = grid.visible;
-  out.grid_on_screen = grid.visible ? water::on_screen_fraction(grid, cam.view_proj, volume_.height_m, 64) : 0.0;
+  out.grid_on_screen = grid.visible ? water::on_screen_fraction(grid, vp, volume_.height_m, 64) : 0.0;
   if (!grid.visible) return out;  // nothing is declared when the frustum misses the water volume
   const auto indices = import_owned(g, "water_grid_indices", mesh.indices, kHostWritten, {});
   const passes::WaterSurfacePass::Grid drawn{grid_pass_->add(g, in, vin, surfaces, mesh.dims), indices,
@@ -188,6 +193,15 @@ WaterModule::Output WaterModule::add_face(graph::Graph& g, const passes::SceneIn
     it = std::prev(face_grids_.end());
   }
   return draw(g, in, vin, view, surfaces, *it, *face_surface_pass_, [&] { return std::pair(target, depth); }, {});
+}
+
+WaterModule::Output WaterModule::add_mirror(graph::Graph& g, const passes::SceneInputs& in,
+                                            const passes::ViewInputs& vin, View& view, const glm::dmat4& unclipped_proj,
+                                            const std::vector<passes::SurfaceImages>& surfaces,
+                                            graph::ImageHandle target, graph::ImageHandle mask) {
+  if (!mirror_surface_pass_) fail(ErrorKind::Internal, "water: add_mirror on a module built without mirror views");
+  return draw(g, in, vin, view, surfaces, grid_, *mirror_surface_pass_, [&] { return std::pair(target, mask); }, {},
+              unclipped_proj * view.camera.view);
 }
 
 } // namespace snell::render

@@ -40,9 +40,10 @@ public:
   // warnings: where the wave set was limited (Gerstner steepness).
   // reflection, refraction: whether the composite has the objects' views.
   // cube_faces: the water is also drawn into dynamic cube maps' faces (add_face).
+  // mirror_views: and into planar mirrors' views (add_mirror).
   WaterModule(const vk::Context& ctx, Executor& executor, const scene::Scene& scene, VkSampleCountFlagBits samples,
               std::vector<std::string>& warnings, bool reflection = false, bool refraction = false,
-              bool cube_faces = false);
+              bool cube_faces = false, bool mirror_views = false);
   ~WaterModule();
 
   // The volume the displaced surface stays inside (mean height, reach up, down, sideways).
@@ -74,6 +75,17 @@ public:
   Output add_face(graph::Graph& g, const passes::SceneInputs& in, const passes::ViewInputs& vin, View& view,
                   const std::vector<passes::SurfaceImages>& surfaces, graph::ImageHandle target,
                   graph::ImageHandle depth);
+  // The water in a planar mirror's view (`view`: the camera mirrored in the
+  // mirror's plane, the frame's size, single-sample): the main view's grid
+  // density, reflecting the environment only, drawn over `target` where the
+  // stencil of `mask` (kMirrorDepthFormat) holds the mirror's outline.
+  // unclipped_proj: the mirrored camera's projection before its near plane
+  // was put on the mirror (mirror.hpp), which the grid is projected
+  // through: the oblique one differs only in depth, and its tilted far
+  // plane does not bound a frustum.
+  Output add_mirror(graph::Graph& g, const passes::SceneInputs& in, const passes::ViewInputs& vin, View& view,
+                    const glm::dmat4& unclipped_proj, const std::vector<passes::SurfaceImages>& surfaces,
+                    graph::ImageHandle target, graph::ImageHandle mask);
 
 private:
   void setup_waves(const scene::Scene& scene, std::vector<std::string>& warnings);  // sines / Gerstner
@@ -99,11 +111,13 @@ private:
               const std::vector<passes::SurfaceImages>& surfaces, const GridMesh& mesh,
               const passes::WaterSurfacePass& pass,
               const std::function<std::pair<graph::ImageHandle, graph::ImageHandle>()>& targets,
-              const std::function<passes::WaterViews()>& views);
+              const std::function<passes::WaterViews()>& views,
+              const std::optional<glm::dmat4>& grid_view_proj = std::nullopt);  // default: the view's
   double grid_spacing_px_ = 8;
   GridMesh grid_;                          // the main view's
   std::vector<GridMesh> face_grids_;       // cube faces', by size
   std::unique_ptr<passes::WaterSurfacePass> face_surface_pass_;  // cube faces: single-sample, environment only
+  std::unique_ptr<passes::WaterSurfacePass> mirror_surface_pass_;  // mirrors' views: the same, stencil-tested
   water::WaterVolume volume_{};
   double surface_size_m_ = 0;
 };

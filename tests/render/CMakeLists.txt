@@ -24,6 +24,7 @@ gtest_discover_tests(snell_profile_tests PROPERTIES LABELS "gpu;render" ENVIRONM
                      RUN_SERIAL TRUE DISCOVERY_TIMEOUT 60)
 
 # CPU only: the environment parameterizations' direction <-> texel maps.
-add_executable(snell_env_param_tests env_param_test.cpp ibl_test.cpp gltf_camera_test.cpp cube_face_test.cpp cube_camera_test.cpp frustum_test.cpp mirror_test.cpp)
+add_executable(snell_env_param_tests env_param_test.cpp ibl_test.cpp gltf_camera_test.cpp cube_face_test.cpp cube_camera_test.cpp frustum_test.cpp mirror_test.cpp screen_bounds_test.cpp)
 target_link_libraries(snell_env_param_tests PRIVATE snell_render GTest::gtest_main)
+target_compile_definitions(snell_env_param_tests PRIVATE SNELL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(snell_env_param_tests PROPERTIES LABELS "render")

@@ -5,7 +5,7 @@
 //   pixel clear of its outline and of the objects in front of it) equals the
 //   pixel mirrored left to right in a render of the scene without the mirror
 //   from the camera reflected in its plane (the objects, the sky and the sun
-//   along the reflected rays);
+//   along the reflected rays), and the water where the reflected ray meets it;
 // - nothing behind the mirror appears in it (the oblique near plane): a
 //   sphere behind it leaves every mirror pixel as it is without the sphere;
 // - the passes exist only for a plane-shaped mirror with the switch on.
@@ -39,8 +39,16 @@ const glm::dvec3 kBoxC{-0.9, 0.3, 0.5}, kBoxH{0.3, 0.3, 0.3};
 constexpr const char* kBehind =
     R"({ "name": "behind", "shape": "sphere", "radius": 0.4, "position": [0.0, 0.6, 3.5], "material": { "type": "opaque", "base_color": [0.1, 0.1, 0.9] } })";
 
+// Calm water below the mirror's lower edge (y = -0.6), seen in it below the
+// horizon; the water reflects the environment only and shows nothing under
+// it, as the mirror's view of it does, and has no waves: two projected
+// grids of a plane (the camera's, the mirror's) raster the same surface.
+constexpr const char* kCalmWater =
+    R"({ "enabled": true, "height_m": -0.9, "waves": [], "reflection": { "enabled": false },
+         "refraction": { "enabled": false } })";
+
 scene::Scene make(glm::dvec3 eye, glm::dvec3 target, const std::vector<std::string>& objects,
-                  std::vector<std::string> set, int w, int h) {
+                  std::vector<std::string> set, int w, int h, const std::string& water = R"({ "enabled": false })") {
   std::string list;
   for (const auto& o : objects) list += (list.empty() ? "" : ", ") + o;
   set.push_back(fmt::format("render.width={}", w));
@@ -48,8 +56,8 @@ scene::Scene make(glm::dvec3 eye, glm::dvec3 target, const std::vector<std::stri
   const std::string text = fmt::format(
       R"({{ "camera": {{ "position": [{}, {}, {}], "target": [{}, {}, {}], "fov_y_deg": 45 }},
            "environment": {{ "type": "sky", "sun_direction": [0.4, 0.5, -0.7] }},
-           "water": {{ "enabled": false }}, "objects": [{}] }})",
-      eye.x, eye.y, eye.z, target.x, target.y, target.z, list);
+           "water": {}, "objects": [{}] }})",
+      eye.x, eye.y, eye.z, target.x, target.y, target.z, water, list);
   return scene::load_scene_text(text, "planar_mirror.json", set);
 }
 
@@ -104,6 +112,42 @@ TEST_F(PlanarMirrorGpuTest, TheMirrorShowsWhatTheMirroredCameraSees) {
   EXPECT_LT(double(over) / (3.0 * n), 0.01);
 }
 
+// The mirror's view draws the water too (mirror<k>/water_grid and
+// water_surface, stencil-tested in the view): the pixels whose reflected ray
+// (reflected in double) meets the water before anything else show it as the
+// camera mirrored in the plane sees it, as the pixels above the horizon show
+// the sky.
+TEST_F(PlanarMirrorGpuTest, TheMirrorShowsTheWaterTheMirroredCameraSees) {
+  const int w = 160, h = 120;
+  const auto s = make(kEye, kTarget, {kMirror, kObjects}, {}, w, h, kCalmWater);
+  const auto img = gpu(s);
+  const auto reflect = [](glm::dvec3 p) { return glm::dvec3(p.x, p.y, 2 * kMirrorZ - p.z); };
+  const auto seen = gpu(make(reflect(kEye), reflect(kTarget), {kObjects}, {}, w, h, kCalmWater));
+  size_t n = 0, water = 0, over = 0, water_over = 0;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      if (!well_inside(s.camera, w, h, x, y)) continue;
+      // The ray reflected at the mirror, from the mirrored eye.
+      glm::dvec3 d = pixel_ray(kEye, s.camera.target, s.camera.up, s.camera.fov_y_deg, w, h, x, y);
+      const glm::dvec3 on = kEye + ((kMirrorZ - kEye.z) / d.z) * d;
+      d.z = -d.z;
+      const bool to_water = d.y < 0 && !hit_sphere(on, d, kRed, kRedR) && !hits_box(on, d, kBoxC, kBoxH);
+      ++n;
+      water += to_water;
+      for (uint32_t k = 0; k < 3; ++k) {
+        const double a = img.at(x, y, k), b = seen.at(w - 1 - x, y, k);
+        const bool off = std::abs(a - b) / (1e-3 + std::abs(b)) > 2e-3;
+        over += off;
+        water_over += off && to_water;
+      }
+    }
+  std::printf("  %zu mirror pixels, %zu of them onto the water; %zu channels over 2e-3 (%zu on the water)\n", n, water,
+              over, water_over);
+  EXPECT_GT(water, 300u);
+  EXPECT_LT(double(over) / (3.0 * n), 0.01);
+  EXPECT_LT(double(water_over) / (3.0 * water), 0.01);
+}
+
 TEST_F(PlanarMirrorGpuTest, NothingBehindTheMirrorAppearsInIt) {
   const int w = 160, h = 120;
   const auto s = make(kEye, kTarget, {kMirror, kObjects}, {}, w, h);
@@ -127,9 +171,12 @@ TEST_F(PlanarMirrorGpuTest, ItsPassesExistOnlyForAPlaneShapedMirror) {
   auto passes = [&](const std::vector<std::string>& objects, const std::vector<std::string>& set) {
     render::Renderer r(ctx(), make(kEye, kTarget, objects, set, 32, 24));
     int found = 0;
-    for (const auto& p : r.capture(0.0).passes) found += p.name == "mirror0_mask" || p.name == "mirror0_view";
+    for (const auto& p : r.capture(0.0).passes)
+      found += p.name == "mirror0_mask" || p.name == "mirror0_view" || p.name == "mirror0/water_surface";
     return found;
   };
+  // With water, the mirror's view draws it too.
+  EXPECT_EQ(passes({kMirror, kObjects}, {"water.enabled=true", "water.height_m=-0.9"}), 3);
   EXPECT_EQ(passes({kMirror, kObjects}, {}), 2);
   EXPECT_EQ(passes({kMirror}, {}), 2);  // nothing else to mirror: the view is only cleared
   EXPECT_EQ(passes({kMirror, kObjects}, {"techniques.planar_mirrors=false"}), 0);
