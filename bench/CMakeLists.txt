@@ -3,7 +3,7 @@
 # VkFFT (Debian libvkfft-dev, header-only) is used here only, never in the engine or tests.
 find_package(glslang CONFIG QUIET)
 find_path(VKFFT_INCLUDE_DIR vkFFT.h)
-add_executable(snell-bench-fft fft_bench_main.cpp submit_timer.cpp snell_fft_bench.cpp vkfft_bench.cpp fftw_bench.cpp)
+add_executable(snell-bench-fft fft_bench_main.cpp submit_timer.cpp interleaved.cpp snell_fft_bench.cpp vkfft_bench.cpp fftw_bench.cpp)
 target_link_libraries(snell-bench-fft PRIVATE snell_passes snell_render snell_scene nlohmann_json::nlohmann_json)
 # FFTW (Debian libfftw3-dev, single precision), the CPU peer column; bench only.
 find_package(PkgConfig QUIET)

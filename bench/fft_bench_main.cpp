@@ -38,7 +38,9 @@ int run(int argc, char** argv) {
       "fields in one buffer (snell: 2 layers of vec4 elements; VkFFT: numberBatches = 4 and coordinateFeatures = 4 "
       "are both timed, the faster counts). Beside it: 2 fields (snell: 1 layer of vec4) and 1 field (snell: vec2 "
       "elements) against VkFFT numberBatches, and FFTW on the 4 fields. GPU times are the median over --runs "
-      "submissions after --warmup: wall-clock from vkQueueSubmit2 to the fence, and the GPU timestamp interval; "
+      "submissions after --warmup, snell's and VkFFT's taken in turn (one submission each a round, so that a host "
+      "whose speed drifts slows both alike): wall-clock from vkQueueSubmit2 to the fence, and the GPU timestamp "
+      "interval; "
       "FFTW's the median wall clock of fftwf_execute.");
   parser.flag("sizes", "LIST", "comma-separated powers of two (default 64,128,256,512,1024,2048)")
       .flag("runs", "N", "measured submissions per size and library (default 20)")
@@ -67,6 +69,10 @@ int run(int argc, char** argv) {
   co.device = args.get("device");
   snell::vk::Context ctx(co);
   using snell::bench::VkfftFields;
+  struct VkfftResult {
+    std::optional<snell::bench::RunTime> time;  // empty: VkFFT unavailable or failed
+    std::string error;                          // why, when empty
+  };
   fmt::print("device: {}   VkFFT {}   FFTW {} (1 thread)   median of {} runs after {} warm-up\n", ctx.device_name(),
              snell::bench::vkfft_version(), snell::bench::fftw_version(), o.runs, o.warmup);
   fmt::print("inverse 2D C2C, n x n single-precision complex fields, wall-clock medians in ms\n");
@@ -82,14 +88,28 @@ int run(int argc, char** argv) {
     return b ? fmt::format("{:.3f}", a / b->wall_ms) : std::string("null");
   };
   for (uint32_t n : sizes) {
-    fmt::print(stderr, "n = {}: snell, VkFFT, FFTW\n", n);
-    auto s4 = snell::bench::bench_snell_fft(ctx, n, 4, true, o);
-    auto vb = snell::bench::bench_vkfft(ctx, n, 4, true, VkfftFields::Batches, o);
-    auto vc = snell::bench::bench_vkfft(ctx, n, 4, true, VkfftFields::CoordinateFeatures, o);
-    auto s2 = snell::bench::bench_snell_fft(ctx, n, 2, true, o);
-    auto s1 = snell::bench::bench_snell_fft(ctx, n, 1, true, o);
-    auto v1 = snell::bench::bench_vkfft(ctx, n, 1, true, VkfftFields::Batches, o);
-    auto v2 = snell::bench::bench_vkfft(ctx, n, 2, true, VkfftFields::Batches, o);
+    // Each row's contenders take turns, one submission each a round (three
+    // groups by field count, so that at most one group's buffers are alive).
+    fmt::print(stderr, "n = {}: snell and VkFFT in turn (4, 2, 1 fields), FFTW\n", n);
+    std::optional<snell::bench::RunTime> s4, s2, s1;
+    VkfftResult vb, vc, v1, v2;
+    const auto group = [&](uint32_t fields, const std::vector<std::pair<VkfftFields, VkfftResult*>>& peers,
+                           std::optional<snell::bench::RunTime>& ours) {
+      auto snell_fft = snell::bench::prepare_snell_fft(ctx, n, fields, true);
+      std::vector<snell::bench::VkfftPrepared> prepared;
+      std::vector<snell::bench::Contender*> turn{snell_fft.get()};
+      for (const auto& [how, result] : peers) {
+        prepared.push_back(snell::bench::prepare_vkfft(ctx, n, fields, true, how));
+        turn.push_back(prepared.back().contender.get());
+      }
+      const auto medians = snell::bench::interleaved_medians(turn, o.warmup, o.runs);
+      ours = medians[0];
+      for (size_t i = 0; i < peers.size(); ++i) *peers[i].second = {medians[i + 1], prepared[i].error};
+      if (o.per_pass) snell::bench::print_snell_fft_passes(ctx, n, fields, true, o);
+    };
+    group(4, {{VkfftFields::Batches, &vb}, {VkfftFields::CoordinateFeatures, &vc}}, s4);
+    group(2, {{VkfftFields::Batches, &v2}}, s2);
+    group(1, {{VkfftFields::Batches, &v1}}, s1);
     auto fw = snell::bench::bench_fftw(n, 4, true, o.warmup, o.runs);
     // The faster of VkFFT's two ways of doing 4 fields is the one we compare with.
     const bool use_c = vc.time && (!vb.time || vc.time->wall_ms < vb.time->wall_ms);
@@ -97,30 +117,30 @@ int run(int argc, char** argv) {
     const auto& alt = use_c ? vb : vc;
     const std::string mode = use_c ? "coordinateFeatures" : "numberBatches";
     nlohmann::json row = {{"n", n},
-                          {"snell_ms", s4.wall_ms},
+                          {"snell_ms", s4->wall_ms},
                           {"vkfft_ms", num(v.time, false)},
-                          {"ratio", ratio(s4.wall_ms, v.time)},
+                          {"ratio", ratio(s4->wall_ms, v.time)},
                           {"snell_gpu_ms", num(s4, true)},
                           {"vkfft_gpu_ms", num(v.time, true)},
                           {"vkfft_mode", v.time ? nlohmann::json(mode) : nlohmann::json(nullptr)},
                           {"vkfft_4f_other_mode_ms", num(alt.time, false)},
-                          {"snell_2f_ms", s2.wall_ms},
+                          {"snell_2f_ms", s2->wall_ms},
                           {"vkfft_2f_ms", num(v2.time, false)},
-                          {"ratio_2f", ratio(s2.wall_ms, v2.time)},
-                          {"snell_1f_ms", s1.wall_ms},
+                          {"ratio_2f", ratio(s2->wall_ms, v2.time)},
+                          {"snell_1f_ms", s1->wall_ms},
                           {"vkfft_1f_ms", num(v1.time, false)},
-                          {"ratio_1f", ratio(s1.wall_ms, v1.time)},
+                          {"ratio_1f", ratio(s1->wall_ms, v1.time)},
                           {"fftw_ms", num(fw.time, false)},
-                          {"ratio_fftw", ratio(s4.wall_ms, fw.time)}};
+                          {"ratio_fftw", ratio(s4->wall_ms, fw.time)}};
     if (!v.time) {
       row["vkfft_error"] = v.error;
       notes.push_back(fmt::format("n={}: VkFFT: {}", n, v.error));
     }
     if (!fw.time) notes.push_back(fmt::format("n={}: FFTW: {}", n, fw.error));
     fmt::print("{:>5} | {:>9.3f} {:>9} {:>6} {:>6} | {:>9.3f} {:>9} {:>6} | {:>9.3f} {:>9} {:>6} | {:>9} {:>6}\n", n,
-               s4.wall_ms, cell(v.time, false), ratio_cell(s4.wall_ms, v.time), v.time ? (use_c ? "coord" : "batch") : "-",
-               s2.wall_ms, cell(v2.time, false), ratio_cell(s2.wall_ms, v2.time), s1.wall_ms, cell(v1.time, false),
-               ratio_cell(s1.wall_ms, v1.time), cell(fw.time, false), ratio_cell(s4.wall_ms, fw.time));
+               s4->wall_ms, cell(v.time, false), ratio_cell(s4->wall_ms, v.time), v.time ? (use_c ? "coord" : "batch") : "-",
+               s2->wall_ms, cell(v2.time, false), ratio_cell(s2->wall_ms, v2.time), s1->wall_ms, cell(v1.time, false),
+               ratio_cell(s1->wall_ms, v1.time), cell(fw.time, false), ratio_cell(s4->wall_ms, fw.time));
     std::fflush(stdout);
     out.push_back(row);
   }
