@@ -12,6 +12,7 @@ snell_add_shaders(TARGET snell_shaders SOURCES
   fft_rows_1f.comp fft_cols_1f.comp
   env_prefilter.comp
   object.vert object_inner.vert object.frag
-  glass_backdrop.frag stencil_mark.frag)
+  glass_backdrop.frag stencil_mark.frag
+  optics_probe.comp)
 add_library(snell_shader_headers INTERFACE)
 target_include_directories(snell_shader_headers INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})

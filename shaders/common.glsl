@@ -11,13 +11,38 @@ float fresnel_schlick(float cos_theta, float f0) {
   return f0 + (1.0 - f0) * m2 * m2 * m;
 }
 
+// The squared cosine of the transmitted angle, 1 - eta^2 (1 - cos_i^2)
+// (negative: total internal reflection), written (1 - eta)(1 + eta) +
+// eta^2 cos_i^2. The same in exact arithmetic, but the textbook form loses
+// every digit to 1 - eta^2 sin^2 when eta is near 1 at grazing incidence
+// (5e-4 in F at eta = 1 - 1e-6, cos_i = 1e-3; tests/render/
+// optics_edges_gpu_test.cpp), where this one's terms are exact or of one
+// sign. It cancels only about the critical angle, where the reflectance
+// itself is ill-conditioned.
+// The multiply-adds are written as fma so that every call site rounds alike
+// (a dispersive glass's per-channel path must equal its one-index path bit
+// for bit when the indices are equal; left to the compiler, they fused
+// differently in the two).
+float cos2_transmitted(float cos_i, float eta) {
+  return fma(eta * eta, cos_i * cos_i, (1.0 - eta) * (1.0 + eta));
+}
+
+// GLSL's refract(i, n, eta) with k from cos2_transmitted: the transmitted
+// direction for a unit i toward the surface, or 0 under total internal reflection.
+vec3 refract_stable(vec3 i, vec3 n, float eta) {
+  const float c = -dot(n, i);
+  const float k = cos2_transmitted(c, eta);
+  if (k < 0.0) return vec3(0.0);
+  return fma(vec3(fma(eta, c, -sqrt(k))), n, eta * i);
+}
+
 // Exact dielectric Fresnel reflectance for unpolarised light, from the medium
 // the view ray is in (relative index eta = n_from / n_to); 1 under total
 // internal reflection. cos_i = dot(n, v) >= 0.
 float fresnel_exact(float cos_i, float eta) {
-  float sin2_t = eta * eta * max(1.0 - cos_i * cos_i, 0.0);
-  if (sin2_t >= 1.0) return 1.0;
-  float cos_t = sqrt(1.0 - sin2_t);
+  const float k = cos2_transmitted(cos_i, eta);
+  if (k <= 0.0) return 1.0;
+  float cos_t = sqrt(k);
   float rs = (eta * cos_i - cos_t) / (eta * cos_i + cos_t);
   float rp = (cos_i - eta * cos_t) / (cos_i + eta * cos_t);
   return 0.5 * (rs * rs + rp * rp);

@@ -190,7 +190,7 @@ vec3 refracted_once(ObjectGpu o, vec3 n, vec3 v, vec3 r, bool inside) {
   const vec3 absorb = exp(-o.glass.rgb * o.ior_k.w);  // over the material's thickness
   const float ior = o.ior_n.w, s = o.glass.w;
   if (s == 0.0) {
-    vec3 t = refract(-v, n, inside ? ior : 1.0 / ior);
+    vec3 t = refract_stable(-v, n, inside ? ior : 1.0 / ior);
     return (dot(t, t) > 0.0 ? arriving(world_pos, t, own) : seen_along(r, own)) * absorb;
   }
   const vec3 iors = vec3(ior - s, ior, ior + s);
@@ -198,7 +198,7 @@ vec3 refracted_once(ObjectGpu o, vec3 n, vec3 v, vec3 r, bool inside) {
   float along = 0.0;  // the middle channel's, first: the others step once from it
   for (int j = 0; j < 3; ++j) {
     const int k = (j + 1) % 3;
-    vec3 t = refract(-v, n, inside ? iors[k] : 1.0 / iors[k]);
+    vec3 t = refract_stable(-v, n, inside ? iors[k] : 1.0 / iors[k]);
     float tk = along;
     // Where the middle channel's ray reached the environment, the others' do.
     const bool look = dot(t, t) > 0.0 && (j == 0 || along > 0.0);
@@ -229,7 +229,7 @@ vec3 refracted_twice(ObjectGpu o, vec3 n, vec3 v, vec3 r) {
   for (int j = 0; j < channels; ++j) {
     const int k = (j + 1) % 3;
     const float nk = ior + float(k - 1) * s * float(channels == 3 ? 1 : 0);
-    const vec3 t1 = refract(-v, n, 1.0 / nk);  // into the denser glass: always refracts
+    const vec3 t1 = refract_stable(-v, n, 1.0 / nk);  // into the denser glass: always refracts
     const float theta_t = acos(clamp(-dot(n, t1), 0.0, 1.0));
     const float ratio = theta_i > 1e-4 ? theta_t / theta_i : 1.0 / nk;
     const float d = ratio * d_v + (1.0 - ratio) * inner;
@@ -239,7 +239,7 @@ vec3 refracted_twice(ObjectGpu o, vec3 n, vec3 v, vec3 r) {
     if (clip.w > 0.0 && all(greaterThanEqual(uv, vec2(0.0))) && all(lessThanEqual(uv, vec2(1.0))))
       back = textureLod(glass_back, uv, 0.0);
     const vec3 n2 = back.a > 0.0 && dot(back.xyz, back.xyz) > 1e-12 ? normalize(back.xyz) : t1;  // none: leave unbent
-    const vec3 t2 = refract(t1, -n2, nk);
+    const vec3 t2 = refract_stable(t1, -n2, nk);
     const bool tir = dot(t2, t2) == 0.0;
     const vec3 out_dir = tir ? reflect(t1, -n2) : t2;
     const float w2 = tir ? 1.0 : 1.0 - fresnel_exact(clamp(dot(n2, t1), 0.0, 1.0), nk);

@@ -92,7 +92,7 @@ void main() {
     float k = 1.0 - eta * eta * (1.0 - cos_i * cos_i);
     bool window = k > 0.0;
     w = window ? 1.0 - fresnel_exact(cos_i, eta) : 0.0;
-    dir = window ? normalize(refract(-v, n, eta)) : n;  // any unit vector where w = 0
+    dir = window ? normalize(refract_stable(-v, n, eta)) : n;  // any unit vector where w = 0
   } else {
     if (dot(n, v) < 0.0) n = normalize(n - 1.01 * dot(n, v) * v);  // back-facing normal at grazing view
     dir = reflect(-v, n);

@@ -16,7 +16,7 @@ if d["skipped"]:
     sys.exit(1 if os.environ.get("SNELL_REQUIRE_ASSETS") == "1" else 77)
 families = [f["name"] for f in d["families"]]
 assert families == ["fft", "grid", "fresnel", "environment", "refraction", "screen-refraction", "planar-reflection",
-                    "cube-maps", "huge-time", "wind", "depth", "gerstner-query"], families
+                    "cube-maps", "huge-time", "wind", "depth", "gerstner-query", "optics-edges"], families
 rows = d["rows"]
 for r in rows:
     for k, t in (("family", str), ("setting", str), ("error", (int, float)), ("error_metric", str),
@@ -129,4 +129,19 @@ for s in steep:
 fixed16 = [gq[f"fixed-point S={s:g} k=16"] for s in steep]
 assert fixed16 == sorted(fixed16) and fixed16[-1] > 100 * gq[f"newton S={steep[-1]:g} k=16"], fixed16
 print("gerstner-query: Newton converges at every steepness; the fixed point stiffens:", fixed16)
+# The shaders' optics at the edges: finite, in range, near the double formulas. At grazing incidence
+# within 1e-6 of F; the evaluation (against double at the float-rounded inputs) within 1e-5 except within
+# 1e-5 of the critical angle (1e-4 there, where the formula is ill-conditioned); at an index of 1 + 1e-6 and
+# cos_i = 1e-3 within 1e-6 (the textbook 1 - eta^2 sin^2 gave 5.5e-4 there).
+for r in by["optics-edges"]:
+    e = r["extra"]
+    assert e["finite"] and 0 <= e["fresnel"] <= 1, r
+    if r["setting"].startswith("grazing"):
+        assert r["error"] < 1e-6, r
+    near_critical = r["setting"].startswith("critical") and r["x"]["value"] <= 1e-5
+    assert e["evaluation_error"] < (1e-4 if near_critical else 1e-5), r
+    assert e["direction_evaluation_error"] < (1e-4 if near_critical else 1e-6), r
+    if r["setting"].startswith("index") and r["setting"].endswith("cos_i = 0.001"):
+        assert e["evaluation_error"] < 1e-6, r
+print("optics-edges: finite and near the double formulas at grazing, the critical angle and n = 1 + 1e-6")
 print(f"report ok: {len(rows)} rows in {len(families)} families")

@@ -67,6 +67,8 @@ std::vector<Row> wind_family(Context& c);
 std::vector<Row> depth_family(Context& c);
 // The Gerstner height query against its steps as the steepness goes to 1 (gerstner_query_family.cpp).
 std::vector<Row> gerstner_query_family(Context& c);
+// The shaders' Fresnel and refraction at grazing, the critical angle and an index of 1 + 1e-6 (optics_edges_family.cpp).
+std::vector<Row> optics_edges_family(Context& c);
 // The GPU ocean's height against the double-precision CPU transform of the same amplitudes at time t.
 double ocean_height_rel_rms(const vk::Context& ctx, const water::OceanParams& p, double t);
 

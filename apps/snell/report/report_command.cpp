@@ -37,6 +37,8 @@ const std::vector<Family>& families() {
       {"depth", "extreme: the FFT ocean (TMA) in 0.1 m to 10 km of water", depth_family},
       {"gerstner-query", "stiff: the Gerstner height query, fixed point and Newton, as the steepness goes to 1",
        gerstner_query_family},
+      {"optics-edges", "stiff: the shaders' Fresnel and refraction at grazing, the critical angle and an index of 1 + 1e-6",
+       optics_edges_family},
   };
   return all;
 }
