@@ -19,21 +19,23 @@ float fresnel_schlick(float cos_theta, float f0) {
 // optics_edges_gpu_test.cpp), where this one's terms are exact or of one
 // sign. It cancels only about the critical angle, where the reflectance
 // itself is ill-conditioned.
-// The multiply-adds are written as fma so that every call site rounds alike
-// (a dispersive glass's per-channel path must equal its one-index path bit
-// for bit when the indices are equal; left to the compiler, they fused
-// differently in the two).
 float cos2_transmitted(float cos_i, float eta) {
-  return fma(eta * eta, cos_i * cos_i, (1.0 - eta) * (1.0 + eta));
+  return (1.0 - eta) * (1.0 + eta) + eta * eta * (cos_i * cos_i);
 }
 
-// GLSL's refract(i, n, eta) with k from cos2_transmitted: the transmitted
-// direction for a unit i toward the surface, or 0 under total internal reflection.
+// GLSL's refract(i, n, eta) for a unit i toward the surface: 0 under total
+// internal reflection. Within 1/16 of eta = 1 its k comes from
+// cos2_transmitted; farther, the builtin's 1 - eta^2 (1 - c^2) cancels only
+// about the critical angle, which is inherent, and the builtin is kept: its
+// results do not depend on where it is inlined, which the reformulation's
+// did (a dispersive glass's per-channel path must equal its one-index path
+// bit for bit at equal indices; they differed by up to 8 ulps).
 vec3 refract_stable(vec3 i, vec3 n, float eta) {
+  if (abs(eta - 1.0) > 0.0625) return refract(i, n, eta);
   const float c = -dot(n, i);
   const float k = cos2_transmitted(c, eta);
   if (k < 0.0) return vec3(0.0);
-  return fma(vec3(fma(eta, c, -sqrt(k))), n, eta * i);
+  return eta * i + (eta * c - sqrt(k)) * n;
 }
 
 // Exact dielectric Fresnel reflectance for unpolarised light, from the medium

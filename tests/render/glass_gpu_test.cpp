@@ -11,12 +11,9 @@
 //   dispersion), computed here in double from the pixel's ray, to 1.5% (the
 //   GPU looks the map up through its resampled cube);
 // - a sphere of index 1.0 shows the environment behind it;
-// - dispersion = 0 renders as a dispersion too small to change any index in
-//   single precision (the per-channel path), with and without water behind
-//   the glass (which it then refracts in screen space), to 2e-6 relative:
-//   bit-identical with GLSL's refract(); common.glsl's refract_stable, the
-//   same operations, rounds up to 8 float ulps differently where the
-//   per-channel loop inlines it (296 of 57,600 channels);
+// - dispersion = 0 renders bit-identical to a dispersion too small to change
+//   any index in single precision (the per-channel path), with and without
+//   water behind the glass (which it then refracts in screen space);
 // - no NaN or Inf at indices 1.0, 1.0001 and 4, at grazing incidence or with
 //   the camera inside the glass, single or double, and double over water;
 // - glass_back is scheduled only for double refraction of a scene with glass.
@@ -191,11 +188,7 @@ TEST_F(GlassGpuTest, ZeroDispersionIsTheNonDispersivePath) {
       const std::string m = std::string("techniques.refraction=") + mode;
       const auto zero = gpu(glass({m, water, "objects.0.material.dispersion=0"}));
       const auto tiny = gpu(glass({m, water, "objects.0.material.dispersion=1e-9"}));  // the per-channel path, same indices
-      ASSERT_EQ(zero.data.size(), tiny.data.size());
-      size_t off = 0;
-      for (size_t q = 0; q < zero.data.size(); ++q)
-        off += std::abs(zero.data[q] - tiny.data[q]) > 2e-6f * std::abs(tiny.data[q]) + 1e-9f;
-      EXPECT_EQ(off, 0u);
+      EXPECT_EQ(zero.data, tiny.data);
       const auto some = gpu(glass({m, water, "objects.0.material.dispersion=2"}));
       EXPECT_NE(zero.data, some.data);
     }
