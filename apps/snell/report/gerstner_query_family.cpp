@@ -61,6 +61,7 @@ std::vector<Row> gerstner_query_family(Context& c) {
         r.x = k;
         r.x_label = "steps at most";
         r.is_default = newton && k == GerstnerQuery{}.max_iterations;  // the library's defaults
+        r.series = fmt::format("{} S={}", newton ? "newton" : "fixed point", s);
         r.extra = {{"steepness", s}, {"unconverged_fraction", double(unconverged) / points}};
         rows.push_back(r);
       }

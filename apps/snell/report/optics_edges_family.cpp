@@ -22,7 +22,7 @@ namespace snell::app::report {
 namespace {
 
 struct Case {
-  std::string setting;
+  std::string series, setting;
   double x;  // distance to the edge
   render::OpticsCase c;
 };
@@ -40,19 +40,21 @@ double to_f(double x) { return double(float(x)); }
 
 std::vector<Row> optics_edges_family(Context& c) {
   const double n = 1.333, f0 = std::pow((n - 1) / (n + 1), 2);
-  std::vector<Case> cases{{"water, normal incidence", 1.0, {1.0, 1.0 / n, f0}}};
+  std::vector<Case> cases{{"grazing, into water", "water, normal incidence", 1.0, {1.0, 1.0 / n, f0}}};
   const int last = c.quick ? 4 : 7;
   for (int k = 1; k <= last; k += c.quick ? 3 : 1)
-    cases.push_back({fmt::format("grazing into water, cos_i = 1e-{}", k), std::pow(10.0, -k),
+    cases.push_back({"grazing, into water", fmt::format("grazing into water, cos_i = 1e-{}", k), std::pow(10.0, -k),
                      {std::pow(10.0, -k), 1.0 / n, f0}});
   const double cos_c = std::sqrt(1.0 - 1.0 / (n * n));
   for (int k = 2; k <= (c.quick ? 5 : 6); k += c.quick ? 3 : 1)
     for (const double s : {-1.0, 1.0})
-      cases.push_back({fmt::format("critical, from the water, cos_i = cos_c {} 1e-{}", s < 0 ? "-" : "+", k),
+      cases.push_back({s < 0 ? "critical, beyond it (TIR)" : "critical, inside the window",
+                       fmt::format("critical, from the water, cos_i = cos_c {} 1e-{}", s < 0 ? "-" : "+", k),
                        std::pow(10.0, -k), {cos_c + s * std::pow(10.0, -k), n, f0}});
   for (const double cos_i : {1.0, 0.1, 1e-3})
     for (const double eta : {1.0 / (1.0 + 1e-6), 1.0 + 1e-6})
-      cases.push_back({fmt::format("index 1 + 1e-6 ({}), cos_i = {}", eta < 1 ? "into it" : "out of it", cos_i), 1e-6,
+      cases.push_back({fmt::format("index 1 + 1e-6, cos_i = {}", cos_i),
+                       fmt::format("index 1 + 1e-6 ({}), cos_i = {}", eta < 1 ? "into it" : "out of it", cos_i), 1e-6,
                        {cos_i, eta, 0.0}});
   c.progress(fmt::format("optics-edges: {} cases on the device", cases.size()));
   std::vector<render::OpticsCase> in;
@@ -63,7 +65,7 @@ std::vector<Row> optics_edges_family(Context& c) {
 
   std::vector<Row> rows;
   for (size_t i = 0; i < cases.size(); ++i) {
-    const auto& [setting, x, k] = cases[i];
+    const auto& [series, setting, x, k] = cases[i];
     const render::OpticsResult& r = got[i];
     Row row;
     row.family = "optics-edges";
@@ -76,6 +78,7 @@ std::vector<Row> optics_edges_family(Context& c) {
     row.x = x;
     row.x_label = "distance to the edge: cos_i (grazing), |cos_i - cos_c| (critical), n - 1 (index)";
     row.is_default = i == 0;
+    row.series = series;
     row.extra = {{"fresnel", r.fresnel},
                  {"fresnel_exact", fresnel64(k.cos_i, k.eta)},
                  {"evaluation_error", std::abs(r.fresnel - fresnel64(to_f(k.cos_i), to_f(k.eta)))},

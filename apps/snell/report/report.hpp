@@ -32,6 +32,10 @@ struct Row {
   // (time, wind, depth) instead of ms; x_label empty for the others.
   double x = 0;
   std::string x_label;
+  // A stiff case's curve the row is a point of (a method at one steepness,
+  // one edge): its plot then draws one line per series, in the order they
+  // first appear, instead of labelling every point. Empty: a labelled point.
+  std::string series;
   bool is_default = false;   // the setting a scene gets by default
   bool pareto = false;       // no other row of the family is both cheaper and nearer (report_pareto.hpp)
   nlohmann::json extra = nlohmann::json::object();  // the family's other figures (mean error, max, ...)

@@ -88,11 +88,75 @@ std::string to_markdown(const Report& r) {
   return md;
 }
 
+namespace {
+
+// Draws stem.png from stem.gp.
+void run_gnuplot(const std::string& stem) {
+  const std::string cmd = fmt::format("gnuplot '{}.gp' 2>&1", stem);
+  if (std::system(cmd.c_str()) != 0)
+    fail(ErrorKind::Unsupported, "snell report: gnuplot failed on {}.gp (is gnuplot installed? "
+                                 "scripts/setup-deps.sh installs gnuplot-nox)", stem);
+}
+
+// A stiff family whose rows name their series: one line per series against
+// the parameter, the defaults ringed (stem.dat: one index block per series,
+// then the defaults).
+std::pair<std::string, std::string> series_plot(const std::string& stem, const Family& f, const std::vector<Row>& rows) {
+  std::vector<std::string> names;
+  for (const Row& r : rows)
+    if (std::find(names.begin(), names.end(), r.series) == names.end()) names.push_back(r.series);
+  std::string dat = fmt::format("# {} error setting, one block per series\n", rows.front().x_label);
+  std::string plots;
+  for (size_t i = 0; i < names.size(); ++i) {
+    std::vector<Row> line;
+    for (const Row& r : rows)
+      if (r.series == names[i]) line.push_back(r);
+    std::sort(line.begin(), line.end(), [](const Row& a, const Row& b) { return a.x < b.x; });
+    dat += fmt::format("{}# {}\n", i ? "\n\n" : "", names[i]);
+    for (const Row& r : line) dat += fmt::format("{:.9g} {:.9g} {}\n", r.x, r.error, quoted(r.setting));
+    plots += fmt::format("{}'{}.dat' index {} using 1:2 with linespoints pt 7 ps 0.9 lw 1.5 title '{}'",
+                         i ? ", \\\n     " : "", gp_text(stem), i, gp_text(names[i]));
+  }
+  dat += "\n\n# the defaults\n";
+  bool any_default = false;
+  for (const Row& r : rows)
+    if (r.is_default) dat += fmt::format("{:.9g} {:.9g}\n", r.x, r.error), any_default = true;
+  if (any_default)
+    plots += fmt::format(", \\\n     '{}.dat' index {} using 1:2 with points pt 6 ps 3 lw 2 lc rgb '#000000' "
+                         "title 'default'", gp_text(stem), names.size());
+  const std::string gp = fmt::format(
+      "# snell report: {0}, error against {3} (drawn by gnuplot from {0}.dat)\n"
+      "set terminal pngcairo size 900,600 font ',10'\n"
+      "set output '{1}.png'\n"
+      "set termoption noenhanced\n"
+      "set logscale xy\n"
+      "set format xy '%.0e'\n"
+      "set grid\n"
+      "set key below\n"
+      "set title '{0}: {2}'\n"
+      "set xlabel '{3}'\n"
+      "set ylabel 'error ({4})'\n"
+      "plot {5}\n",
+      gp_text(f.name), gp_text(stem), gp_text(f.summary), gp_text(rows.front().x_label),
+      gp_text(rows.front().error_metric), plots);
+  return {dat, gp};
+}
+
+} // namespace
+
 void plot_family(const std::filesystem::path& dir, const Family& f, const std::vector<Row>& all) {
   std::vector<Row> rows;
   for (const Row& r : all)
     if (plottable(r)) rows.push_back(r);
   if (rows.empty()) return;
+  const auto stem = dir / f.name;
+  if (!rows.front().x_label.empty() && !rows.front().series.empty()) {
+    const auto [dat, gp] = series_plot(stem.string(), f, rows);
+    image::write_text_atomically(stem.string() + ".dat", dat);
+    image::write_text_atomically(stem.string() + ".gp", gp);
+    run_gnuplot(stem.string());
+    return;
+  }
   // A stiff case plots its error against the parameter pushed to the
   // extreme; a front against cost means nothing there.
   const bool stiff = !rows.front().x_label.empty();
@@ -108,7 +172,6 @@ void plot_family(const std::filesystem::path& dir, const Family& f, const std::v
   std::sort(front.begin(), front.end(), [](const Row& a, const Row& b) { return a.ms < b.ms; });
   dat += "\n\n# the Pareto front, cheapest first\n";
   for (const Row& r : front) dat += fmt::format("{:.9g} {:.9g}\n", r.ms, r.error);
-  const auto stem = dir / f.name;
   image::write_text_atomically(stem.string() + ".dat", dat);
   const std::string gp = fmt::format(
       "# snell report: {0}, error against time (drawn by gnuplot from {0}.dat)\n"
@@ -128,10 +191,7 @@ void plot_family(const std::filesystem::path& dir, const Family& f, const std::v
       gp_text(stiff ? rows.front().x_label : "ms (" + rows.front().timing + ")"), gp_text(rows.front().error_metric),
       front.empty() ? "" : "     '' index 1 using 1:2 with lines lw 2 lc rgb '#d04020' title 'Pareto front', \\\n");
   image::write_text_atomically(stem.string() + ".gp", gp);
-  const std::string cmd = fmt::format("gnuplot '{}.gp' 2>&1", stem.string());
-  if (std::system(cmd.c_str()) != 0)
-    fail(ErrorKind::Unsupported, "snell report: gnuplot failed on {}.gp (is gnuplot installed? "
-                                 "scripts/setup-deps.sh installs gnuplot-nox)", stem.string());
+  run_gnuplot(stem.string());
 }
 
 } // namespace snell::app::report
