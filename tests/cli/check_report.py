@@ -16,7 +16,7 @@ if d["skipped"]:
     sys.exit(1 if os.environ.get("SNELL_REQUIRE_ASSETS") == "1" else 77)
 families = [f["name"] for f in d["families"]]
 assert families == ["fft", "grid", "fresnel", "environment", "refraction", "screen-refraction", "planar-reflection",
-                    "cube-maps", "huge-time", "wind", "depth", "gerstner-query", "optics-edges"], families
+                    "cube-maps", "huge-time", "wind", "depth", "phase-time", "gerstner-query", "optics-edges"], families
 rows = d["rows"]
 for r in rows:
     for k, t in (("family", str), ("setting", str), ("error", (int, float)), ("error_metric", str),
@@ -119,6 +119,11 @@ for r in by["huge-time"]:
 for r in by["wind"] + by["depth"]:
     assert r["error"] < 1e-6, r
 print("stiff: huge times, winds and depths finite and bounded")
+# The FFT ocean's frame at t = 1e3 .. 1e9 s is the frame at t mod T (measured 0: the same picture; phases
+# from the time narrowed to float instead give 8.4e-5 at 1e3 s and 0.12 at 1e9 s).
+for r in by["phase-time"]:
+    assert r["error"] < 1e-6, r
+print("phase-time: the frame at t is the frame at t mod T up to", max(r["x"]["value"] for r in by["phase-time"]), "s")
 # The Gerstner height query: Newton reaches the height (within 1e-5 m of a 1 m wave; the cusps of S = 1 are
 # the hardest) in 64 steps at every steepness, and the fixed point after 16 steps is worse the steeper the wave.
 gq = {r["setting"]: r["error"] for r in by["gerstner-query"]}

@@ -35,6 +35,7 @@ const std::vector<Family>& families() {
       {"huge-time", "stiff: the FFT ocean at t = 1 s to 1e12 s", huge_time_family},
       {"wind", "extreme: the FFT ocean at 0.5 to 40 m/s of wind", wind_family},
       {"depth", "extreme: the FFT ocean (TMA) in 0.1 m to 10 km of water", depth_family},
+      {"phase-time", "stiff: the FFT ocean's frame at t = 1e3 to 1e9 s against the frame at t mod T", phase_time_family},
       {"gerstner-query", "stiff: the Gerstner height query, fixed point and Newton, as the steepness goes to 1",
        gerstner_query_family},
       {"optics-edges", "stiff: the shaders' Fresnel and refraction at grazing, the critical angle and an index of 1 + 1e-6",

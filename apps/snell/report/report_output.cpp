@@ -142,14 +142,49 @@ std::pair<std::string, std::string> series_plot(const std::string& stem, const F
   return {dat, gp};
 }
 
+
+// A family every row of which has error 0 (phase-time: the same picture):
+// its rows on a linear error axis, which a log axis cannot hold.
+void zero_plot(const std::string& stem, const Family& f, const std::vector<Row>& rows) {
+  std::string dat = "# x error setting\n";
+  bool log_x = true;
+  for (const Row& r : rows) {
+    dat += fmt::format("{:.9g} {:.9g} {}\n", x_of(r), r.error, quoted(r.setting));
+    log_x = log_x && x_of(r) > 0;
+  }
+  image::write_text_atomically(stem + ".dat", dat);
+  const std::string label = rows.front().x_label.empty() ? "ms (" + rows.front().timing + ")" : rows.front().x_label;
+  image::write_text_atomically(
+      stem + ".gp",
+      fmt::format("# snell report: {0} (drawn by gnuplot from {0}.dat)\n"
+                  "set terminal pngcairo size 900,600 font ',10'\n"
+                  "set termoption noenhanced\n"
+                  "set output '{1}.png'\n"
+                  "{2}"
+                  "set yrange [-1:1]\n"
+                  "set grid\n"
+                  "set title '{0}: {3}' . \"\\n\" . 'every error is 0, so the axis is linear'\n"
+                  "set xlabel '{4}'\n"
+                  "set ylabel 'error ({5})'\n"
+                  "plot '{1}.dat' using 1:2 with points pt 7 ps 1.2 lc rgb '#3060a0' title 'settings', \\\n"
+                  "     '' using 1:2:3 with labels offset char 0.8,0.6 left font ',8' notitle\n",
+                  gp_text(f.name), gp_text(stem), log_x ? "set logscale x\n" : "", gp_text(f.summary), gp_text(label),
+                  gp_text(rows.front().error_metric)));
+  run_gnuplot(stem);
+}
+
 } // namespace
 
 void plot_family(const std::filesystem::path& dir, const Family& f, const std::vector<Row>& all) {
   std::vector<Row> rows;
   for (const Row& r : all)
     if (plottable(r)) rows.push_back(r);
-  if (rows.empty()) return;
   const auto stem = dir / f.name;
+  if (rows.empty()) {
+    const bool all_zero = !all.empty() && std::all_of(all.begin(), all.end(), [](const Row& r) { return r.error == 0; });
+    if (all_zero) zero_plot(stem.string(), f, all);
+    return;
+  }
   if (!rows.front().x_label.empty() && !rows.front().series.empty()) {
     const auto [dat, gp] = series_plot(stem.string(), f, rows);
     image::write_text_atomically(stem.string() + ".dat", dat);
