@@ -213,9 +213,10 @@ ObjectsPass::Output ObjectsPass::add(graph::Graph& g, const SceneInputs& in, con
       begin_rendering(cmd, view.width, view.height, {r.view(hdr), c.load(VK_ATTACHMENT_LOAD_OP_DONT_CARE), {}},
                       {r.view(depth), z.load(VK_ATTACHMENT_LOAD_OP_CLEAR), 0.0f, z.store()});
     } else {
-      begin_rendering_over(cmd, r, view.width, view.height, hdr, depth, resolved);
+      begin_rendering_over(cmd, r, view.width, view.height, hdr, depth, resolved, masked_);
     }
     set_front_face(cmd, view);
+    set_view_scissor(cmd, view);  // a mirror's view: its bounds
     draw(r, cmd, in, view, o, draws);
     vkCmdEndRendering(cmd);
   });

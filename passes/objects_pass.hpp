@@ -121,7 +121,9 @@ public:
     graph::ImageHandle hdr, depth;
   };
   // Opaque: writes hdr and depth. Blend: tests depth, blends into hdr, and
-  // resolves into resolve_into when given (the returned hdr is then that).
+  // resolves into resolve_into when given (the returned hdr is then that);
+  // built masked, into a planar mirror's view, depth its mask (its stencil
+  // tested too).
   // Glass: loads hdr and depth, draws over them and writes both.
   Output add(graph::Graph& g, const SceneInputs& in, const ViewInputs& view, const ObjectInputs& objects,
              const std::vector<ObjectDraw>& draws, graph::ImageHandle hdr, graph::ImageHandle depth,

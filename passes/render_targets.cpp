@@ -47,12 +47,14 @@ void set_view_scissor(VkCommandBuffer cmd, const ViewInputs& view) {
 }
 
 void begin_rendering_over(VkCommandBuffer cmd, const graph::PassResources& r, uint32_t w, uint32_t h,
-                          graph::ImageHandle hdr, graph::ImageHandle depth, std::optional<graph::ImageHandle> resolved) {
+                          graph::ImageHandle hdr, graph::ImageHandle depth, std::optional<graph::ImageHandle> resolved,
+                          bool stencil) {
   const ColorTarget color{r.view(hdr), VK_ATTACHMENT_LOAD_OP_LOAD, {}, resolved ? r.view(*resolved) : VK_NULL_HANDLE,
                           resolved ? r.attachment_use(hdr).store() : VK_ATTACHMENT_STORE_OP_STORE};
-  begin_rendering(cmd, w, h, color,
-                  {r.view(depth), VK_ATTACHMENT_LOAD_OP_LOAD, 0.0f, VK_ATTACHMENT_STORE_OP_NONE,
-                   VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL});
+  DepthTarget z{r.view(depth), VK_ATTACHMENT_LOAD_OP_LOAD, 0.0f, VK_ATTACHMENT_STORE_OP_NONE,
+                VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL};
+  z.stencil = stencil;
+  begin_rendering(cmd, w, h, color, z);
 }
 
 } // namespace snell::passes

@@ -48,8 +48,10 @@ void set_view_scissor(VkCommandBuffer cmd, const ViewInputs& view);
 // Drawing over what earlier passes drew (the background behind, blended
 // objects in front): colour loaded, depth loaded and only tested (read-only
 // layout, not stored); with `resolved`, the samples are averaged into it at
-// the end and stored only if a later pass reads them.
+// the end and stored only if a later pass reads them. stencil: depth is
+// kMirrorDepthFormat and its stencil is tested too (a planar mirror's view).
 void begin_rendering_over(VkCommandBuffer cmd, const graph::PassResources& r, uint32_t w, uint32_t h,
-                          graph::ImageHandle hdr, graph::ImageHandle depth, std::optional<graph::ImageHandle> resolved);
+                          graph::ImageHandle hdr, graph::ImageHandle depth, std::optional<graph::ImageHandle> resolved,
+                          bool stencil = false);
 
 } // namespace snell::passes

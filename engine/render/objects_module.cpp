@@ -288,6 +288,10 @@ ObjectsModule::ObjectsModule(const vk::Context& ctx, Executor& executor, const s
     mirror_view_pass_ = std::make_unique<passes::ObjectsPass>(ctx, Stage::Opaque, fresnel, param, VK_SAMPLE_COUNT_1_BIT,
                                                               keys_of(water_view_draws_),
                                                               passes::ObjectsPass::Options{.masked = true});
+    if (!blend_draws_.empty())  // and the blended objects over them, back to front
+      mirror_blend_pass_ = std::make_unique<passes::ObjectsPass>(ctx, Stage::Blend, fresnel, param,
+                                                                 VK_SAMPLE_COUNT_1_BIT, keys_of(blend_draws_),
+                                                                 passes::ObjectsPass::Options{.masked = true});
   }
   // The cube maps' faces: the same single-sample draws, every object in the environment.
   if (dynamic && !water_view_draws_.empty())

@@ -63,16 +63,17 @@ public:
   // (`view` its inputs), before objects_opaque: mirror<k>_mask marks the
   // mirror's outline in a stencil, then mirror<k>_view draws the other
   // objects seen from the camera mirrored in the mirror's plane (its oblique
-  // near plane on the mirror) inside it, and `more` draws the rest the view
-  // shows (the water) into it, under the name scope mirror<k>. A camera
-  // behind the mirror sees its other side mirror. Returns the views by
-  // mirror (ObjectInputs::mirrors).
+  // near plane on the mirror) inside it, `more` draws the rest the view
+  // shows (the water) into it, and the blended objects go over all that,
+  // back to front from the mirrored eye (mirror<k>/objects_blend), under the
+  // name scope mirror<k>. A camera behind the mirror sees its other side
+  // mirror. Returns the views by mirror (ObjectInputs::mirrors).
   // `more`: given the view's inputs, its View (the mirrored camera; what it
   // projects into the View's grid reaches the view constants, written
   // after it), the view's target and its mask (depth and stencil,
-  // kMirrorDepthFormat), returns the target as it left it.
-  using MirrorViewMore = std::function<graph::ImageHandle(const passes::ViewInputs&, View&, graph::ImageHandle target,
-                                                          graph::ImageHandle mask)>;
+  // kMirrorDepthFormat), returns the target and the mask as it left them.
+  using MirrorViewMore = std::function<std::pair<graph::ImageHandle, graph::ImageHandle>(
+      const passes::ViewInputs&, View&, graph::ImageHandle target, graph::ImageHandle mask)>;
   std::vector<graph::ImageHandle> add_mirror_views(graph::Graph& g, const passes::SceneInputs& in,
                                                    const passes::ViewInputs& view, const View& main,
                                                    const passes::ObjectInputs& inputs,
@@ -149,6 +150,7 @@ private:
   std::vector<PlanarMirror> mirrors_;
   std::unique_ptr<passes::MirrorMaskPass> mirror_mask_pass_;
   std::unique_ptr<passes::ObjectsPass> mirror_view_pass_;
+  std::unique_ptr<passes::ObjectsPass> mirror_blend_pass_;  // the blended objects in the mirrors' views
   // The water's views, by WaterViewKind, each only when draws() says so.
   std::unique_ptr<passes::ObjectsPass> water_view_passes_[2];
   std::unique_ptr<passes::ObjectsPass> cube_face_pass_;  // objects.N.cube_map: the other objects in its faces

@@ -10,6 +10,7 @@
 #include "engine/render/screen_bounds.hpp"
 
 #include <cstring>
+#include <tuple>
 
 #include <fmt/format.h>
 #include <glm/geometric.hpp>
@@ -56,9 +57,14 @@ std::vector<graph::ImageHandle> ObjectsModule::add_mirror_views(graph::Graph& g,
     }
     const auto mask = mirror_mask_pass_->add(g, name, view, inputs, m.parts);
     auto seen = mirror_view_pass_->add_masked(g, name + "_view", in, vin, inputs, ordered, mask);
-    if (more && cam) {
+    if (cam) {
       const graph::NameScope scope(g, name);
-      seen.hdr = more(vin, mv, seen.hdr, seen.depth);
+      if (more) std::tie(seen.hdr, seen.depth) = more(vin, mv, seen.hdr, seen.depth);
+      if (mirror_blend_pass_) {
+        std::vector<passes::ObjectDraw> blended;  // back to front from the mirrored eye
+        for (const size_t i : objects::back_to_front(blend_centres_, cam->position)) blended.push_back(blend_draws_[i]);
+        seen.hdr = mirror_blend_pass_->add(g, in, vin, inputs, blended, seen.hdr, seen.depth).hdr;
+      }
     }
     // After `more`: the water projects its grid into mv.
     const auto u = make_view_uniforms(mv);

@@ -211,7 +211,7 @@ FrameGraph Renderer::build_frame(double t, bool capture, const std::optional<Dis
           mv.may_see_underside = mv.camera.position.y <= water_->volume().height_m + water_->volume().up_m;
           mv.under_water = mv.camera.position.y < scene_.water.height_m;
           const auto w = water_->add_mirror(g, in, mv_in, mv, view.camera.proj, surfaces, t, mask);
-          return w.hdr ? *w.hdr : t;
+          return w.hdr ? std::pair(*w.hdr, *w.depth) : std::pair(t, mask);
         };
       object_inputs.mirrors = objects_->add_mirror_views(g, in, vin, view, object_inputs, water_in_mirror);
     }

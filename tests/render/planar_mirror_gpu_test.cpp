@@ -5,7 +5,8 @@
 //   pixel clear of its outline and of the objects in front of it) equals the
 //   pixel mirrored left to right in a render of the scene without the mirror
 //   from the camera reflected in its plane (the objects, the sky and the sun
-//   along the reflected rays), and the water where the reflected ray meets it;
+//   along the reflected rays), the water where the reflected ray meets it,
+//   and a blended pane behind the camera;
 // - nothing behind the mirror appears in it (the oblique near plane): a
 //   sphere behind it leaves every mirror pixel as it is without the sphere;
 // - the passes exist only for a plane-shaped mirror with the switch on.
@@ -17,6 +18,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 
 #include <fmt/format.h>
 
@@ -35,6 +37,11 @@ constexpr const char* kObjects =
        { "name": "box", "shape": "box", "size": [0.6, 0.6, 0.6], "position": [-0.9, 0.3, 0.5],
          "material": { "type": "opaque", "base_color": [0.1, 0.7, 0.2], "texture": "checker", "texture_scale": 4 } })";
 const glm::dvec3 kBoxC{-0.9, 0.3, 0.5}, kBoxH{0.3, 0.3, 0.3};
+// Behind the camera, facing the mirror: seen only in it, blended.
+constexpr const char* kPane =
+    R"({ "name": "pane", "shape": "plane", "size": [3, 1.6], "position": [0.5, 0.8, -8], "rotation_deg": [90, 0, 0],
+         "material": { "type": "transparent", "base_color": [0.9, 0.2, 0.6], "roughness": 0.1, "alpha": 0.5 } })";
+constexpr double kPaneZ = -8, kPaneX = 0.5, kPaneY = 0.8, kPaneHalfW = 1.5, kPaneHalfH = 0.8;
 // Behind it.
 constexpr const char* kBehind =
     R"({ "name": "behind", "shape": "sphere", "radius": 0.4, "position": [0.0, 0.6, 3.5], "material": { "type": "opaque", "base_color": [0.1, 0.1, 0.9] } })";
@@ -112,6 +119,37 @@ TEST_F(PlanarMirrorGpuTest, TheMirrorShowsWhatTheMirroredCameraSees) {
   EXPECT_LT(double(over) / (3.0 * n), 0.01);
 }
 
+// The mirror's pixels (well_inside) of `img` against the reflected camera's
+// render `seen`, mirrored left to right: how many, how many of them have a
+// reflected ray (from the point on the mirror) that `hits`, and the channels
+// over 2e-3 relative among all and among those.
+struct MirrorMatch {
+  size_t n = 0, hit = 0, over = 0, hit_over = 0;
+};
+MirrorMatch match_mirror(const image::FloatImage& img, const image::FloatImage& seen, const scene::Camera& c, int w,
+                         int h, const std::function<bool(glm::dvec3 on, glm::dvec3 d)>& hits) {
+  MirrorMatch m;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      if (!well_inside(c, w, h, x, y)) continue;
+      glm::dvec3 d = pixel_ray(kEye, c.target, c.up, c.fov_y_deg, w, h, x, y);
+      const glm::dvec3 on = kEye + ((kMirrorZ - kEye.z) / d.z) * d;
+      d.z = -d.z;  // reflected in the plane z = kMirrorZ
+      const bool hit = hits(on, d);
+      ++m.n;
+      m.hit += hit;
+      for (uint32_t k = 0; k < 3; ++k) {
+        const double a = img.at(x, y, k), b = seen.at(w - 1 - x, y, k);
+        const bool off = std::abs(a - b) / (1e-3 + std::abs(b)) > 2e-3;
+        m.over += off;
+        m.hit_over += off && hit;
+      }
+    }
+  return m;
+}
+
+glm::dvec3 reflected(glm::dvec3 p) { return {p.x, p.y, 2 * kMirrorZ - p.z}; }
+
 // The mirror's view draws the water too (mirror<k>/water_grid and
 // water_surface, stencil-tested in the view): the pixels whose reflected ray
 // (reflected in double) meets the water before anything else show it as the
@@ -120,32 +158,36 @@ TEST_F(PlanarMirrorGpuTest, TheMirrorShowsWhatTheMirroredCameraSees) {
 TEST_F(PlanarMirrorGpuTest, TheMirrorShowsTheWaterTheMirroredCameraSees) {
   const int w = 160, h = 120;
   const auto s = make(kEye, kTarget, {kMirror, kObjects}, {}, w, h, kCalmWater);
-  const auto img = gpu(s);
-  const auto reflect = [](glm::dvec3 p) { return glm::dvec3(p.x, p.y, 2 * kMirrorZ - p.z); };
-  const auto seen = gpu(make(reflect(kEye), reflect(kTarget), {kObjects}, {}, w, h, kCalmWater));
-  size_t n = 0, water = 0, over = 0, water_over = 0;
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) {
-      if (!well_inside(s.camera, w, h, x, y)) continue;
-      // The ray reflected at the mirror, from the mirrored eye.
-      glm::dvec3 d = pixel_ray(kEye, s.camera.target, s.camera.up, s.camera.fov_y_deg, w, h, x, y);
-      const glm::dvec3 on = kEye + ((kMirrorZ - kEye.z) / d.z) * d;
-      d.z = -d.z;
-      const bool to_water = d.y < 0 && !hit_sphere(on, d, kRed, kRedR) && !hits_box(on, d, kBoxC, kBoxH);
-      ++n;
-      water += to_water;
-      for (uint32_t k = 0; k < 3; ++k) {
-        const double a = img.at(x, y, k), b = seen.at(w - 1 - x, y, k);
-        const bool off = std::abs(a - b) / (1e-3 + std::abs(b)) > 2e-3;
-        over += off;
-        water_over += off && to_water;
-      }
-    }
-  std::printf("  %zu mirror pixels, %zu of them onto the water; %zu channels over 2e-3 (%zu on the water)\n", n, water,
-              over, water_over);
-  EXPECT_GT(water, 300u);
-  EXPECT_LT(double(over) / (3.0 * n), 0.01);
-  EXPECT_LT(double(water_over) / (3.0 * water), 0.01);
+  const auto m = match_mirror(gpu(s), gpu(make(reflected(kEye), reflected(kTarget), {kObjects}, {}, w, h, kCalmWater)),
+                              s.camera, w, h, [](glm::dvec3 on, glm::dvec3 d) {
+                                return d.y < 0 && !hit_sphere(on, d, kRed, kRedR) && !hits_box(on, d, kBoxC, kBoxH);
+                              });
+  std::printf("  %zu mirror pixels, %zu of them onto the water; %zu channels over 2e-3 (%zu on the water)\n", m.n,
+              m.hit, m.over, m.hit_over);
+  EXPECT_GT(m.hit, 300u);
+  EXPECT_LT(double(m.over) / (3.0 * m.n), 0.01);
+  EXPECT_LT(double(m.hit_over) / (3.0 * m.hit), 0.01);
+}
+
+// The mirror's view draws the blended objects over its own
+// (mirror<k>/objects_blend, back to front from the mirrored eye): a
+// half-transparent pane behind the camera shows in the mirror as the
+// mirrored camera sees it, blended over what is behind it.
+TEST_F(PlanarMirrorGpuTest, TheMirrorShowsTheBlendedObjectsTheMirroredCameraSees) {
+  const int w = 160, h = 120;
+  const auto s = make(kEye, kTarget, {kMirror, kObjects, kPane}, {}, w, h);
+  const auto m = match_mirror(gpu(s), gpu(make(reflected(kEye), reflected(kTarget), {kObjects, kPane}, {}, w, h)),
+                              s.camera, w, h, [](glm::dvec3 on, glm::dvec3 d) {
+                                // The pane's plane, met 2 cm clear of its edge.
+                                const glm::dvec3 p = on + ((kPaneZ - on.z) / d.z) * d;
+                                return std::abs(p.x - kPaneX) < kPaneHalfW - 0.02 &&
+                                       std::abs(p.y - kPaneY) < kPaneHalfH - 0.02;
+                              });
+  std::printf("  %zu mirror pixels, %zu of them onto the pane; %zu channels over 2e-3 (%zu on the pane)\n", m.n, m.hit,
+              m.over, m.hit_over);
+  EXPECT_GT(m.hit, 100u);
+  EXPECT_LT(double(m.over) / (3.0 * m.n), 0.01);
+  EXPECT_LT(double(m.hit_over) / (3.0 * m.hit), 0.01);
 }
 
 TEST_F(PlanarMirrorGpuTest, NothingBehindTheMirrorAppearsInIt) {
@@ -172,11 +214,13 @@ TEST_F(PlanarMirrorGpuTest, ItsPassesExistOnlyForAPlaneShapedMirror) {
     render::Renderer r(ctx(), make(kEye, kTarget, objects, set, 32, 24));
     int found = 0;
     for (const auto& p : r.capture(0.0).passes)
-      found += p.name == "mirror0_mask" || p.name == "mirror0_view" || p.name == "mirror0/water_surface";
+      found += p.name == "mirror0_mask" || p.name == "mirror0_view" || p.name == "mirror0/water_surface" ||
+               p.name == "mirror0/objects_blend";
     return found;
   };
-  // With water, the mirror's view draws it too.
+  // With water, the mirror's view draws it too; with a blended object, that.
   EXPECT_EQ(passes({kMirror, kObjects}, {"water.enabled=true", "water.height_m=-0.9"}), 3);
+  EXPECT_EQ(passes({kMirror, kObjects, kPane}, {}), 3);
   EXPECT_EQ(passes({kMirror, kObjects}, {}), 2);
   EXPECT_EQ(passes({kMirror}, {}), 2);  // nothing else to mirror: the view is only cleared
   EXPECT_EQ(passes({kMirror, kObjects}, {"techniques.planar_mirrors=false"}), 0);
