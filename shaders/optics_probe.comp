@@ -1,10 +1,10 @@
 #version 460
 // The shaders' optics at given inputs (engine/render/optics_probe.hpp): for
-// each case (cos_i, eta = n_from / n_to, f0, sin_i) the exact Fresnel reflectance and
-// Schlick's (common.glsl, as water_surface.frag and object.frag call them) and
-// refract_stable() (GLSL's refract() without its cancellation) of the ray
-// (sin_i, -cos_i, 0) through the normal +Y, as
-// the water's Snell window and the glass use it.
+// each case (cos_i, eta = n_from / n_to, f0, sin_i) the exact Fresnel
+// reflectance and Schlick's (common.glsl, as water_surface.frag and
+// object.frag call them) and refract_stable() (GLSL's refract(), its k
+// reformulated within 1/16 of eta = 1) of the ray (sin_i, -cos_i, 0)
+// through the normal +Y, as the water's Snell window and the glass use it.
 #extension GL_GOOGLE_include_directive : require
 #include "common.glsl"
 

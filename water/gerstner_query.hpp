@@ -21,8 +21,10 @@
 //   Psi's slope has fallen a hundredfold (the strong Wolfe condition; the
 //   slope grows monotonically along the line, so its zero is bracketed),
 //   and a singular J (a cusp) takes the steepest descent of Psi instead.
-//   Each step lowers the convex Psi, so it converges for every S <= 1,
-//   also where the root is a cusp and the fixed point stalls.
+//   A full step shrinks the residual and a cut-back one lowers Psi; it
+//   converges at every S <= 1 the tests try (tests/water/
+//   test_gerstner_query.cpp), also where the root is a cusp and the fixed
+//   point stalls.
 // Everything is in double; phi_i t is reduced mod 2 pi first (water/phase),
 // so huge times and far points stay accurate.
 #include "water/sines.hpp"

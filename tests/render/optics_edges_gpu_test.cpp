@@ -88,7 +88,9 @@ TEST_F(OpticsEdgesGpuTest, FresnelAndRefractionStayFiniteAndNearTheDoubleFormula
     EXPECT_LE(std::abs(r.schlick - optics::fresnel_schlick(cf, to_f(c.f0))), 4e-6);
     // refract() is 0 under TIR in both; a unit vector otherwise.
     EXPECT_LE(glm::length(r.refracted - t), 2e-6 + t_cond);
-    if (t == glm::dvec2(0.0) && t_cond == 0) EXPECT_EQ(r.fresnel, 1.0);
+    if (t == glm::dvec2(0.0) && t_cond == 0) {
+      EXPECT_EQ(r.fresnel, 1.0);
+    }
     worst_f = std::max(worst_f, std::abs(r.fresnel - f) - f_cond);
     worst_t = std::max(worst_t, glm::length(r.refracted - t) - t_cond);
   }

@@ -66,7 +66,9 @@ TEST(GerstnerQuery, NewtonFindsTheHeightAtEverySteepness) {
     // At S = 1 a random point can sit near a cusp, where the height moves
     // like the residual's 2/3 power: 1e-9 m of residual gives ~1e-6 m.
     EXPECT_LT(e.height, s < 0.999 ? 1e-8 : 1e-5) << "S = " << s;
-    if (s <= 0.9) EXPECT_LE(e.iterations, 8) << "S = " << s;  // quadratic convergence
+    if (s <= 0.9) {
+      EXPECT_LE(e.iterations, 8) << "S = " << s;  // quadratic convergence
+    }
   }
 }
 
