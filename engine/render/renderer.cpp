@@ -163,7 +163,7 @@ FrameGraph Renderer::build_frame(double t, bool capture, const std::optional<Dis
   view.camera = camera_matrices(scene_.camera, double(width_) / double(height_));
   view.width = width_;
   view.height = height_;
-  view.may_see_underside = water_ && scene_.camera.position.y <= water_->volume().height_m + water_->volume().up_m;
+  view.may_see_underside = water_ && water_->below_crests(scene_.camera.position.y);
   view.under_water = scene_.water.enabled && scene_.camera.position.y < scene_.water.height_m;
   const passes::ViewInputs vin{view_uniforms_h, width_, height_};
 
@@ -188,7 +188,7 @@ FrameGraph Renderer::build_frame(double t, bool capture, const std::optional<Dis
   if (cubes_) {
     // Each cube face: the other objects, the water and the sky, single-sample.
     const auto draw_face = [&](const passes::ViewInputs& fv, View& face, uint32_t without) {
-      face.may_see_underside = water_ && face.camera.position.y <= water_->volume().height_m + water_->volume().up_m;
+      face.may_see_underside = water_ && water_->below_crests(face.camera.position.y);
       auto ft = g.create_image("target", {passes::BackgroundPass::kHdrFormat, fv.width, fv.height});
       auto fd = passes::create_scene_depth(g, fv);
       const auto o = objects_->add_cube_face(g, in, fv, face.camera.position, face.camera.view_proj, object_inputs,
@@ -208,7 +208,7 @@ FrameGraph Renderer::build_frame(double t, bool capture, const std::optional<Dis
       ObjectsModule::MirrorViewMore water_in_mirror;  // the water a mirror sees, over its objects
       if (water_)
         water_in_mirror = [&](const passes::ViewInputs& mv_in, View& mv, graph::ImageHandle t, graph::ImageHandle mask) {
-          mv.may_see_underside = mv.camera.position.y <= water_->volume().height_m + water_->volume().up_m;
+          mv.may_see_underside = water_->below_crests(mv.camera.position.y);
           mv.under_water = mv.camera.position.y < scene_.water.height_m;
           const auto w = water_->add_mirror(g, in, mv_in, mv, view.camera.proj, surfaces, t, mask);
           return w.hdr ? std::pair(*w.hdr, *w.depth) : std::pair(t, mask);

@@ -48,6 +48,8 @@ public:
 
   // The volume the displaced surface stays inside (mean height, reach up, down, sideways).
   const water::WaterVolume& volume() const { return volume_; }
+  // A camera at height y may see the surface's underside: it is not above the highest crest (View::may_see_underside).
+  bool below_crests(double y) const { return y <= volume_.height_m + volume_.up_m; }
 
   struct Output {
     bool drawn = false;           // the projected grid met the water volume
