@@ -17,6 +17,8 @@ add_library(snell_water STATIC
   phase.cpp
   gerstner.cpp
   gerstner_query.cpp
+  ripples.cpp
+  ripples_reference.cpp
   sines.cpp
   projected_grid.cpp
   grid_mesh.cpp

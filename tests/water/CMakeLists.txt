@@ -7,6 +7,7 @@ add_executable(snell_water_tests
   test_ocean_reference.cpp
   test_gerstner.cpp
   test_gerstner_query.cpp
+  test_ripples.cpp
   test_phase.cpp
   test_extremes.cpp
 )
