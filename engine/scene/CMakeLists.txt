@@ -7,7 +7,8 @@ add_library(snell_scene STATIC
   scene_load.cpp
   scene_json.cpp
   cli_args.cpp
-  cube_update.cpp)
+  cube_update.cpp
+  motion.cpp)
 target_link_libraries(snell_scene PUBLIC nlohmann_json::nlohmann_json glm::glm fmt::fmt snell_base)
 target_link_libraries(snell_scene PRIVATE CLI11::CLI11)
 target_compile_definitions(snell_scene PRIVATE "SNELL_ASSETS_DIR=\"${SNELL_ASSETS_DIR}\"")

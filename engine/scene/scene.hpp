@@ -61,6 +61,21 @@ struct Wave {
 // The default sum-of-sines wave set (also what an absent "water.waves" means).
 std::vector<Wave> default_waves();
 
+// Interactive ripples (engine/render/ripples.hpp, water/ripples.hpp): a
+// damped wave equation on a square grid around the camera, forced by the
+// objects that move (objects.N.motion) where they cross the mean water
+// plane, added to the water's other waves.
+struct Ripples {
+  bool enabled = false;
+  int resolution = 256;        // cells a side
+  double size_m = 64;          // side of the grid
+  double damping = 0.2;        // 1/s: amplitude decays as exp(-damping t / 2)
+  double speed_mps = 2.0;      // wave speed c
+  double strength = 0.25;      // a moving object's dip: strength x its draft (at most its waterline radius)
+  double time_step_s = 1.0 / 30;  // the longest step (a frame takes as many as it needs, up to 4)
+  double warmup_s = 4.0;       // the first frame starts from still water this long before its time
+};
+
 struct Water {
   // none: no water (the same as enabled = false, which loading sets).
   enum class Model { Sines, Gerstner, Fft, None } model = Model::Sines;
@@ -100,6 +115,7 @@ struct Water {
   bool foam_enabled = true;
   double foam_jacobian = 0.72;
   double foam_albedo = 0.8;
+  Ripples ripples;
 };
 
 // What an object is made of (the glass and transparency fields are parsed and
@@ -138,6 +154,16 @@ struct CubeMap {
   bool enabled() const { return update != "none"; }
 };
 
+// How an object moves (translation only): its offset from `position` at
+// time t is velocity t plus the point at arc length speed_mps t along the
+// closed polyline `path` (offsets from `position`, looped; empty: none).
+struct Motion {
+  glm::dvec3 velocity{0, 0, 0};    // m/s
+  std::vector<glm::dvec3> path;    // m, 2..64 points, or empty
+  double speed_mps = 1.0;          // along the path
+  bool moves() const { return velocity != glm::dvec3(0) || !path.empty(); }
+};
+
 struct Object {
   std::string name;
   enum class Shape { Sphere, Box, Plane, Gltf } shape = Shape::Sphere;
@@ -149,6 +175,7 @@ struct Object {
   glm::dvec3 rotation_deg{0, 0, 0};    // about the world axes: x, then y, then z (right-handed)
   Material material;
   CubeMap cube_map;
+  Motion motion;
 };
 
 // How the renderer approximates what it cannot afford exactly.

@@ -45,6 +45,8 @@ std::string bounds_text(const FieldRule& r) {
     want = rule.min_len == rule.max_len ? fmt::format("an array of {} numbers (or [])", rule.min_len)
                                         : fmt::format("an array of {} to {} numbers (or [])", rule.min_len, rule.max_len);
   else if (rule.type == FieldType::ComplexIor) want = "an array of 3 [n, k] pairs (R, G, B), or []";
+  else if (rule.type == FieldType::Points)
+    want = fmt::format("an array of {} to {} [x, y, z] points (or [])", rule.min_len, rule.max_len);
   else if (rule.type == FieldType::Enum) want = "a string, one of " + describe_range(rule);
   else if (rule.type == FieldType::Integer) want = "an integer";
   else want = "a " + want;
@@ -116,6 +118,7 @@ std::string type_name(const FieldRule& rule) {
   case FieldType::Vec3: return "vec3";
   case FieldType::Numbers: return "numbers";
   case FieldType::ComplexIor: return "complex3";
+  case FieldType::Points: return "points";
   case FieldType::List: return "list";
   }
   return "?";
@@ -138,6 +141,9 @@ std::string describe_range(const FieldRule& rule) {
     return fmt::format("[] or {}{} numbers, each {}", rule.min_len,
                        rule.max_len == rule.min_len ? "" : fmt::format(" or {}", rule.max_len), bounds_text(rule));
   case FieldType::ComplexIor: return "n > 0, k >= 0";
+  case FieldType::Points:
+    return fmt::format("[] or {} to {} points, each coordinate {}", rule.min_len, rule.max_len,
+                       rule.lo || rule.hi ? bounds_text(rule) : "finite");
   case FieldType::List:
     return fmt::format("{}..{} entries", num_text(rule.lo.value_or(0)), num_text(rule.hi.value_or(0)));
   case FieldType::Bool: return "true | false";
@@ -207,6 +213,19 @@ void check_value(const FieldRule& rule, const json& v, const std::string& path, 
       if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number()) type_error(rule, v, path, ctx);
       const double n = p[0].get<double>(), k = p[1].get<double>();
       if (!std::isfinite(n) || !std::isfinite(k) || !(n > 0) || !(k >= 0)) range_error(rule, v, path, ctx);
+    }
+    return;
+  }
+  case FieldType::Points: {
+    if (!v.is_array() || (!v.empty() && (v.size() < rule.min_len || v.size() > rule.max_len)))
+      type_error(rule, v, path, ctx);
+    for (auto& p : v) {
+      if (!p.is_array() || p.size() != 3) type_error(rule, v, path, ctx);
+      for (auto& e : p) {
+        if (!e.is_number()) type_error(rule, v, path, ctx);
+        const double x = e.get<double>();
+        if (!std::isfinite(x) || !in_range(rule, x)) range_error(rule, v, path, ctx);
+      }
     }
     return;
   }

@@ -11,6 +11,7 @@
 
 #include "engine/core/error.hpp"
 #include "engine/scene/cube_update.hpp"
+#include "engine/scene/motion.hpp"
 #include "engine/scene/scene_detail.hpp"
 #include "engine/scene/scene_schema.hpp"
 
@@ -163,6 +164,14 @@ void check_object(const Scene& s, size_t i, const std::string& ctx) {
     bad_input("{}: {}.cube_map.update = \"{}\": only metal, mirror and glass objects (or glTF models, for their metal "
               "and glass parts) reflect a cube map; {}.material.type is \"{}\"", ctx, at, o.cube_map.update, at,
               to_string(m.type));
+  const bool planar_mirror = s.techniques.planar_mirrors && o.shape == Object::Shape::Plane &&
+                             m.type == Material::Type::Mirror && m.roughness == 0;
+  if (planar_mirror && o.motion.moves())
+    bad_input("{}: {}.motion: a plane mirror (techniques.planar_mirrors) cannot move: its mirrored view is set up "
+              "once; remove the motion or set techniques.planar_mirrors = false", ctx, at);
+  if (!o.motion.path.empty() && motion_path_length(o.motion) <= 0)
+    bad_input("{}: {}.motion.path: its {} points are all the same; a path needs some length", ctx, at,
+              o.motion.path.size());
   if (!o.name.empty())
     for (size_t j = 0; j < i; ++j)
       if (s.objects[j].name == o.name)

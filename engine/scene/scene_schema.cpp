@@ -43,6 +43,16 @@ void from_j(const json& j, std::vector<glm::dvec2>& v) {
   for (const json& p : j) v.push_back({p[0].get<double>(), p[1].get<double>()});
 }
 
+json to_j(const std::vector<glm::dvec3>& v) {
+  json a = json::array();
+  for (const auto& p : v) a.push_back(to_j(p));
+  return a;
+}
+void from_j(const json& j, std::vector<glm::dvec3>& v) {
+  v.clear();
+  for (const json& p : j) v.push_back({p[0].get<double>(), p[1].get<double>(), p[2].get<double>()});
+}
+
 // ---- enum names --------------------------------------------------------------
 template <class E, size_t N>
 using Names = std::array<std::pair<E, const char*>, N>;
@@ -142,6 +152,12 @@ FieldRule numbers(size_t min_len, size_t max_len, FieldRule element) {
   return element;
 }
 FieldRule complex_ior() { return {FieldType::ComplexIor}; }
+FieldRule points(size_t min_len, size_t max_len, double lo, double hi) {
+  FieldRule r = closed(lo, hi);
+  r.type = FieldType::Points;
+  r.min_len = min_len, r.max_len = max_len;
+  return r;
+}
 FieldRule boolean() { return {FieldType::Bool}; }
 FieldRule string() { return {FieldType::String}; }
 template <class E, size_t N>
@@ -217,6 +233,19 @@ Field<Object> cube_map_row(std::string path, T CubeMap::*mem, FieldRule rule, st
   return {"cube_map." + path, std::move(rule), std::move(doc),
           [mem](const Object& o) { return to_j(o.cube_map.*mem); },
           [mem](Object& o, const json& j) { from_j(j, o.cube_map.*mem); }};
+}
+
+template <class T>
+Field<Object> motion_row(std::string path, T Motion::*mem, FieldRule rule, std::string doc) {
+  return {"motion." + path, std::move(rule), std::move(doc), [mem](const Object& o) { return to_j(o.motion.*mem); },
+          [mem](Object& o, const json& j) { from_j(j, o.motion.*mem); }};
+}
+
+template <class T>
+Field<Scene> ripples_row(std::string path, T Ripples::*mem, FieldRule rule, std::string doc) {
+  return {"water.ripples." + path, std::move(rule), std::move(doc),
+          [mem](const Scene& s) { return to_j(s.water.ripples.*mem); },
+          [mem](Scene& s, const json& j) { from_j(j, s.water.ripples.*mem); }};
 }
 
 template <class Entry>
@@ -359,6 +388,22 @@ std::vector<Field<Scene>> build_scene_fields() {
       row("water.foam.jacobian", &S::water, &W::foam_jacobian, closed(-1, 2),
           "foam starts where the Jacobian J falls below this, and covers fully 0.1 below it"),
       row("water.foam.albedo", &S::water, &W::foam_albedo, closed(0, 1), "foam's diffuse albedo"),
+      ripples_row("enabled", &Ripples::enabled, boolean(),
+                  "interactive ripples: a damped wave equation on a grid around the camera, stable at any time "
+                  "step (ADI), forced by the objects that move (objects.N.motion) where they cross the water "
+                  "level, added to the other waves"),
+      ripples_row("resolution", &Ripples::resolution, integer(32, 1024, true), "ripples: cells a side"),
+      ripples_row("size_m", &Ripples::size_m, closed(1, 1e4), "ripples: side of the grid (m)"),
+      ripples_row("damping", &Ripples::damping, closed(0, 100),
+                  "ripples: 1/s; amplitude decays as exp(-damping t / 2)"),
+      ripples_row("speed_mps", &Ripples::speed_mps, closed(0.01, 100), "ripples: wave speed (m/s)"),
+      ripples_row("strength", &Ripples::strength, closed(0, 1),
+                  "ripples: a moving object's dip in the water, as a fraction of its draft"),
+      ripples_row("time_step_s", &Ripples::time_step_s, closed(1e-4, 1),
+                  "ripples: the longest step; a frame takes as many as it needs, at most 4 (longer ones are "
+                  "stable, only less accurate)"),
+      ripples_row("warmup_s", &Ripples::warmup_s, closed(0, 600),
+                  "ripples: the first frame starts from still water this long before its time (up to 16 steps)"),
 
       enum_row("techniques.fresnel", &S::techniques, &T::fresnel, kFresnels,
                "reflectance of the water from above and of glass from outside: schlick, exact (Fresnel "
@@ -455,6 +500,11 @@ std::vector<Field<Object>> build_object_fields() {
                    "\"every-frame\", \"faces-per-frame:K\" (K of the six faces each frame, round robin, K in 1..6; "
                    "all six on the first frame) or \"once\" (the first frame only, for a static scene)"),
       cube_map_row("resolution", &CubeMap::resolution, integer(8, 2048), "cube map: texels per face side"),
+      motion_row("velocity", &Motion::velocity, per_channel(-1e3, 1e3),
+                 "m/s: the object moves by velocity x t from its position (translation only)"),
+      motion_row("path", &Motion::path, points(2, 64, -1e5, 1e5),
+                 "[] or 2..64 [x, y, z] offsets from position: the object goes round this closed polyline"),
+      motion_row("speed_mps", &Motion::speed_mps, left_open(0, 1e3), "m/s along motion.path"),
   };
 }
 } // namespace

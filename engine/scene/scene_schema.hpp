@@ -14,9 +14,10 @@
 namespace snell::scene {
 
 // Vec3: 3 numbers (each within lo..hi if given); Numbers: min_len..max_len
-// numbers within lo..hi; ComplexIor: 3 x [n > 0, k >= 0]; List: an array of
-// entries (objects) whose fields are `entries`, its size within lo..hi.
-enum class FieldType { Number, Integer, Bool, String, Enum, Vec3, Numbers, ComplexIor, List };
+// numbers within lo..hi; ComplexIor: 3 x [n > 0, k >= 0]; Points: [] or
+// min_len..max_len arrays of 3 finite numbers, each within lo..hi; List: an
+// array of entries (objects) whose fields are `entries`, its size within lo..hi.
+enum class FieldType { Number, Integer, Bool, String, Enum, Vec3, Numbers, ComplexIor, Points, List };
 
 struct EntrySchema;
 
@@ -28,7 +29,7 @@ struct FieldRule {
   bool nonzero = false;    // Vec3 must not be (0,0,0)
   bool normalize = false;  // Vec3 is stored normalised
   bool pow2 = false;       // Integer must be a power of two
-  size_t min_len = 0, max_len = 0;      // Numbers
+  size_t min_len = 0, max_len = 0;      // Numbers, Points
   const EntrySchema* entries = nullptr;  // List
 };
 

@@ -48,6 +48,10 @@ const std::vector<Sample> kSamples = {
     {"material.texture_scale", 3.0, {}},
     {"cube_map.update", "faces-per-frame:2", {"objects.0.material.type=mirror"}},
     {"cube_map.resolution", 64, {}},
+    {"motion.velocity", json::array({1.0, 0.0, -2.0}), {}},
+    {"motion.path", json::array({json::array({0.0, 0.0, 0.0}), json::array({4.0, 0.0, 0.0}), json::array({4.0, 0.5, 3.0})}),
+     {}},
+    {"motion.speed_mps", 2.5, {}},
 };
 
 json nest(const std::string& path, const json& v) {
