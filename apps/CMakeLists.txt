@@ -7,7 +7,8 @@ add_executable(snell snell/main.cpp snell/render_command.cpp snell/info_commands
   snell/report/environment_family.cpp snell/report/grid_family.cpp snell/report/stiff_fft_families.cpp
   snell/report/gerstner_query_family.cpp
   snell/report/optics_edges_family.cpp
-  snell/report/phase_time_family.cpp)
+  snell/report/phase_time_family.cpp
+  snell/report/ripples_family.cpp)
 target_link_libraries(snell PRIVATE snell_render snell_trace snell_optics snell_objects snell_water snell_scene snell_image fmt::fmt)
 target_compile_definitions(snell PRIVATE SNELL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 set_target_properties(snell PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

@@ -75,12 +75,14 @@ nlohmann::json bench_scene(const vk::Context& ctx, const fs::path& path, const c
   std::vector<std::string> order;
   std::vector<double> frame_ms;
   for (int i = 0; i < o.warmup + o.frames; ++i) {
+    // Each of the four submissions at its own time, 1/240 s apart, so that
+    // what steps with time (water.ripples) steps in each, the profiled ones too.
     const double t = 1.0 + i / 60.0;
     fmt::print(stderr, "\r  {} {}x{} frame {}/{}   ", name, size.width, size.height, i + 1, o.warmup + o.frames);
     auto whole = r.capture(t, render::whole_frame_mode_for(ctx));
-    auto prof = r.capture(t, o.mode);
-    auto shown = r.display_frame(t, target, render::whole_frame_mode_for(ctx));
-    auto shown_prof = r.display_frame(t, target, o.mode);
+    auto prof = r.capture(t + 1.0 / 240, o.mode);
+    auto shown = r.display_frame(t + 2.0 / 240, target, render::whole_frame_mode_for(ctx));
+    auto shown_prof = r.display_frame(t + 3.0 / 240, target, o.mode);
     if (i < o.warmup) continue;
     frame_ms.push_back(whole.frame_ms);
     display_ms.push_back(shown.frame_ms);

@@ -2,6 +2,7 @@
 add_library(snell_passes STATIC
   render_targets.cpp
   water_waves_pass.cpp
+  ripples_pass.cpp
   ocean_spectrum_pass.cpp ocean_combine_pass.cpp
   background_pass.cpp
   water_surface_pass.cpp water_grid_pass.cpp

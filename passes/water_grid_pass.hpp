@@ -14,8 +14,9 @@ namespace snell::passes {
 
 class WaterGridPass {
 public:
-  // cascades: 1..SNELL_MAX_CASCADES; tiles: the images tile (FFT) rather than fade at their edge.
-  WaterGridPass(const vk::Context& ctx, uint32_t cascades, bool tiles);
+  // cascades: 1..SNELL_MAX_CASCADES; tiles: the images tile (FFT) rather than fade at their edge;
+  // ripple_cascade: the one holding the ripples, which fades whatever `tiles` says (-1: none).
+  WaterGridPass(const vk::Context& ctx, uint32_t cascades, bool tiles, int ripple_cascade = -1);
   // The grid of `view` (ViewUniforms::grid).
   graph::BufferHandle add(graph::Graph& g, const SceneInputs& in, const ViewInputs& view,
                           const std::vector<SurfaceImages>& surfaces, glm::ivec2 grid_vertices) const;

@@ -17,7 +17,7 @@ using graph::Access;
 
 WaterSurfacePass::WaterSurfacePass(const vk::Context& ctx, uint32_t cascades, bool tiles, const FresnelChoice& fresnel,
                                    uint32_t env_param, VkSampleCountFlagBits samples,
-                                   const WaterComposite& composite, bool masked)
+                                   const WaterComposite& composite, bool masked, int ripple_cascade)
     : pipeline_([&] {
         vk::GraphicsPipelineDesc d;
         d.vertex_spirv = snell_spv_water_surface_vert;
@@ -49,7 +49,8 @@ WaterSurfacePass::WaterSurfacePass(const vk::Context& ctx, uint32_t cascades, bo
                             composite.refraction ? 1u : 0u,
                             std::bit_cast<uint32_t>(composite.refraction_ripple),
                             composite.foam ? 1u : 0u,
-                            composite.fog ? 1u : 0u};
+                            composite.fog ? 1u : 0u,
+                            uint32_t(ripple_cascade)};
         return vk::make_graphics_pipeline(ctx, "water_surface", d);
       }()),
       ctx_(ctx), cascades_(cascades), composite_(composite), masked_(masked) {}

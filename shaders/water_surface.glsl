@@ -11,11 +11,14 @@
 // the shader carries no branch for cascades or edge fades the scene lacks.
 layout(constant_id = 0) const int kCascades = 1;    // 1..SNELL_MAX_CASCADES surface images
 layout(constant_id = 1) const bool kTiles = false;  // FFT patches tile; sines/Gerstner images fade at their edge
+// The cascade that holds the ripples (water.ripples), which fades at its edge
+// whatever kTiles says; -1: none.
+layout(constant_id = 13) const int kRippleCascade = -1;
 
 vec2 cascade_uv(int i, vec2 p) { return (p - frame.cascades[i].yz) / frame.cascades[i].x + 0.5; }
 
 float cascade_weight(int i, vec2 p) {
-  if (kTiles) return 1.0;
+  if (kTiles && i != kRippleCascade) return 1.0;
   vec2 d = abs(p - frame.cascades[i].yz) / (0.5 * frame.cascades[i].x);
   return 1.0 - smoothstep(0.7, 1.0, max(d.x, d.y));
 }
@@ -33,6 +36,7 @@ vec3 surface_displacement(vec2 p) {
   if (count > 1) d += cascade_displacement(1, displacement_tex[1], p);
   if (count > 2) d += cascade_displacement(2, displacement_tex[2], p);
   if (count > 3) d += cascade_displacement(3, displacement_tex[3], p);
+  if (count > 4) d += cascade_displacement(4, displacement_tex[4], p);
   return d;
 }
 #endif
@@ -52,6 +56,7 @@ vec3 surface_slope_fold(vec2 p) {
   if (count > 1) s += cascade_slope_fold(1, normal_tex[1], p);
   if (count > 2) s += cascade_slope_fold(2, normal_tex[2], p);
   if (count > 3) s += cascade_slope_fold(3, normal_tex[3], p);
+  if (count > 4) s += cascade_slope_fold(4, normal_tex[4], p);
   return s;
 }
 vec3 slope_normal(vec2 s) { return normalize(vec3(s.x, 1.0, s.y)); }

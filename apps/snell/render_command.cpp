@@ -9,6 +9,7 @@
 #include "engine/image/tonemap.hpp"
 #include "engine/render/renderer.hpp"
 #include "engine/scene/cli_args.hpp"
+#include "engine/scene/motion.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -58,7 +59,7 @@ int render_command(int argc, const char* const* argv) {
     for (const char* f : {"validate", "device", "dump-graph", "profile", "frame-log"})
       if (args.has(f)) fmt::print(stderr, "warning: snell render: --{} has no effect with techniques.refraction = reference "
                                           "(the CPU tracer uses no device and no render graph)\n", f);
-    return render_reference(scene, out_dir, frames);
+    return render_reference(scene::scene_at(scene, t0), out_dir, frames);  // moving objects where they are at --time
   }
   vk::ContextOptions opts;
   opts.validate = args.has("validate");

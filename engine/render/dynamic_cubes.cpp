@@ -1,4 +1,5 @@
 #include "engine/render/dynamic_cubes.hpp"
+#include "engine/scene/motion.hpp"
 #include "engine/core/error.hpp"
 #include "engine/render/cube_camera.hpp"
 #include "engine/render/external_states.hpp"
@@ -40,7 +41,8 @@ DynamicCubes::DynamicCubes(const vk::Context& ctx, const scene::Scene& scene)
     Cube c;
     c.object = i;
     c.name = "cube_" + (o.name.empty() ? std::to_string(i) : o.name);
-    c.centre = o.position;
+    c.centre = c.position = o.position;
+    c.motion = o.motion;
     c.size = uint32_t(o.cube_map.resolution);
     const auto update = scene::parse_cube_update(o.cube_map.update);
     if (!update)  // the scene loader checked it
@@ -56,6 +58,11 @@ DynamicCubes::DynamicCubes(const vk::Context& ctx, const scene::Scene& scene)
                                       vk::MemoryUse::Upload, fmt::format("{}/{}/view_uniforms", c.name, cube_face_name(f)));
     cubes_.push_back(std::move(c));
   }
+}
+
+void DynamicCubes::move_to(double t) {
+  for (Cube& c : cubes_)
+    if (c.motion.moves()) c.centre = c.position + scene::motion_offset(c.motion, t);
 }
 
 std::vector<graph::ImageHandle> DynamicCubes::add(graph::Graph& g, const DrawFace& draw_face) {

@@ -44,6 +44,9 @@ public:
   // draws (ObjectInputs::cubes). Advances each cube's frame count.
   std::vector<graph::ImageHandle> add(graph::Graph& g, const DrawFace& draw_face);
 
+  // objects.N.motion: each cube's centre follows its object to time t.
+  void move_to(double t);
+
   // The cube of slot k as it stands after the last submitted frame: 6 faces
   // in layer order, each size x size RGBA, row t = 0 first (for tests).
   std::vector<float> read(const vk::Context& ctx, Executor& executor, size_t slot) const;
@@ -57,6 +60,8 @@ private:
     uint32_t object = 0;
     std::string name;  // cube_<object name or index>
     glm::dvec3 centre{0.0};
+    glm::dvec3 position{0.0};  // the object's scene position, and how it moves
+    scene::Motion motion;
     uint32_t size = 0;
     uint32_t mips = 1;  // the full chain, size down to 1
     scene::CubeUpdate update;

@@ -20,4 +20,11 @@ inline constexpr graph::ExternalState kStorageReadInCompute{VK_PIPELINE_STAGE_2_
                                                             VK_ACCESS_2_SHADER_STORAGE_READ_BIT,
                                                             VK_IMAGE_LAYOUT_GENERAL};
 
+// A persistent storage buffer that compute shaders read and write, frame
+// after frame (the ripples' state).
+inline constexpr graph::ExternalState kStorageInCompute{VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                                                        VK_ACCESS_2_SHADER_STORAGE_READ_BIT |
+                                                            VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                                                        VK_IMAGE_LAYOUT_UNDEFINED};
+
 } // namespace snell::render

@@ -5,6 +5,7 @@
 #include "engine/objects/inner_distance.hpp"
 #include "engine/objects/mesh.hpp"
 #include "engine/render/external_states.hpp"
+#include "engine/scene/motion.hpp"
 #include "engine/render/frustum.hpp"
 #include "engine/render/graph_import.hpp"
 #include "engine/render/ibl.hpp"
@@ -48,6 +49,16 @@ vk::Buffer host_buffer(const vk::Context& ctx, const std::vector<T>& data, VkBuf
   vk::Buffer b(ctx, std::max<size_t>(data.size(), 1) * sizeof(T), usage, vk::MemoryUse::Upload, name);
   if (!data.empty()) std::memcpy(b.mapped(), data.data(), data.size() * sizeof(T));
   return b;
+}
+
+// The least sphere holding both (radius 0: none yet).
+ObjectsModule::Sphere enclosing(const ObjectsModule::Sphere& a, const ObjectsModule::Sphere& b) {
+  if (a.radius <= 0) return b;
+  const double d = glm::length(b.centre - a.centre);
+  if (d + b.radius <= a.radius) return a;
+  if (d + a.radius <= b.radius) return b;
+  const double r = 0.5 * (d + a.radius + b.radius);
+  return {a.centre + (b.centre - a.centre) * ((r - a.radius) / d), r};
 }
 
 } // namespace
@@ -123,6 +134,7 @@ ObjectsModule::ObjectsModule(const vk::Context& ctx, Executor& executor, const s
                             fmt::format("mirror{}_view", mirrors_.size()));
     mirrors_.push_back(std::move(m));
   }
+  spheres_.resize(scene.objects.size());
   uint32_t owner = 0;  // the scene object whose parts add_part receives
   auto add_part = [&](ObjectPart&& part) {
     const auto& m = part.mesh;
@@ -137,11 +149,14 @@ ObjectsModule::ObjectsModule(const vk::Context& ctx, Executor& executor, const s
       radius = std::max(radius, glm::length(glm::dvec3(part.gpu.model * glm::vec4(corner, 1.0f)) - centre));
     }
     const bool blended_part = part.gpu.kind.z == SNELL_ALPHA_BLEND || part.gpu.kind.z == SNELL_ALPHA_ADDITIVE;
-    for (int c = 0; c < 8 && !blended_part; ++c) {  // the bounds' corners in the world
+    const auto [moves_down, moves_up] = scene::motion_y_range(scene.objects[owner].motion);
+    for (int c = 0; c < 8 && !blended_part; ++c) {  // the bounds' corners in the world, wherever it moves
       const glm::vec3 corner(c & 1 ? hi.x : lo.x, c & 2 ? hi.y : lo.y, c & 4 ? hi.z : lo.z);
       const double y = (part.gpu.model * glm::vec4(corner, 1.0f)).y;
-      lowest_y_ = std::min(lowest_y_, y), highest_y_ = std::max(highest_y_, y);
+      lowest_y_ = std::min(lowest_y_, y + moves_down), highest_y_ = std::max(highest_y_, y + moves_up);
     }
+    spheres_[owner] = enclosing(spheres_[owner], Sphere{centre, radius});
+    gpu_owner_.push_back(owner);
     // Metal, mirror and glass parts reflect their object's cube map.
     const int kind = part.gpu.kind.x;
     const bool reflects = kind == SNELL_MAT_METAL || kind == SNELL_MAT_MIRROR || kind == SNELL_MAT_GLASS;
@@ -212,6 +227,11 @@ ObjectsModule::ObjectsModule(const vk::Context& ctx, Executor& executor, const s
   indices_ = host_buffer(ctx, indices, VK_BUFFER_USAGE_INDEX_BUFFER_BIT, "object_indices");
   inner_ = host_buffer(ctx, inner, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, "object_inner_distances");
   objects_ = host_buffer(ctx, gpu, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, "objects");
+  for (size_t i = 0; i < scene.objects.size(); ++i) {
+    motions_.push_back(scene.objects[i].motion);
+    if (motions_.back().moves()) moving_.push_back(uint32_t(i));
+  }
+  if (!moving_.empty()) gpu_ = gpu, opaque_centres_base_ = opaque_centres_, blend_centres_base_ = blend_centres_;
 
   // Image-based lighting, once per scene.
   gpu::IblUniforms ibl{};

@@ -16,6 +16,7 @@
 #include "passes/glass_backdrop_pass.hpp"
 #include "passes/mirror_mask_pass.hpp"
 #include "passes/objects_pass.hpp"
+#include "shaders/shared/object.h"
 
 #include <functional>
 #include <limits>
@@ -96,6 +97,20 @@ public:
                                  const glm::dvec3& eye, const passes::ObjectInputs& inputs, graph::ImageHandle hdr,
                                  graph::ImageHandle depth, std::optional<graph::ImageHandle> resolve_into) const;
 
+  // objects.N.motion: moves the moving objects' parts to where they are at
+  // time t (their model matrices in the objects buffer, the centres that
+  // order the draws). Nothing to do when none moves. Translation only: a
+  // part's normals, its glass's inner distances and its bounds' radius are
+  // unchanged. (A moving plane mirror is refused by the scene loader.)
+  void move_to(double t);
+  bool has_moving() const { return !moving_.empty(); }
+  // A sphere holding all of objects.N's parts at its scene position (without motion); radius 0 when it has none.
+  struct Sphere {
+    glm::dvec3 centre{0.0};
+    double radius = 0;
+  };
+  const Sphere& bounding_sphere(uint32_t object) const { return spheres_.at(object); }
+
   // Whether the water's view of this kind has anything to draw and the scene
   // switches it on (water_views.hpp): an object that is not blended reaches
   // above the mean water plane (reflection) or below it (refraction).
@@ -158,7 +173,14 @@ private:
   // World-space vertical extent of the objects that are not blended (empty: +inf, -inf).
   double lowest_y_ = std::numeric_limits<double>::infinity(), highest_y_ = -std::numeric_limits<double>::infinity();
   std::vector<std::string> warnings_;
-  std::vector<std::pair<scene::Object, gltf::Camera>> cameras_;  // each glTF object's first camera
+  std::vector<std::pair<scene::Object, gltf::Camera>> cameras_;
+  // objects.N.motion (objects_motion.cpp): the parts as built, and whose they are.
+  std::vector<scene::Motion> motions_;  // by object
+  std::vector<uint32_t> moving_;        // the objects that move
+  std::vector<gpu::ObjectGpu> gpu_;     // the objects buffer as built (scene positions)
+  std::vector<uint32_t> gpu_owner_;     // objects.N of each entry of gpu_
+  std::vector<glm::dvec3> opaque_centres_base_, blend_centres_base_;
+  std::vector<Sphere> spheres_;         // by object  // each glTF object's first camera
 };
 
 // Builds the GGX-prefiltered cube of `environment` (a cube sampled in

@@ -1,4 +1,5 @@
 #include "engine/render/renderer.hpp"
+#include "engine/scene/motion.hpp"
 #include "engine/core/error.hpp"
 #include "engine/image/exr_read.hpp"
 #include "engine/render/camera.hpp"
@@ -65,6 +66,41 @@ Renderer::Renderer(const vk::Context& ctx, const scene::Scene& scene, VkFormat d
                                            objects_ && objects_->has_planar_mirrors());
   }
   if (objects_ && DynamicCubes::needed(scene_)) cubes_ = std::make_unique<DynamicCubes>(ctx, scene_);
+  if (water_ && water_->ripples()) set_ripple_sources();
+}
+
+void Renderer::set_ripple_sources() {
+  // Each moving object's bounding sphere, where it crosses the mean water
+  // plane: a dip of strength x its draft (at most its waterline's radius a),
+  // a Gaussian of radius 0.7 a (water/ripples.hpp's RippleSource).
+  struct Mover {
+    glm::dvec3 centre;
+    double radius;
+    scene::Motion motion;
+  };
+  std::vector<Mover> movers;
+  double reach = 0;
+  for (size_t i = 0; objects_ && i < scene_.objects.size(); ++i)
+    if (scene_.objects[i].motion.moves()) {
+      const auto& s = objects_->bounding_sphere(uint32_t(i));
+      if (s.radius <= 0) continue;
+      movers.push_back({s.centre, s.radius, scene_.objects[i].motion});
+      reach = std::max(reach, s.radius);
+    }
+  const double level = scene_.water.height_m, strength = scene_.water.ripples.strength;
+  water_->set_ripple_sources(
+      [movers, level, strength](double t) {
+        std::vector<water::RippleSource> out;
+        for (const Mover& m : movers) {
+          const glm::dvec3 c = m.centre + scene::motion_offset(m.motion, t);
+          const double y = c.y - level;
+          if (std::abs(y) >= m.radius) continue;
+          const double a = std::sqrt(m.radius * m.radius - y * y);
+          out.push_back({{c.x, c.z}, 0.7 * a, strength * std::min(m.radius - y, a)});
+        }
+        return out;
+      },
+      std::max(water::kMinHeightBound_m, water::kHeightBoundFactor * strength * reach));
 }
 
 Renderer::~Renderer() = default;
@@ -182,6 +218,8 @@ FrameGraph Renderer::build_frame(double t, bool capture, const std::optional<Dis
   };
   // What every view of this frame shares: the objects' resources and the water's surface images.
   passes::ObjectInputs object_inputs;
+  if (objects_) objects_->move_to(t);  // objects.N.motion
+  if (cubes_) cubes_->move_to(t);
   if (objects_) object_inputs = objects_->import(g);
   std::vector<passes::SurfaceImages> surfaces;
   if (water_) surfaces = water_->add_surfaces(g, scene_.camera, t, layout);

@@ -102,6 +102,7 @@ public:
 private:
   CubeFaces upload_environment();  // returns the cube as uploaded (the objects' irradiance reads it)
   VkSampleCountFlagBits samples() const;  // render.msaa
+  void set_ripple_sources();  // water.ripples: the moving objects force them
 
   const vk::Context& ctx_;
   scene::Scene scene_;

@@ -43,24 +43,35 @@ WaterModule::WaterModule(const vk::Context& ctx, Executor& executor, const scene
   const bool fft = scene_.water.model == scene::Water::Model::Fft;
   if (fft) setup_ocean(executor, scene_);
   else setup_waves(scene_, warnings);
-  const uint32_t cascades = fft ? uint32_t(oceans_.size()) : 1u;
-  grid_pass_ = std::make_unique<passes::WaterGridPass>(ctx, cascades, fft);
+  uint32_t cascades = fft ? uint32_t(oceans_.size()) : 1u;
+  int ripple_cascade = -1;
+  if (Ripples::needed(scene_)) {
+    const auto& r = scene_.water.ripples;
+    ripples_ = std::make_unique<Ripples>(ctx, ripple_params(scene_.water), r.time_step_s, r.warmup_s,
+                                         water::kMinHeightBound_m);
+    ripple_cascade = int(cascades++);
+    volume_.up_m += water::kMinHeightBound_m, volume_.down_m += water::kMinHeightBound_m;
+  }
+  grid_pass_ = std::make_unique<passes::WaterGridPass>(ctx, cascades, fft, ripple_cascade);
   const passes::FresnelChoice fresnel = scene_fresnel(scene_.techniques);
   // Foam needs a surface that can fold: the FFT ocean with choppiness, or Gerstner waves.
   const bool foam = scene_.water.foam_enabled && ((fft && scene_.water.choppiness > 0) || gerstner_);
   surface_pass_ = std::make_unique<passes::WaterSurfacePass>(
       ctx, cascades, fft, fresnel, uint32_t(scene_.environment.parameterization), samples,
       passes::WaterComposite{reflection, float(scene_.water.reflection_ripple), refraction,
-                             float(scene_.water.refraction_ripple), foam, scene_.environment.fog_density > 0});
+                             float(scene_.water.refraction_ripple), foam, scene_.environment.fog_density > 0},
+      false, ripple_cascade);
   passes::WaterComposite env_only;  // cube faces and mirrors' views reflect the environment only, without fog
   env_only.foam = foam;
   const auto param = uint32_t(scene_.environment.parameterization);
   if (cube_faces)
     face_surface_pass_ = std::make_unique<passes::WaterSurfacePass>(ctx, cascades, fft, fresnel, param,
-                                                                    VK_SAMPLE_COUNT_1_BIT, env_only);
+                                                                    VK_SAMPLE_COUNT_1_BIT, env_only, false,
+                                                                    ripple_cascade);
   if (mirror_views)
     mirror_surface_pass_ = std::make_unique<passes::WaterSurfacePass>(ctx, cascades, fft, fresnel, param,
-                                                                      VK_SAMPLE_COUNT_1_BIT, env_only, true);
+                                                                      VK_SAMPLE_COUNT_1_BIT, env_only, true,
+                                                                      ripple_cascade);
   grid_ = make_grid_mesh(uint32_t(scene_.render.width), uint32_t(scene_.render.height));
 }
 
@@ -146,8 +157,18 @@ std::vector<passes::SurfaceImages> WaterModule::add_surfaces(graph::Graph& g, co
     const auto waves = import_owned(g, "waves", waves_, kHostWritten, {});
     surfaces.push_back(waves_pass_->add(g, waves, kSurfaceResolution, surface_size_m_, centre));
   }
+  if (ripples_)
+    surfaces.push_back(ripples_->add(g, t, {camera.position.x, camera.position.z}, ripple_sources_));
   for (const auto& s : surfaces) layout.cascades.push_back({s.size_m, s.centre, s.tiles});
   return surfaces;
+}
+
+void WaterModule::set_ripple_sources(Ripples::Sources sources, double height_bound_m) {
+  if (!ripples_) fail(ErrorKind::Internal, "water: set_ripple_sources on a module without ripples");
+  const double grow = height_bound_m - ripples_->height_bound();
+  volume_.up_m += grow, volume_.down_m += grow;
+  ripples_->set_height_bound(height_bound_m);
+  ripple_sources_ = std::move(sources);
 }
 
 WaterModule::Output WaterModule::draw(graph::Graph& g, const passes::SceneInputs& in, const passes::ViewInputs& vin,

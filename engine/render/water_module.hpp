@@ -7,6 +7,7 @@
 #include "engine/render/executor.hpp"
 #include "engine/render/frame_uniforms.hpp"
 #include "engine/render/ocean.hpp"
+#include "engine/render/ripples.hpp"
 #include "engine/render/view.hpp"
 #include "engine/scene/scene.hpp"
 #include "passes/scene_inputs.hpp"
@@ -46,6 +47,12 @@ public:
               bool cube_faces = false, bool mirror_views = false);
   ~WaterModule();
 
+  // water.ripples: what forces them (the moving objects' waterlines at a
+  // time) and how high they may be drawn (the water volume grows by it).
+  // Until called, still water.
+  void set_ripple_sources(Ripples::Sources sources, double height_bound_m);
+  const Ripples* ripples() const { return ripples_.get(); }
+
   // The volume the displaced surface stays inside (mean height, reach up, down, sideways).
   const water::WaterVolume& volume() const { return volume_; }
   // A camera at height y may see the surface's underside: it is not above the highest crest (View::may_see_underside).
@@ -57,7 +64,7 @@ public:
     std::optional<graph::ImageHandle> hdr, depth;  // the targets after the water drew (when drawn)
   };
   // The frame's surface images at time t (the wave set's, centred under
-  // `camera`, or the FFT cascades'), declared once a frame for every view
+  // `camera`, or the FFT cascades', then the ripples' around it), declared once a frame for every view
   // that draws the water, and their cascades added to `layout`. Culled when
   // no view draws.
   std::vector<passes::SurfaceImages> add_surfaces(graph::Graph& g, const scene::Camera& camera, double t,
@@ -122,6 +129,8 @@ private:
   std::unique_ptr<passes::WaterSurfacePass> mirror_surface_pass_;  // mirrors' views: the same, stencil-tested
   water::WaterVolume volume_{};
   double surface_size_m_ = 0;
+  std::unique_ptr<Ripples> ripples_;  // water.ripples: one more cascade, the last
+  Ripples::Sources ripple_sources_;
 };
 
 } // namespace snell::render

@@ -13,7 +13,8 @@ namespace snell::gpu {
 #define SNELL_ENV_SKY 0
 #define SNELL_ENV_EXR 1
 
-#define SNELL_MAX_CASCADES 4
+// Surface cascades: up to four FFT ocean patches (or one wave image) and the ripples (water.ripples).
+#define SNELL_MAX_CASCADES 5
 
 struct FrameUniforms {
   vec4 sun_dir;          // xyz: unit vector toward the sun; w: sun radiance scale (0 for exr envs)
@@ -30,7 +31,7 @@ struct FrameUniforms {
 };
 
 #ifdef __cplusplus
-static_assert(sizeof(FrameUniforms) == 12 * 16, "std140 layout of FrameUniforms");
+static_assert(sizeof(FrameUniforms) == 13 * 16, "std140 layout of FrameUniforms");
 }
 #endif
 #endif

@@ -16,7 +16,7 @@ if d["skipped"]:
     sys.exit(1 if os.environ.get("SNELL_REQUIRE_ASSETS") == "1" else 77)
 families = [f["name"] for f in d["families"]]
 assert families == ["fft", "grid", "fresnel", "environment", "refraction", "screen-refraction", "planar-reflection",
-                    "cube-maps", "huge-time", "wind", "depth", "phase-time", "gerstner-query", "optics-edges"], families
+                    "cube-maps", "huge-time", "wind", "depth", "phase-time", "gerstner-query", "optics-edges", "ripples"], families
 rows = d["rows"]
 for r in rows:
     for k, t in (("family", str), ("setting", str), ("error", (int, float)), ("error_metric", str),
@@ -149,4 +149,16 @@ for r in by["optics-edges"]:
     if r["setting"].startswith("index") and r["setting"].endswith("cos_i = 0.001"):
         assert e["evaluation_error"] < 1e-6, r
 print("optics-edges: finite and near the double formulas at grazing, the critical angle and n = 1 + 1e-6")
+# The ripple solver against the exact-in-time run: the ADI step conserves its energy (undamped) at every
+# step, 10x the explicit limit included, and its error grows with the step; the explicit leapfrog is
+# nearer within its limit and blows up past it (1.5x: measured 1e8).
+adi = sorted((r for r in by["ripples"] if r["setting"].startswith("ADI ")), key=lambda r: r["x"]["value"])
+assert adi[-1]["x"]["value"] >= 10, adi
+for r in adi:
+    assert abs(r["extra"]["energy_end_over_start"] - 1) < 1e-4 and r["error"] < 3, r
+assert [r["error"] for r in adi] == sorted(r["error"] for r in adi), adi
+for r in by["ripples"]:
+    if r["setting"].startswith("explicit leapfrog"):
+        assert (r["error"] > 1e3) if r["x"]["value"] >= 1.5 else (r["error"] < 0.2), r
+print("ripples: ADI bounded to", adi[-1]["x"]["value"], "x the explicit limit; leapfrog blows up past it")
 print(f"report ok: {len(rows)} rows in {len(families)} families")

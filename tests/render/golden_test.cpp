@@ -124,6 +124,9 @@ TEST_F(GoldenTest, GltfTextureTransform) {
   if (assets_dir_or_empty().empty()) SNELL_ASSETS_MISSING("shared assets not found (set SNELL_ASSETS_DIR)");
   check_golden(ctx(), "gltf-texture-transform-160x90", {}, SNELL_SOURCE_DIR "/scenes/gltf-texture-transform.json");
 }
+TEST_F(GoldenTest, Wake) {  // interactive ripples behind a moving ball and round a bobbing buoy
+  check_golden(ctx(), "wake-160x90", {}, SNELL_SOURCE_DIR "/scenes/wake.json");
+}
 TEST_F(GoldenTest, ExrLatLongEnvironment) {
   if (assets_dir_or_empty().empty()) SNELL_ASSETS_MISSING("shared assets not found (set SNELL_ASSETS_DIR)");
   check_golden(ctx(), "kerner-latlong-160x90", {}, SNELL_SOURCE_DIR "/scenes/kerner-latlong.json");

@@ -75,6 +75,8 @@ std::vector<Row> gerstner_query_family(Context& c);
 std::vector<Row> optics_edges_family(Context& c);
 // The FFT ocean's frame at t = 1e3 .. 1e9 s against the frame at t mod T (phase_time_family.cpp).
 std::vector<Row> phase_time_family(Context& c);
+// The ripple solver's error against its time step, ADI on the device and the explicit leapfrog (ripples_family.cpp).
+std::vector<Row> ripples_family(Context& c);
 // The GPU ocean's height against the double-precision CPU transform of the same amplitudes at time t.
 double ocean_height_rel_rms(const vk::Context& ctx, const water::OceanParams& p, double t);
 

@@ -40,6 +40,8 @@ const std::vector<Family>& families() {
        gerstner_query_family},
       {"optics-edges", "stiff: the shaders' Fresnel and refraction at grazing, the critical angle and an index of 1 + 1e-6",
        optics_edges_family},
+      {"ripples", "stiff: the ripple solver's time step from 1/4 to 20 x the explicit limit, ADI against leapfrog",
+       ripples_family},
   };
   return all;
 }
