@@ -6,6 +6,18 @@ graph::ImageHandle create_scene_depth(graph::Graph& g, const ViewInputs& view, V
   return g.create_image("scene_depth", {kSceneDepthFormat, view.width, view.height, 1, 1, samples});
 }
 
+graph::ImageHandle add_depth_clear(graph::Graph& g, const ViewInputs& view, graph::ImageHandle depth) {
+  auto pass = g.add_pass("depth_clear", graph::QueueType::Graphics);
+  depth = pass.write(depth, graph::Access::DepthStencilWrite);
+  const uint32_t w = view.width, h = view.height;
+  pass.execute([depth, w, h](const graph::PassResources& r, VkCommandBuffer cmd) {
+    begin_rendering(cmd, w, h, {VK_NULL_HANDLE, VK_ATTACHMENT_LOAD_OP_DONT_CARE, {}},
+                    {r.view(depth), VK_ATTACHMENT_LOAD_OP_CLEAR, 0.0f, r.attachment_use(depth).store()});
+    vkCmdEndRendering(cmd);
+  });
+  return depth;
+}
+
 void begin_rendering(VkCommandBuffer cmd, uint32_t w, uint32_t h, const ColorTarget& color, const DepthTarget& depth) {
   VkRenderingAttachmentInfo ca{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
   ca.imageView = color.view;

@@ -22,6 +22,11 @@ constexpr VkFormat kMirrorDepthFormat = VK_FORMAT_D32_SFLOAT_S8_UINT;
 graph::ImageHandle create_scene_depth(graph::Graph& g, const ViewInputs& view,
                                       VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT);
 
+// depth_clear (graphics): clears `depth` (a view's size) to far, where a
+// pass will test against it and nothing earlier wrote it (a dynamic cube
+// face that shows only the sky behind its blended objects).
+graph::ImageHandle add_depth_clear(graph::Graph& g, const ViewInputs& view, graph::ImageHandle depth);
+
 struct ColorTarget {
   VkImageView view;  // VK_NULL_HANDLE: the pass has no colour attachment
   VkAttachmentLoadOp load;

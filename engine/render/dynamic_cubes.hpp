@@ -5,9 +5,10 @@
 // update policy renders (engine/scene/cube_update.hpp): per face
 // cube_<name>/<face>/..., the scene without the object seen from its centre
 // (the passes that `draw_face` declares: the other objects, the water, the
-// sky) into a square target, copied into the face's layer, whose mips are
-// then blitted down to 1x1 (the lookups filter by the pixel's footprint, and
-// a metal's roughness picks a level). The cube is graph
+// sky and the blended objects over them) into a square target, copied into
+// the face's layer, whose mips are then blitted down to 1x1 (the lookups
+// filter by the pixel's footprint, and a metal's roughness picks a level).
+// The cube is graph
 // history, so the faces not rendered keep earlier frames' content, and a
 // frame that renders none declares nothing for it: a static scene with
 // "once" pays nothing after its first frame. The object's metal, mirror and

@@ -181,7 +181,7 @@ ObjectsModule::ObjectsModule(const vk::Context& ctx, Executor& executor, const s
     const bool blended = d.key.second == SNELL_ALPHA_BLEND || d.key.second == SNELL_ALPHA_ADDITIVE;
     (blended ? blend_draws_ : opaque_draws_).push_back(d);
     (blended ? blend_centres_ : opaque_centres_).push_back(centre);
-    if (!blended) opaque_radii_.push_back(radius);
+    (blended ? blend_radii_ : opaque_radii_).push_back(radius);
     // Closed glass volumes refract twice: their back faces and d_N.
     const bool refracts_twice = double_refraction && !blended && !d.double_sided && d.key.first == SNELL_MAT_GLASS &&
                                 part.gpu.glass.w >= 0.0f;
@@ -317,6 +317,10 @@ ObjectsModule::ObjectsModule(const vk::Context& ctx, Executor& executor, const s
   if (dynamic && !water_view_draws_.empty())
     cube_face_pass_ = std::make_unique<passes::ObjectsPass>(ctx, Stage::Opaque, fresnel, param, VK_SAMPLE_COUNT_1_BIT,
                                                             keys_of(water_view_draws_), passes::ObjectsPass::Options{});
+  if (dynamic && !blend_draws_.empty())
+    cube_face_blend_pass_ = std::make_unique<passes::ObjectsPass>(ctx, Stage::Blend, fresnel, param,
+                                                                  VK_SAMPLE_COUNT_1_BIT, keys_of(blend_draws_),
+                                                                  passes::ObjectsPass::Options{});
   const auto& w = scene.water;
   const bool wanted[2] = {w.enabled && w.reflection_enabled && highest_y_ > w.height_m,
                           w.enabled && w.refraction_enabled && lowest_y_ < w.height_m};
@@ -384,6 +388,20 @@ ObjectsModule::Output ObjectsModule::add_cube_face(graph::Graph& g, const passes
   if (ordered.empty() || !cube_face_pass_) return {hdr, depth, {}};  // nothing else to see: the water and sky clear
   const auto out = cube_face_pass_->add(g, in, view, inputs, ordered, hdr, depth);
   return {out.hdr, out.depth, {}};
+}
+
+graph::ImageHandle ObjectsModule::add_cube_face_blended(graph::Graph& g, const passes::SceneInputs& in,
+                                                        const passes::ViewInputs& view, const glm::dvec3& eye,
+                                                        const glm::dmat4& view_proj, const passes::ObjectInputs& inputs,
+                                                        uint32_t without, graph::ImageHandle hdr,
+                                                        graph::ImageHandle depth, bool depth_written) const {
+  std::vector<passes::ObjectDraw> ordered;
+  for (const size_t i : objects::back_to_front(blend_centres_, eye))
+    if (blend_draws_[i].owner != without && sphere_in_frustum(view_proj, blend_centres_[i], blend_radii_[i]))
+      ordered.push_back(blend_draws_[i]);
+  if (ordered.empty() || !cube_face_blend_pass_) return hdr;
+  if (!depth_written) depth = passes::add_depth_clear(g, view, depth);
+  return cube_face_blend_pass_->add(g, in, view, inputs, ordered, hdr, depth).hdr;
 }
 
 bool ObjectsModule::draws(WaterViewKind kind) const { return water_view_passes_[int(kind)] != nullptr; }

@@ -57,6 +57,16 @@ public:
   Output add_cube_face(graph::Graph& g, const passes::SceneInputs& in, const passes::ViewInputs& view,
                        const glm::dvec3& eye, const glm::dmat4& view_proj, const passes::ObjectInputs& inputs,
                        uint32_t without, graph::ImageHandle hdr, graph::ImageHandle depth) const;
+  // The blended objects in a dynamic cube map's face (after its background),
+  // but for scene object `without`, each part whose bounding sphere meets
+  // the face's frustum, back to front from `eye`, depth-tested against
+  // `depth` (cleared first when `depth_written` is false: the face showed
+  // only the sky). Declares nothing (returns hdr) when none is in the face.
+  graph::ImageHandle add_cube_face_blended(graph::Graph& g, const passes::SceneInputs& in,
+                                           const passes::ViewInputs& view, const glm::dvec3& eye,
+                                           const glm::dmat4& view_proj, const passes::ObjectInputs& inputs,
+                                           uint32_t without, graph::ImageHandle hdr, graph::ImageHandle depth,
+                                           bool depth_written) const;
   bool has_blended() const { return !blend_draws_.empty(); }
   // techniques.planar_mirrors: the scene has a plane-shaped mirror.
   bool has_planar_mirrors() const { return !mirrors_.empty(); }
@@ -146,7 +156,7 @@ private:
   std::vector<vk::UniqueSampler> texture_samplers_;  // by gltf_objects' sampler_key
   std::vector<passes::ObjectDraw> opaque_draws_, blend_draws_;
   std::vector<glm::dvec3> opaque_centres_, blend_centres_;  // world-space centre of each draw
-  std::vector<double> opaque_radii_;  // a bounding sphere's radius about each opaque centre
+  std::vector<double> opaque_radii_, blend_radii_;  // a bounding sphere's radius about each centre
   std::unique_ptr<passes::ObjectsPass> opaque_pass_, blend_pass_;
   // techniques.refraction double: the closed glass volumes and their back-face pass.
   std::unique_ptr<passes::ObjectsPass> glass_back_pass_;
@@ -169,6 +179,7 @@ private:
   // The water's views, by WaterViewKind, each only when draws() says so.
   std::unique_ptr<passes::ObjectsPass> water_view_passes_[2];
   std::unique_ptr<passes::ObjectsPass> cube_face_pass_;  // objects.N.cube_map: the other objects in its faces
+  std::unique_ptr<passes::ObjectsPass> cube_face_blend_pass_;  // and the blended ones over them
   std::vector<passes::ObjectDraw> water_view_draws_;  // opaque_draws_ with coverage drawn as a mask
   // World-space vertical extent of the objects that are not blended (empty: +inf, -inf).
   double lowest_y_ = std::numeric_limits<double>::infinity(), highest_y_ = -std::numeric_limits<double>::infinity();

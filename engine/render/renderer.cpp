@@ -224,7 +224,7 @@ FrameGraph Renderer::build_frame(double t, bool capture, const std::optional<Dis
   std::vector<passes::SurfaceImages> surfaces;
   if (water_) surfaces = water_->add_surfaces(g, scene_.camera, t, layout);
   if (cubes_) {
-    // Each cube face: the other objects, the water and the sky, single-sample.
+    // Each cube face: the other objects, the water, the sky and the blended objects, single-sample.
     const auto draw_face = [&](const passes::ViewInputs& fv, View& face, uint32_t without) {
       face.may_see_underside = water_ && water_->below_crests(face.camera.position.y);
       auto ft = g.create_image("target", {passes::BackgroundPass::kHdrFormat, fv.width, fv.height});
@@ -236,7 +236,10 @@ FrameGraph Renderer::build_frame(double t, bool capture, const std::optional<Dis
       if (water_)
         if (const auto w = water_->add_face(g, in, fv, face, surfaces, ft, fd); w.hdr)
           ft = *w.hdr, fd = *w.depth, drawn = true;
-      return drawn ? background_pass_->add_behind(g, in, fv, ft, fd) : background_pass_->add(g, in, fv, ft);
+      ft = drawn ? background_pass_->add_behind(g, in, fv, ft, fd) : background_pass_->add(g, in, fv, ft);
+      // The blended objects over it all, as in the camera's view.
+      return objects_->add_cube_face_blended(g, in, fv, face.camera.position, face.camera.view_proj, object_inputs,
+                                             without, ft, fd, drawn);
     };
     object_inputs.cubes = cubes_->add(g, draw_face);
   }

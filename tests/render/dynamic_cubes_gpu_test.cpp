@@ -11,7 +11,8 @@
 // - passes exist only for enabled cubes, and a face draws the other objects
 //   only when one can be seen in it (the tracer's rays through the face); "once" declares no face after the
 //   first frame, "faces-per-frame:2" two faces a frame in turn, and the
-//   ball still samples its cube (the history) every frame.
+//   ball still samples its cube (the history) every frame;
+// - a blended pane shows in the faces where its outline is, and nowhere else.
 #include "engine/image/image_error.hpp"
 #include "engine/render/cube_camera.hpp"
 #include "engine/render/env_cube.hpp"
@@ -218,6 +219,40 @@ TEST_F(DynamicCubesGpuTest, HistoryFramesAreValidationCleanAndKeepTheCube) {
     for (size_t i = 0; i < first.data.size(); ++i) worst_px = std::max(worst_px, double(std::abs(first.data[i] - last.data[i])));
     EXPECT_LT(worst_px, 1e-6) << update;
   }
+}
+
+TEST_F(DynamicCubesGpuTest, BlendedObjectsShowInTheFacesWhereTheirOutlineIs) {
+  // A half-transparent red pane 1.2 m above ball a, 1.2 m square: the cube's
+  // texels whose direction from a's centre passes through the pane (with a
+  // margin for the texel's footprint) change, and those that pass well
+  // outside it do not. Its faces otherwise show only the sky and ball b.
+  const std::vector<std::string> pane = {"objects.2.name=pane", "objects.2.shape=plane", "objects.2.size=[1.2, 1.2]",
+                                         "objects.2.position=[0, 2.2, 0]", "objects.2.material.type=transparent",
+                                         "objects.2.material.alpha=0.5", "objects.2.material.base_color=[1, 0.2, 0.2]",
+                                         "objects.2.material.alpha_mode=blend"};
+  render::Renderer with(ctx(), two_balls(pane, 64, 36));
+  render::Renderer without(ctx(), two_balls({}, 64, 36));
+  with.capture(0.0);
+  without.capture(0.0);
+  const std::vector<float> a = with.read_dynamic_cube(0), b = without.read_dynamic_cube(0);
+  const uint32_t n = with.dynamic_cube_size(0);
+  size_t inside = 0, inside_changed = 0, outside = 0, outside_changed = 0;
+  for (uint32_t f = 0; f < 6; ++f)
+    for (uint32_t y = 0; y < n; ++y)
+      for (uint32_t x = 0; x < n; ++x) {
+        const glm::dvec3 d = glm::normalize(render::vulkan_cube_direction(f, (x + 0.5) / n, (y + 0.5) / n));
+        // Where the ray from (0, 1, 0) meets the pane's plane y = 2.2.
+        const double s = d.y > 1e-6 ? 1.2 / d.y : -1;
+        const double reach = s > 0 ? std::max(std::abs(s * d.x), std::abs(s * d.z)) : 1e9;
+        const size_t k = ((size_t(f) * n + y) * n + x) * 4;
+        double diff = 0;
+        for (int c = 0; c < 3; ++c) diff = std::max(diff, double(std::abs(a[k + c] - b[k + c])));
+        if (reach < 0.5) ++inside, inside_changed += diff > 0.02;
+        if (reach > 0.75) ++outside, outside_changed += diff > 1e-5;
+      }
+  EXPECT_GT(inside, 100u);
+  EXPECT_EQ(inside_changed, inside) << "texels through the pane";
+  EXPECT_EQ(outside_changed, 0u) << "of " << outside << " texels beside it";
 }
 
 } // namespace
