@@ -19,6 +19,7 @@ add_library(snell_water STATIC
   gerstner_query.cpp
   ripples.cpp
   ripples_reference.cpp
+  surface_march.cpp
   sines.cpp
   projected_grid.cpp
   grid_mesh.cpp

@@ -8,6 +8,7 @@ add_executable(snell_water_tests
   test_gerstner.cpp
   test_gerstner_query.cpp
   test_ripples.cpp
+  test_surface_march.cpp
   test_phase.cpp
   test_extremes.cpp
 )

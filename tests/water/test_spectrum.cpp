@@ -37,6 +37,37 @@ TEST(PiersonMoskowitz, StewartMomentAndHs) {
   }
 }
 
+// The fft family's reference (1 - band variance / full variance, both by
+// m0_between) under refinement: the composite 8-point Gauss-Legendre rule's
+// error against PM's closed form falls at least 2^8-fold each time the
+// panels double (its order is 16 for smooth integrands) until it reaches
+// rounding, and the default panel count sits there.
+TEST(PiersonMoskowitz, M0QuadratureConvergesAtItsOrder) {
+  const double u195 = 10.0;
+  const Spectrum s = pm_u10(u195 / kU195PerU10);
+  const double exact = kPmAlpha * std::pow(u195, 4) / (4.0 * kPmBeta * g * g);
+  double prev = std::abs(m0(s, 1) / exact - 1);
+  int orders = 0;
+  for (int panels = 2; panels <= kM0Panels; panels *= 2) {
+    const double err = std::abs(m0(s, panels) / exact - 1);
+    if (prev > 1e-11) {
+      const double order = std::log2(prev / err);
+      EXPECT_GT(order, 8.0) << panels << " panels: " << prev << " -> " << err;
+      ++orders;
+    }
+    prev = err;
+  }
+  EXPECT_GE(orders, 2) << "the refinement should be seen before rounding";
+  EXPECT_LT(std::abs(m0(s) / exact - 1), 1e-12);
+  // JONSWAP (no closed form): the default agrees with 4x the panels to 1e-12.
+  SpectrumParams j;
+  j.kind = SpectrumKind::Jonswap;
+  j.wind_speed = 10;
+  j.fetch_m = 100e3;
+  const Spectrum js(j);
+  EXPECT_NEAR(m0(js) / m0(js, 4 * kM0Panels), 1.0, 1e-12);
+}
+
 // Stewart 16.3 numbers: Hs(U19.5 = 10 m/s) ~ 2.13 m; U10 = 10 m/s (U19.5 = 10.26) ~ 2.25 m.
 TEST(PiersonMoskowitz, StewartHsNumbers) {
   EXPECT_NEAR(hs(pm_u10(10.0 / kU195PerU10)), 2.13, 0.01);

@@ -14,6 +14,7 @@
 #include "engine/render/renderer.hpp"
 #include "engine/render/water_module.hpp"
 #include "water/sines.hpp"
+#include "water/surface_march.hpp"
 
 #include <cmath>
 #include <optional>
@@ -23,34 +24,6 @@
 #include <glm/matrix.hpp>
 
 namespace snell::app::report {
-namespace {
-
-// The first crossing of the ray with y = H(x, z, t), marched in steps of 0.2%
-// of the distance (at least 2 cm) and bisected to 1e-9 m.
-std::optional<double> march(const std::vector<water::WaveComponent>& waves, double t, const glm::dvec3& o,
-                            const glm::dvec3& d, double t_max) {
-  auto f = [&](double s) {
-    const glm::dvec3 p = o + s * d;
-    return p.y - water::sines_height(waves, p.x, p.z, t);
-  };
-  double a = 0, fa = f(0);
-  if (fa <= 0) return std::nullopt;  // the eye under the surface
-  while (a < t_max) {
-    const double b = a + std::max(0.02, 0.002 * a), fb = f(b);
-    if (fb <= 0) {
-      double lo = a, hi = b;
-      for (int i = 0; i < 60 && hi - lo > 1e-9; ++i) {
-        const double mid = 0.5 * (lo + hi);
-        (f(mid) > 0 ? lo : hi) = mid;
-      }
-      return 0.5 * (lo + hi);
-    }
-    a = b, fa = fb;
-  }
-  return std::nullopt;
-}
-
-} // namespace
 
 std::vector<Row> grid_family(Context& c) {
   const auto [w, h] = c.quick ? std::pair(320, 180) : std::pair(1280, 720);
@@ -90,7 +63,9 @@ std::vector<Row> grid_family(Context& c) {
         const double gpu = glm::length(glm::dvec3(q) / q.w - cam.position);
         const glm::dvec4 far = inv * glm::dvec4(ndc, 0.5, 1.0);
         const glm::dvec3 d = glm::normalize(glm::dvec3(far) / far.w - cam.position);
-        const auto exact = march(waves, t, cam.position, d, 2.0 * gpu + 10.0);
+        const auto exact = water::march_to_surface(
+            [&](double px, double pz) { return water::sines_height(waves, px, pz, t); }, cam.position, d,
+            2.0 * gpu + 10.0);
         if (!exact) continue;
         const glm::dvec3 p = cam.position + *exact * d;
         if (std::hypot(p.x - cam.position.x, p.z - cam.position.z) > 60.0) continue;
