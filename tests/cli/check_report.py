@@ -91,7 +91,13 @@ for rs in ("32", "64"):
     e = setting("cube-maps", f"{rs} every-frame")["error"]
     assert 0 < e < 0.5 * none, (rs, e, none)
 assert setting("cube-maps", "64 every-frame")["error"] <= setting("cube-maps", "32 every-frame")["error"]
-print("cube maps: every cube nearer than the environment alone (", none, "); 64^2 no farther than 32^2")
+# The red box moves: a cube rendered once shows it where it stood, farther than one updated every frame
+# (measured 0.047 against 0.022 at 64^2), and costs nothing after its first frame.
+for rs in ("32", "64"):
+    once = setting("cube-maps", f"{rs} once")
+    assert once["error"] > setting("cube-maps", f"{rs} every-frame")["error"] and once["ms"] == 0, once
+print("cube maps: every cube nearer than the environment alone (", none, "); 64^2 no farther than 32^2;",
+      "once is stale behind the moving box")
 # FFT: each doubling of N and each added cascade resolves more of the spectrum; the GPU field is the CPU transform's.
 fft = {r["setting"]: r for r in by["fft"]}
 for n in (64, 256):

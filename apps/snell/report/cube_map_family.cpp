@@ -1,6 +1,7 @@
 // The dynamic cube map family: the mirror ball of scenes/cube-maps.json (the
 // gold ball's cube off) at cube resolutions and update policies, over
-// frames of moving water, and the environment alone. Error: the sRGB RMSE
+// frames of moving water with the red box moving at 4 m/s (objects.N.motion:
+// a scene where an object moves), and the environment alone. Error: the sRGB RMSE
 // over the ball's pixels of the last frame against the ball with the
 // largest cube updated every frame (the definition). Time: the
 // cube's own passes a frame (0 for once after its first frame, and for the
@@ -24,7 +25,8 @@ std::vector<Row> cube_map_family(Context& c) {
     return bundled_scene("cube-maps", {fmt::format("render.width={}", w), fmt::format("render.height={}", h),
                                        fmt::format("objects.0.cube_map.update=\"{}\"", update),
                                        fmt::format("objects.0.cube_map.resolution={}", res),
-                                       "objects.1.cube_map.update=\"none\""});
+                                       "objects.1.cube_map.update=\"none\"",
+                                       "objects.2.motion.velocity=[0, 0, -4]"});  // the red box moves
   };
   c.progress(fmt::format("cube-maps: the reference, {}^2 every frame, {} frames at {}x{}", full, frames, w, h));
   const scene::Scene ref_scene = ball("every-frame", full);
