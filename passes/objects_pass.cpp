@@ -223,9 +223,9 @@ ObjectsPass::Output ObjectsPass::add(graph::Graph& g, const SceneInputs& in, con
   return {resolved ? *resolved : hdr, depth};
 }
 
-graph::ImageHandle ObjectsPass::add_offscreen(graph::Graph& g, const std::string& name, float clear_alpha,
-                                              const SceneInputs& in, const ViewInputs& view, const ObjectInputs& o,
-                                              const std::vector<ObjectDraw>& draws) const {
+ObjectsPass::Output ObjectsPass::add_offscreen(graph::Graph& g, const std::string& name, float clear_alpha,
+                                               const SceneInputs& in, const ViewInputs& view, const ObjectInputs& o,
+                                               const std::vector<ObjectDraw>& draws) const {
   if (stage_ != Stage::Opaque) fail(ErrorKind::Internal, "{}: drawn by a blend-stage objects pass", name);
   auto target = g.create_image(name, {BackgroundPass::kHdrFormat, view.width, view.height});
   auto depth = g.create_image(name + "_depth", {kSceneDepthFormat, view.width, view.height});
@@ -237,12 +237,12 @@ graph::ImageHandle ObjectsPass::add_offscreen(graph::Graph& g, const std::string
                                                                       VkCommandBuffer cmd) {
     begin_rendering(cmd, view.width, view.height,
                     {r.view(target), VK_ATTACHMENT_LOAD_OP_CLEAR, {{0.0f, 0.0f, 0.0f, clear_alpha}}},
-                    {r.view(depth), VK_ATTACHMENT_LOAD_OP_CLEAR, 0.0f, VK_ATTACHMENT_STORE_OP_DONT_CARE});
+                    {r.view(depth), VK_ATTACHMENT_LOAD_OP_CLEAR, 0.0f, r.attachment_use(depth).store()});
     set_front_face(cmd, view);
     if (!draws.empty()) draw(r, cmd, in, view, o, draws);
     vkCmdEndRendering(cmd);
   });
-  return target;
+  return {target, depth};
 }
 
 ObjectsPass::Output ObjectsPass::add_masked(graph::Graph& g, const std::string& name, const SceneInputs& in,

@@ -150,10 +150,11 @@ ObjectsModule::ObjectsModule(const vk::Context& ctx, Executor& executor, const s
     }
     const bool blended_part = part.gpu.kind.z == SNELL_ALPHA_BLEND || part.gpu.kind.z == SNELL_ALPHA_ADDITIVE;
     const auto [moves_down, moves_up] = scene::motion_y_range(scene.objects[owner].motion);
-    for (int c = 0; c < 8 && !blended_part; ++c) {  // the bounds' corners in the world, wherever it moves
+    for (int c = 0; c < 8; ++c) {  // the bounds' corners in the world, wherever it moves
       const glm::vec3 corner(c & 1 ? hi.x : lo.x, c & 2 ? hi.y : lo.y, c & 4 ? hi.z : lo.z);
       const double y = (part.gpu.model * glm::vec4(corner, 1.0f)).y;
-      lowest_y_ = std::min(lowest_y_, y + moves_down), highest_y_ = std::max(highest_y_, y + moves_up);
+      if (blended_part) highest_blend_y_ = std::max(highest_blend_y_, y + moves_up);
+      else lowest_y_ = std::min(lowest_y_, y + moves_down), highest_y_ = std::max(highest_y_, y + moves_up);
     }
     spheres_[owner] = enclosing(spheres_[owner], Sphere{centre, radius});
     gpu_owner_.push_back(owner);
@@ -322,8 +323,12 @@ ObjectsModule::ObjectsModule(const vk::Context& ctx, Executor& executor, const s
                                                                   VK_SAMPLE_COUNT_1_BIT, keys_of(blend_draws_),
                                                                   passes::ObjectsPass::Options{});
   const auto& w = scene.water;
-  const bool wanted[2] = {w.enabled && w.reflection_enabled && highest_y_ > w.height_m,
+  const bool wanted[2] = {w.enabled && w.reflection_enabled && std::max(highest_y_, highest_blend_y_) > w.height_m,
                           w.enabled && w.refraction_enabled && lowest_y_ < w.height_m};
+  if (wanted[0] && !blend_draws_.empty())  // the blended objects in the reflection
+    reflection_blend_pass_ = std::make_unique<passes::ObjectsPass>(ctx, Stage::Blend, fresnel, param,
+                                                                   VK_SAMPLE_COUNT_1_BIT, keys_of(blend_draws_),
+                                                                   passes::ObjectsPass::Options{});
   for (int k = 0; k < 2; ++k)
     if (wanted[k])
       water_view_passes_[k] = std::make_unique<passes::ObjectsPass>(
@@ -369,7 +374,7 @@ ObjectsModule::Output ObjectsModule::add_opaque(graph::Graph& g, const passes::S
   for (auto it = order.rbegin(); it != order.rend(); ++it)
     if (!screen_glass_pass_ || !is_screen_glass(opaque_draws_[*it])) ordered.push_back(opaque_draws_[*it]);
   if (glass_back_pass_)  // techniques.refraction double: the glass's back faces first
-    inputs.glass_back = glass_back_pass_->add_offscreen(g, "glass_back", 0.0f, in, view, inputs, glass_draws_);
+    inputs.glass_back = glass_back_pass_->add_offscreen(g, "glass_back", 0.0f, in, view, inputs, glass_draws_).hdr;
   const auto out = opaque_pass_->add(g, in, view, inputs, ordered, hdr, depth);
   return {out.hdr, out.depth, std::move(inputs)};
 }
@@ -417,8 +422,15 @@ graph::ImageHandle ObjectsModule::add_water_view(WaterViewKind kind, graph::Grap
     const auto order = objects::back_to_front(opaque_centres_, eye);
     for (auto it = order.rbegin(); it != order.rend(); ++it) ordered.push_back(water_view_draws_[*it]);
   }
-  return pass->add_offscreen(g, reflection ? "water_reflection" : "water_refraction",
-                              reflection ? 0.0f : WaterView::kNothing, in, view, inputs, ordered);
+  const auto out = pass->add_offscreen(g, reflection ? "water_reflection" : "water_refraction",
+                                       reflection ? 0.0f : WaterView::kNothing, in, view, inputs, ordered);
+  // The blended objects over the reflection, back to front from the mirrored
+  // eye: premultiplied, so its alpha stays the coverage (local.a).
+  if (!reflection || !draw || !reflection_blend_pass_) return out.hdr;
+  std::vector<passes::ObjectDraw> blended;
+  for (const size_t i : objects::back_to_front(blend_centres_, eye)) blended.push_back(blend_draws_[i]);
+  const graph::NameScope scope(g, "water_reflection");
+  return reflection_blend_pass_->add(g, in, view, inputs, blended, out.hdr, out.depth).hdr;
 }
 
 graph::ImageHandle ObjectsModule::add_blended(graph::Graph& g, const passes::SceneInputs& in,

@@ -122,12 +122,15 @@ public:
   const Sphere& bounding_sphere(uint32_t object) const { return spheres_.at(object); }
 
   // Whether the water's view of this kind has anything to draw and the scene
-  // switches it on (water_views.hpp): an object that is not blended reaches
-  // above the mean water plane (reflection) or below it (refraction).
+  // switches it on (water_views.hpp): an object reaches above the mean water
+  // plane (reflection; blended ones too) or one that is not blended reaches
+  // below it (refraction).
   bool draws(WaterViewKind kind) const;
   // water_reflection / water_refraction: the objects that are not blended,
   // seen from `view` (single-sample; alpha-to-coverage drawn as a mask) front
-  // to back from `eye`, into a target of the view's size, which it returns.
+  // to back from `eye`, into a target of the view's size, which it returns;
+  // in the reflection the blended ones then go over them, back to front
+  // (water_reflection/objects_blend).
   // With draw = false the target is only cleared (the view has nothing in
   // front of its near plane).
   graph::ImageHandle add_water_view(WaterViewKind kind, graph::Graph& g, const passes::SceneInputs& in,
@@ -178,11 +181,13 @@ private:
   std::unique_ptr<passes::ObjectsPass> mirror_blend_pass_;  // the blended objects in the mirrors' views
   // The water's views, by WaterViewKind, each only when draws() says so.
   std::unique_ptr<passes::ObjectsPass> water_view_passes_[2];
+  std::unique_ptr<passes::ObjectsPass> reflection_blend_pass_;  // the blended objects in water_reflection
   std::unique_ptr<passes::ObjectsPass> cube_face_pass_;  // objects.N.cube_map: the other objects in its faces
   std::unique_ptr<passes::ObjectsPass> cube_face_blend_pass_;  // and the blended ones over them
   std::vector<passes::ObjectDraw> water_view_draws_;  // opaque_draws_ with coverage drawn as a mask
   // World-space vertical extent of the objects that are not blended (empty: +inf, -inf).
   double lowest_y_ = std::numeric_limits<double>::infinity(), highest_y_ = -std::numeric_limits<double>::infinity();
+  double highest_blend_y_ = -std::numeric_limits<double>::infinity();  // of the blended ones (the reflection shows them)
   std::vector<std::string> warnings_;
   std::vector<std::pair<scene::Object, gltf::Camera>> cameras_;
   // objects.N.motion (objects_motion.cpp): the parts as built, and whose they are.

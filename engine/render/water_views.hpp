@@ -17,8 +17,10 @@
 //   object and up to the eye, for Beer-Lambert absorption. The composite's
 //   refr.
 // The water samples both at its own pixel, shifted by the surface slope
-// (water.reflection.ripple, water.refraction.ripple). Blended objects are in
-// neither; alpha-to-coverage objects are drawn as a mask (one sample).
+// (water.reflection.ripple, water.refraction.ripple). Blended objects are
+// drawn over the reflection, back to front (premultiplied: its alpha stays
+// the coverage), and are not in the refraction, whose alpha is a distance;
+// alpha-to-coverage objects are drawn as a mask (one sample).
 #include "engine/render/view.hpp"
 #include "engine/scene/scene.hpp"
 #include "engine/vk/memory.hpp"

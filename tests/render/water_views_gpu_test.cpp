@@ -14,6 +14,7 @@
 //   the frame rendered without water from the camera's mirror image (turned
 //   upside down), for a checkered sphere whose near and far sides differ (a
 //   mirrored view that culled the wrong faces would show its far side).
+// - a blended pane shows in the reflection as the mirrored camera sees it;
 // - an object wholly under the water never shows in the reflection: the
 //   frame is the frame without it (the oblique near plane clips it).
 // - the refraction: with a sphere under the water, a water pixel over it
@@ -178,6 +179,66 @@ TEST_F(WaterViewsGpuTest, TheReflectionIsWhatTheMirroredCameraSees) {
   // Checker squares may differ along their edges by a texel of rounding: 2% of the channels.
   EXPECT_LE(differing, tested * 3 / 50) << "worst " << worst;
   std::printf("  %d pixels, %d channels over 2%% of L, worst %.2e\n", tested, differing, worst);
+}
+
+TEST_F(WaterViewsGpuTest, TheReflectionShowsTheBlendedObjectsAsTheMirroredCameraSeesThem) {
+  // As above, with a half-transparent pane facing the camera instead of the
+  // sphere: the local reflection recovered from the composite is the pane
+  // over the environment, as the mirrored camera sees it without water.
+  ConstantEnv env("water_reflection_pane", kL);
+  const glm::dvec3 eye(0, 1.0, -6), target(0, 0.2, 0), up(0, 1, 0);
+  const std::vector<std::string> common = {"environment.type=exr", "environment.path=" + env.path(),
+                                           "camera.fov_y_deg=40"};
+  std::vector<std::string> water = common;
+  for (const char* o : {"water.waves=[]", "water.reflection.resolution=1", "camera.position=[0,1.0,-6]",
+                        "camera.target=[0,0.2,0]"})
+    water.push_back(o);
+  const std::vector<std::string> pane = {"objects.0.shape=plane", "objects.0.size=[1.6, 1.2]",
+                                         "objects.0.position=[0, 1.2, 0]", "objects.0.rotation_deg=[-90, 0, 0]",
+                                         "objects.0.material.type=transparent", "objects.0.material.alpha=0.5",
+                                         "objects.0.material.base_color=[0.9, 0.3, 0.2]",
+                                         "objects.0.material.alpha_mode=blend"};
+  const auto bare = render::Renderer(ctx(), default_scene(kW, kH, water)).capture(0.0).radiance;
+  render::Renderer with(ctx(), default_scene(kW, kH, joined(water, pane)));
+  const auto frame = with.capture(0.0);
+  const auto names = passes_of(frame);
+  ASSERT_NE(std::find(names.begin(), names.end(), "water_reflection/objects_blend"), names.end());
+  const auto& reflected = frame.radiance;
+  const auto mirror_cam = joined(common, {"water.model=none", "camera.position=[0,-1.0,-6]", "camera.target=[0,-0.2,0]"});
+  const auto direct = render::Renderer(ctx(), default_scene(kW, kH, joined(mirror_cam, pane))).capture(0.0).radiance;
+  const double f0_water = std::pow((1.0 - 1.333) / (1.0 + 1.333), 2.0);
+  auto through_pane = [&](int x, int y, double margin) {  // the mirrored ray meets the pane (z = 0) inside it
+    const glm::dvec3 d = pixel_ray(eye, target, up, 40, kW, kH, x, y);
+    if (d.y >= 0 || d.z <= 0) return false;
+    const glm::dvec3 at = eye + d * (-eye.y / d.y);
+    if (at.z >= 0) return false;  // the water in front of the pane's foot
+    const glm::dvec3 m(d.x, -d.y, d.z);
+    const glm::dvec3 p = at + m * (-at.z / m.z);
+    return std::abs(p.x) < 0.8 - margin && std::abs(p.y - 1.2) < 0.6 - margin;
+  };
+  int tested = 0, differing = 0;
+  double worst = 0;
+  for (int y = 0; y < kH; ++y)
+    for (int x = 0; x < kW; ++x) {
+      if (!through_pane(x, y, 0.08)) continue;
+      const double f = optics::fresnel_schlick(-pixel_ray(eye, target, up, 40, kW, kH, x, y).y, f0_water);
+      for (int c = 0; c < 3; ++c) {
+        const double local = kL[c] + (reflected.at(x, y, c) - bare.at(x, y, c)) / f;
+        const double e = std::abs(local - direct.at(x, kH - 1 - y, c)) / kL[c];
+        worst = std::max(worst, e);
+        differing += e > 0.02;
+      }
+      ++tested;
+    }
+  EXPECT_GT(tested, 50);
+  EXPECT_EQ(differing, 0) << "worst " << worst;
+  // And the pane is there: the local reflection is not the environment.
+  double moved = 0;
+  for (int y = 0; y < kH; ++y)
+    for (int x = 0; x < kW; ++x)
+      if (through_pane(x, y, 0.08)) moved = std::max(moved, double(std::abs(reflected.at(x, y, 0) - bare.at(x, y, 0))));
+  EXPECT_GT(moved, 1e-3);
+  std::printf("  %d pixels through the pane, worst %.2e of L\n", tested, worst);
 }
 
 TEST_F(WaterViewsGpuTest, AnObjectUnderTheWaterNeverShowsInTheReflection) {
