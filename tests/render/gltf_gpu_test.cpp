@@ -1,8 +1,10 @@
 // glTF models on the GPU (validation on, as every GPU test): each valid
 // sample model (gltf-samples/, see its README) is scaled to a unit box in
 // front of the camera and must render with finite pixels that differ from
-// the same scene without it; each broken model must be refused with an error
-// naming its file, or render with finite pixels (never a crash or NaN).
+// the same scene without it; every file of the valid folders renders finite
+// (or names the extension it requires); each broken model, in every broken
+// folder, must be refused with an error naming its file, or render with
+// finite pixels (never a crash or NaN).
 #include "engine/core/error.hpp"
 #include "engine/gltf/gltf_model.hpp"
 #include "engine/render/renderer.hpp"
@@ -96,6 +98,45 @@ TEST_F(GltfGpuTest, ValidSampleModelsRender) {
   }
 }
 
+// Every file of every valid folder the samples' README lists (the morph,
+// skin, clear-coat and primitive-mode tests too): it renders with finite
+// pixels, validation-clean, or, only where the file requires an extension
+// snell lacks (extensionsRequired), is refused saying so.
+TEST_F(GltfGpuTest, EveryValidSampleFileRendersFiniteOrNamesItsRequiredExtension) {
+  const std::vector<std::string> folders = {
+      "assimp/BoxTextured-glTF", "assimp/BoxTextured-glTF-Binary", "assimp/BoxTextured-glTF-Embedded",
+      "assimp/BoxTextured-glTF-pbrSpecularGlossiness", "assimp/BoxTextured-glTF-techniqueWebGL",
+      "assimp/2CylinderEngine-glTF-Binary", "assimp/ClearCoat-glTF", "assimp/textureTransform",
+      "assimp/MorphStressTest", "assimp/AnimatedMorphCube", "assimp/AnimatedMorphSphere", "assimp/SimpleMorph",
+      "assimp/MorphPrimitivesTest", "assimp/cameras", "assimp/glTF-Asset-Generator", "assimp/glTF-Sample-Models",
+      "assimp/simple_skin", "assimp/BoxTexcoords-glTF", "tinygltf/Cube", "tinygltf/CubeImageUriSpaces",
+      "tinygltf/Extensions-issue97", "tinygltf/Extensions-overwrite-issue261"};
+  size_t rendered = 0, refused = 0;
+  for (const auto& sub : folders) {
+    const fs::path folder = dir_ / sub;
+    if (!fs::is_directory(folder)) {
+      ADD_FAILURE() << folder << " is not in the shared assets";
+      continue;
+    }
+    for (const auto& e : fs::recursive_directory_iterator(folder)) {
+      const auto ext = e.path().extension();
+      if (ext != ".gltf" && ext != ".glb") continue;
+      SCOPED_TRACE(e.path().string());
+      try {
+        const auto img = render(scene_with(e.path(), true));
+        EXPECT_TRUE(rgb_stats(img).finite);
+        ++rendered;
+      } catch (const Error& err) {
+        EXPECT_NE(std::string(err.what()).find("requires the extension"), std::string::npos) << err.what();
+        ++refused;
+      }
+    }
+  }
+  std::printf("  valid sample files: %zu rendered finite, %zu refused for a required extension\n", rendered, refused);
+  EXPECT_GE(rendered, 30u);
+  EXPECT_LE(refused, 1u);
+}
+
 // camera.gltf_object: the model's own camera (Cameras.gltf looks at its plane).
 TEST_F(GltfGpuTest, TheModelsCameraSeesTheModel) {
   const fs::path file = dir_ / "assimp/cameras/Cameras.gltf";
@@ -115,7 +156,9 @@ TEST_F(GltfGpuTest, BrokenSampleModelsAreRefusedOrRenderFinite) {
   size_t refused = 0, rendered = 0;
   for (const char* sub : {"assimp/IndexOutOfRange", "assimp/BoxWithInfinites-glTF-Binary",
                           "assimp/BoxBadNormals-glTF-Binary", "assimp/RecursiveNodes", "assimp/MissingBin",
-                          "assimp/IncorrectVertexArrays", "tinygltf/BoundsChecking"}) {
+                          "assimp/IncorrectVertexArrays", "tinygltf/BoundsChecking", "assimp/wrongTypes",
+                          "assimp/issue_3269", "assimp/SchemaFailures", "assimp/TestNoRootNode",
+                          "tinygltf/regression"}) {
     const fs::path folder = dir_ / sub;
     if (!fs::is_directory(folder)) {
       ADD_FAILURE() << folder << " is not in the shared assets";
