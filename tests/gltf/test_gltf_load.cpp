@@ -1,6 +1,8 @@
 // The loader on small files written here: the node hierarchy's transforms,
-// flat normals when none are given, strips expanded, and each kind of bad
-// reference refused with a message naming the file and the object.
+// flat normals when none are given, strips expanded, the material
+// extensions no sample model has (volume, dispersion, emissive strength),
+// and each kind of bad reference refused with a message naming the file and
+// the object.
 #include "engine/core/error.hpp"
 #include "engine/gltf/gltf_model.hpp"
 
@@ -9,6 +11,7 @@
 
 #include <cstring>
 #include <string>
+#include <tuple>
 
 namespace snell::gltf {
 namespace {
@@ -132,6 +135,52 @@ TEST(GltfLoad, MaterialTexturesAndTheirSamplers) {
   bad = d;
   bad["samplers"][0]["wrapS"] = 1234;
   EXPECT_NE(error_of(bad).find("t.gltf"), std::string::npos) << error_of(bad);
+}
+
+// KHR_materials_volume, _dispersion and _emissive_strength, which no sample
+// model uses: a material written here with each, its values read back, and
+// each one's out-of-range value refused naming the extension and the field.
+TEST(GltfLoad, VolumeDispersionAndEmissiveStrength) {
+  json d = triangle_doc();
+  d["meshes"][0]["primitives"][0]["material"] = 0;
+  d["materials"] = json::parse(R"([{"emissiveFactor": [0.5, 0.25, 1.0],
+      "extensions": {"KHR_materials_transmission": {"transmissionFactor": 1.0},
+                     "KHR_materials_volume": {"thicknessFactor": 0.4, "attenuationColor": [0.9, 0.5, 0.2],
+                                              "attenuationDistance": 2.5},
+                     "KHR_materials_dispersion": {"dispersion": 0.6},
+                     "KHR_materials_emissive_strength": {"emissiveStrength": 4.0}}}])");
+  d["extensionsUsed"] = {"KHR_materials_transmission", "KHR_materials_volume", "KHR_materials_dispersion",
+                         "KHR_materials_emissive_strength"};
+  const Model m = load(d);
+  ASSERT_EQ(m.materials.size(), 1u);
+  const Material& mat = m.materials[0];
+  EXPECT_NEAR(mat.thickness, 0.4f, 1e-7);
+  EXPECT_EQ(mat.attenuation_color, glm::vec3(0.9f, 0.5f, 0.2f));
+  EXPECT_NEAR(mat.attenuation_distance, 2.5f, 1e-7);
+  EXPECT_NEAR(mat.dispersion, 0.6f, 1e-7);
+  EXPECT_NEAR(mat.emissive_strength, 4.0f, 1e-7);
+  EXPECT_EQ(mat.emissive, glm::vec3(0.5f, 0.25f, 1.0f));
+  EXPECT_TRUE(m.warnings.empty()) << m.warnings.front();
+  // The defaults when an extension leaves a field out: no absorption, no dispersion, strength 1.
+  json plain = d;
+  plain["materials"][0]["extensions"] = json::parse(R"({"KHR_materials_volume": {}, "KHR_materials_dispersion": {},
+      "KHR_materials_emissive_strength": {}})");
+  const Material& p = load(plain).materials[0];
+  EXPECT_EQ(p.attenuation_distance, 0.0f);
+  EXPECT_EQ(p.attenuation_color, glm::vec3(1.0f));
+  EXPECT_EQ(p.dispersion, 0.0f);
+  EXPECT_EQ(p.emissive_strength, 1.0f);
+  for (const auto& [ext, field, value] :
+       {std::tuple{"KHR_materials_volume", "attenuationDistance", json(0.0)},
+        std::tuple{"KHR_materials_volume", "thicknessFactor", json(-1.0)},
+        std::tuple{"KHR_materials_dispersion", "dispersion", json(-0.5)},
+        std::tuple{"KHR_materials_emissive_strength", "emissiveStrength", json("bright")}}) {
+    json bad = d;
+    bad["materials"][0]["extensions"][ext][field] = value;
+    const std::string e = error_of(bad);
+    EXPECT_NE(e.find(ext), std::string::npos) << e;
+    EXPECT_NE(e.find("t.gltf"), std::string::npos) << e;
+  }
 }
 
 TEST(GltfLoad, VertexAndIndexBudgetsAreNamed) {

@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 namespace snell::objects {
 namespace {
 using M = scene::Material;
@@ -64,6 +66,22 @@ TEST(MaterialParams, CustomIndexOpaqueMirrorAndGlass) {
   gl.material.ior = 1.5;
   EXPECT_NEAR(object_gpu(gl).f0.r, 0.04, 1e-7);
   EXPECT_EQ(object_gpu(gl).ior_n.w, 1.5f);
+}
+
+// What the glass fields (KHR_materials_volume, _dispersion) become for the
+// shaders, against the extensions' definitions: Beer-Lambert absorption per
+// metre sigma = -ln(attenuation colour) / attenuation distance, so that the
+// colour is what is left after that distance; the dispersion's half-spread
+// (ior - 1) 0.025 dispersion (the reading of KHR_materials_dispersion:
+// 20 / Abbe number); a thin wall (thickness 0) marked by w < 0.
+TEST(MaterialParams, GlassAbsorptionAndDispersionFollowTheExtensions) {
+  const glm::vec4 g = glass_params(1.5, 0.6, 0.4, {0.9, 0.5, 0.2}, 2.5);
+  EXPECT_NEAR(std::exp(-g.r * 2.5), 0.9, 1e-6);
+  EXPECT_NEAR(std::exp(-g.g * 2.5), 0.5, 1e-6);
+  EXPECT_NEAR(std::exp(-g.b * 2.5), 0.2, 1e-6);
+  EXPECT_NEAR(g.w, 0.5 * 0.025 * 0.6, 1e-8);
+  EXPECT_EQ(glass_params(1.5, 0.6, 0.4, {0.9, 0.5, 0.2}, 0.0), glm::vec4(0, 0, 0, g.w)) << "distance 0: none";
+  EXPECT_LT(glass_params(1.5, 0.6, 0.0, {1, 1, 1}, 0.0).w, 0.0f) << "thin-walled";
 }
 
 TEST(MaterialParams, TransformAndTransparency) {
