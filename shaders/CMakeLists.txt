@@ -13,7 +13,7 @@ snell_add_shaders(TARGET snell_shaders SOURCES
   env_prefilter.comp
   object.vert object_inner.vert object.frag
   glass_backdrop.frag stencil_mark.frag
-  optics_probe.comp
+  optics_probe.comp material_probe.comp
   ripples_rest.comp ripples_rhs.comp ripples_rows.comp ripples_cols.comp ripples_surface.comp)
 add_library(snell_shader_headers INTERFACE)
 target_include_directories(snell_shader_headers INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -34,8 +34,12 @@ vec3 sh_irradiance(vec3 n) {
          ibl.sh[4].rgb * y1.x + ibl.sh[5].rgb * y1.y + ibl.sh[6].rgb * y1.z + ibl.sh[7].rgb * y1.w + ibl.sh[8].rgb * y8;
 }
 
+// GGX's distribution: a^2 / (pi d^2), d = (n.h)^2 (a^2 - 1) + 1, written as
+// (n.h)^2 a^2 + (1 - n.h)(1 + n.h): as a small alpha's highlight peaks
+// (n.h -> 1) the textbook form's d cancels to a^2, off by 1e-4 relative at
+// alpha 0.0025 in float (tests/render/material_probe_gpu_test.cpp).
 float ggx_d(float nh, float a) {
-  const float a2 = a * a, d = nh * nh * (a2 - 1.0) + 1.0;
+  const float a2 = a * a, d = nh * nh * a2 + (1.0 - nh) * (1.0 + nh);
   return a2 / (PI * d * d);
 }
 float smith_visibility(float nl, float nv, float a) {
