@@ -396,13 +396,14 @@ ObjectsModule::Output ObjectsModule::add_cube_face(graph::Graph& g, const passes
 }
 
 graph::ImageHandle ObjectsModule::add_cube_face_blended(graph::Graph& g, const passes::SceneInputs& in,
-                                                        const passes::ViewInputs& view, const glm::dvec3& eye,
-                                                        const glm::dmat4& view_proj, const passes::ObjectInputs& inputs,
-                                                        uint32_t without, graph::ImageHandle hdr,
-                                                        graph::ImageHandle depth, bool depth_written) const {
+                                                        const passes::ViewInputs& view, const CameraMatrices& camera,
+                                                        const passes::ObjectInputs& inputs, uint32_t without,
+                                                        graph::ImageHandle hdr, graph::ImageHandle depth,
+                                                        bool depth_written) const {
   std::vector<passes::ObjectDraw> ordered;
-  for (const size_t i : objects::back_to_front(blend_centres_, eye))
-    if (blend_draws_[i].owner != without && sphere_in_frustum(view_proj, blend_centres_[i], blend_radii_[i]))
+  for (const size_t i : objects::back_to_front_by_depth(blend_centres_, camera.position, camera.forward))
+    if (blend_draws_[i].owner != without &&
+        sphere_in_frustum(camera.view_proj, blend_centres_[i], blend_radii_[i]))
       ordered.push_back(blend_draws_[i]);
   if (ordered.empty() || !cube_face_blend_pass_) return hdr;
   if (!depth_written) depth = passes::add_depth_clear(g, view, depth);
@@ -412,8 +413,9 @@ graph::ImageHandle ObjectsModule::add_cube_face_blended(graph::Graph& g, const p
 bool ObjectsModule::draws(WaterViewKind kind) const { return water_view_passes_[int(kind)] != nullptr; }
 
 graph::ImageHandle ObjectsModule::add_water_view(WaterViewKind kind, graph::Graph& g, const passes::SceneInputs& in,
-                                                 const passes::ViewInputs& view, const glm::dvec3& eye,
+                                                 const passes::ViewInputs& view, const CameraMatrices& camera,
                                                  const passes::ObjectInputs& inputs, bool draw) const {
+  const glm::dvec3& eye = camera.position;
   const auto& pass = water_view_passes_[int(kind)];
   const bool reflection = kind == WaterViewKind::Reflection;
   if (!pass) fail(ErrorKind::Internal, "{}: the objects were built without it", reflection ? "water_reflection" : "water_refraction");
@@ -428,18 +430,19 @@ graph::ImageHandle ObjectsModule::add_water_view(WaterViewKind kind, graph::Grap
   // eye: premultiplied, so its alpha stays the coverage (local.a).
   if (!reflection || !draw || !reflection_blend_pass_) return out.hdr;
   std::vector<passes::ObjectDraw> blended;
-  for (const size_t i : objects::back_to_front(blend_centres_, eye)) blended.push_back(blend_draws_[i]);
+  for (const size_t i : objects::back_to_front_by_depth(blend_centres_, eye, camera.forward))
+    blended.push_back(blend_draws_[i]);
   const graph::NameScope scope(g, "water_reflection");
   return reflection_blend_pass_->add(g, in, view, inputs, blended, out.hdr, out.depth).hdr;
 }
 
 graph::ImageHandle ObjectsModule::add_blended(graph::Graph& g, const passes::SceneInputs& in,
                                               const passes::ViewInputs& view, const glm::dvec3& eye,
-                                              const passes::ObjectInputs& inputs, graph::ImageHandle hdr,
-                                              graph::ImageHandle depth,
+                                              const glm::dvec3& forward, const passes::ObjectInputs& inputs,
+                                              graph::ImageHandle hdr, graph::ImageHandle depth,
                                               std::optional<graph::ImageHandle> resolve_into) const {
   std::vector<passes::ObjectDraw> ordered;
-  for (const size_t i : objects::back_to_front(blend_centres_, eye)) ordered.push_back(blend_draws_[i]);
+  for (const size_t i : objects::back_to_front_by_depth(blend_centres_, eye, forward)) ordered.push_back(blend_draws_[i]);
   return blend_pass_->add(g, in, view, inputs, ordered, hdr, depth, resolve_into).hdr;
 }
 

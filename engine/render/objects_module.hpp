@@ -59,14 +59,14 @@ public:
                        uint32_t without, graph::ImageHandle hdr, graph::ImageHandle depth) const;
   // The blended objects in a dynamic cube map's face (after its background),
   // but for scene object `without`, each part whose bounding sphere meets
-  // the face's frustum, back to front from `eye`, depth-tested against
+  // the face's frustum (the face's `camera`), back to front by its view
+  // depth, depth-tested against
   // `depth` (cleared first when `depth_written` is false: the face showed
   // only the sky). Declares nothing (returns hdr) when none is in the face.
   graph::ImageHandle add_cube_face_blended(graph::Graph& g, const passes::SceneInputs& in,
-                                           const passes::ViewInputs& view, const glm::dvec3& eye,
-                                           const glm::dmat4& view_proj, const passes::ObjectInputs& inputs,
-                                           uint32_t without, graph::ImageHandle hdr, graph::ImageHandle depth,
-                                           bool depth_written) const;
+                                           const passes::ViewInputs& view, const CameraMatrices& camera,
+                                           const passes::ObjectInputs& inputs, uint32_t without,
+                                           graph::ImageHandle hdr, graph::ImageHandle depth, bool depth_written) const;
   bool has_blended() const { return !blend_draws_.empty(); }
   // techniques.planar_mirrors: the scene has a plane-shaped mirror.
   bool has_planar_mirrors() const { return !mirrors_.empty(); }
@@ -76,7 +76,7 @@ public:
   // objects seen from the camera mirrored in the mirror's plane (its oblique
   // near plane on the mirror) inside it, `more` draws the rest the view
   // shows (the water) into it, and the blended objects go over all that,
-  // back to front from the mirrored eye (mirror<k>/objects_blend), under the
+  // back to front along the mirrored view (mirror<k>/objects_blend), under the
   // name scope mirror<k>. A camera behind the mirror sees its other side
   // mirror. Returns the views by mirror (ObjectInputs::mirrors).
   // `more`: given the view's inputs, its View (the mirrored camera; what it
@@ -100,11 +100,13 @@ public:
   Output add_screen_glass(graph::Graph& g, const passes::SceneInputs& in, const passes::ViewInputs& view,
                           const glm::dvec3& eye, passes::ObjectInputs inputs, graph::ImageHandle hdr,
                           graph::ImageHandle depth) const;
-  // The blended objects over everything, back to front from `eye`, testing
+  // The blended objects over everything, back to front by view depth along
+  // `forward` from `eye` (blend_order.hpp), testing
   // depth and reading what add_opaque imported (Output::inputs); resolves
   // into resolve_into when given. Returns the final HDR image.
   graph::ImageHandle add_blended(graph::Graph& g, const passes::SceneInputs& in, const passes::ViewInputs& view,
-                                 const glm::dvec3& eye, const passes::ObjectInputs& inputs, graph::ImageHandle hdr,
+                                 const glm::dvec3& eye, const glm::dvec3& forward,
+                                 const passes::ObjectInputs& inputs, graph::ImageHandle hdr,
                                  graph::ImageHandle depth, std::optional<graph::ImageHandle> resolve_into) const;
 
   // objects.N.motion: moves the moving objects' parts to where they are at
@@ -128,13 +130,13 @@ public:
   bool draws(WaterViewKind kind) const;
   // water_reflection / water_refraction: the objects that are not blended,
   // seen from `view` (single-sample; alpha-to-coverage drawn as a mask) front
-  // to back from `eye`, into a target of the view's size, which it returns;
-  // in the reflection the blended ones then go over them, back to front
-  // (water_reflection/objects_blend).
+  // to back from its `camera`, into a target of the view's size, which it
+  // returns; in the reflection the blended ones then go over them, back to
+  // front by view depth (water_reflection/objects_blend).
   // With draw = false the target is only cleared (the view has nothing in
   // front of its near plane).
   graph::ImageHandle add_water_view(WaterViewKind kind, graph::Graph& g, const passes::SceneInputs& in,
-                                    const passes::ViewInputs& view, const glm::dvec3& eye,
+                                    const passes::ViewInputs& view, const CameraMatrices& camera,
                                     const passes::ObjectInputs& inputs, bool draw) const;
 
   // The prefiltered cube's mips (mip m: roughness m / (mips - 1)) and its face size.

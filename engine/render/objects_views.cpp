@@ -61,8 +61,9 @@ std::vector<graph::ImageHandle> ObjectsModule::add_mirror_views(graph::Graph& g,
       const graph::NameScope scope(g, name);
       if (more) std::tie(seen.hdr, seen.depth) = more(vin, mv, seen.hdr, seen.depth);
       if (mirror_blend_pass_) {
-        std::vector<passes::ObjectDraw> blended;  // back to front from the mirrored eye
-        for (const size_t i : objects::back_to_front(blend_centres_, cam->position)) blended.push_back(blend_draws_[i]);
+        std::vector<passes::ObjectDraw> blended;  // back to front along the mirrored view
+        for (const size_t i : objects::back_to_front_by_depth(blend_centres_, cam->position, cam->forward))
+          blended.push_back(blend_draws_[i]);
         seen.hdr = mirror_blend_pass_->add(g, in, vin, inputs, blended, seen.hdr, seen.depth).hdr;
       }
     }

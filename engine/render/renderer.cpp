@@ -238,8 +238,7 @@ FrameGraph Renderer::build_frame(double t, bool capture, const std::optional<Dis
           ft = *w.hdr, fd = *w.depth, drawn = true;
       ft = drawn ? background_pass_->add_behind(g, in, fv, ft, fd) : background_pass_->add(g, in, fv, ft);
       // The blended objects over it all, as in the camera's view.
-      return objects_->add_cube_face_blended(g, in, fv, face.camera.position, face.camera.view_proj, object_inputs,
-                                             without, ft, fd, drawn);
+      return objects_->add_cube_face_blended(g, in, fv, face.camera, object_inputs, without, ft, fd, drawn);
     };
     object_inputs.cubes = cubes_->add(g, draw_face);
   }
@@ -286,7 +285,9 @@ FrameGraph Renderer::build_frame(double t, bool capture, const std::optional<Dis
       auto o = objects_->add_screen_glass(g, in, vin, view.camera.position, object_inputs, behind, *depth);
       behind = o.hdr, depth = o.depth;
     }
-    hdr = blended ? objects_->add_blended(g, in, vin, view.camera.position, object_inputs, behind, *depth, resolve(true)) : behind;
+    hdr = blended ? objects_->add_blended(g, in, vin, view.camera.position, view.camera.forward, object_inputs, behind,
+                                          *depth, resolve(true))
+                  : behind;
   } else {
     hdr = background_pass_->add(g, in, vin, hdr);
   }

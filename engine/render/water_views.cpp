@@ -46,7 +46,7 @@ graph::ImageHandle WaterView::add(graph::Graph& g, const passes::SceneInputs& in
   const std::string name = reflection ? "water_reflection" : "water_refraction";
   const passes::ViewInputs vin{import_owned(g, name + "_view", view_uniforms_, kHostWritten, {}), m.width, m.height,
                                reflection};
-  return objects.add_water_view(kind_, g, in, vin, m.camera.position, inputs, view.has_value());
+  return objects.add_water_view(kind_, g, in, vin, m.camera, inputs, view.has_value());
 }
 
 } // namespace snell::render
