@@ -124,6 +124,19 @@ TEST_F(GoldenTest, GltfTextureTransform) {
   if (assets_dir_or_empty().empty()) SNELL_ASSETS_MISSING("shared assets not found (set SNELL_ASSETS_DIR)");
   check_golden(ctx(), "gltf-texture-transform-160x90", {}, SNELL_SOURCE_DIR "/scenes/gltf-texture-transform.json");
 }
+// One scene for each further sample model that renders well (scenes/gltf-*.json).
+TEST_F(GoldenTest, GltfClearcoat) {
+  if (assets_dir_or_empty().empty()) SNELL_ASSETS_MISSING("shared assets not found (set SNELL_ASSETS_DIR)");
+  check_golden(ctx(), "gltf-clearcoat-160x90", {}, SNELL_SOURCE_DIR "/scenes/gltf-clearcoat.json");
+}
+TEST_F(GoldenTest, GltfMorph) {
+  if (assets_dir_or_empty().empty()) SNELL_ASSETS_MISSING("shared assets not found (set SNELL_ASSETS_DIR)");
+  check_golden(ctx(), "gltf-morph-160x90", {}, SNELL_SOURCE_DIR "/scenes/gltf-morph.json");
+}
+TEST_F(GoldenTest, GltfCameras) {
+  if (assets_dir_or_empty().empty()) SNELL_ASSETS_MISSING("shared assets not found (set SNELL_ASSETS_DIR)");
+  check_golden(ctx(), "gltf-cameras-160x90", {}, SNELL_SOURCE_DIR "/scenes/gltf-cameras.json");
+}
 TEST_F(GoldenTest, Wake) {  // interactive ripples behind a moving ball and round a bobbing buoy
   check_golden(ctx(), "wake-160x90", {}, SNELL_SOURCE_DIR "/scenes/wake.json");
 }
