@@ -1,5 +1,4 @@
 #include "engine/render/renderer.hpp"
-#include "engine/scene/motion.hpp"
 #include "engine/core/error.hpp"
 #include "engine/image/exr_read.hpp"
 #include "engine/render/camera.hpp"
@@ -14,6 +13,7 @@
 #include "engine/render/view.hpp"
 #include "engine/render/water_module.hpp"
 #include "engine/render/water_views.hpp"
+#include "engine/scene/motion.hpp"
 #include "passes/background_pass.hpp"
 #include "passes/capture_pass.hpp"
 #include "passes/render_targets.hpp"
@@ -322,16 +322,20 @@ FrameGraph Renderer::build_frame(double t, bool capture, const std::optional<Dis
 void Renderer::record(FrameGraph& f, VkCommandBuffer cmd) {
   // Per-pass timestamps only where they are GPU times (the demo shows them there).
   executor_.record(f.graph, f.compiled, cmd, whole_frame_mode_for(ctx_) == PassTimingMode::Timestamps);
+  if (water_) water_->commit_frame();  // the caller submits what was recorded
 }
 
 SubmittedFrame Renderer::display_frame(double t, const DisplayTarget& display, PassTimingMode timing) {
   auto frame = build_frame(t, false, display);
-  return submit_frame(ctx_, executor_, frame.graph, frame.compiled, timing);
+  auto submitted = submit_frame(ctx_, executor_, frame.graph, frame.compiled, timing);
+  if (water_) water_->commit_frame();
+  return submitted;
 }
 
 FrameCapture Renderer::capture(double t, PassTimingMode timing, std::optional<uint32_t> alone) {
   auto frame = build_frame(t, true, std::nullopt);
   auto submitted = submit_frame(ctx_, executor_, frame.graph, frame.compiled, timing, alone);
+  if (water_ && !alone) water_->commit_frame();  // one pass alone did not step the ripples
   FrameCapture out;
   out.timing = timing;
   out.passes = std::move(submitted.passes);

@@ -77,7 +77,10 @@ public:
   std::vector<float> read_dynamic_cube(size_t k);
   uint32_t dynamic_cube_size(size_t k) const;
   FrameGraph build_frame(double t, bool capture, const std::optional<DisplayTarget>& display);
-  // Writes per-frame constants and records the compiled frame into cmd.
+  // Writes per-frame constants and records the compiled frame into cmd,
+  // which the caller then submits: what steps with time (water.ripples)
+  // counts the frame as run. A frame only built (a graph dump, a test) or
+  // run one pass alone leaves it as it was.
   void record(FrameGraph& frame, VkCommandBuffer cmd);
   // Headless: build, record, submit, wait, read back. With PerPassSubmit each
   // pass is its own submission and its gpu_ms is that submission's wall clock.

@@ -55,42 +55,54 @@ public:
 
   // The sources at time t (world units); more than kMaxRippleSources: the nearest to the grid's centre.
   using Sources = std::function<std::vector<water::RippleSource>(double t)>;
-  // Advances the field to time t with the grid around camera_xz; returns it as a cascade.
+  // Declares what advances the field to time t with the grid around
+  // camera_xz; returns it as a cascade. The field counts as advanced only
+  // once commit() says the frame ran (the renderer calls it after the
+  // submit): a frame built and never run, or run one pass at a time, leaves
+  // the field, its time and its grid as they were.
   passes::SurfaceImages add(graph::Graph& g, double t, glm::dvec2 camera_xz, const Sources& sources);
+  void commit();
 
-  // For tests: `count` steps of dt from the current state, the grid where it is.
+  // For tests: `count` steps of dt from the current state, the grid where it
+  // is, counted as run at once (run the graph before the next call).
   void add_steps(graph::Graph& g, double dt, int count, const std::vector<water::RippleSource>& sources = {});
   // The state (h at the last step, h one step before), n x n each, row-major.
   void set_state(Executor& executor, const std::vector<float>& h, const std::vector<float>& h_prev);
   std::pair<std::vector<float>, std::vector<float>> read_state(Executor& executor) const;
 
   const water::RippleParams& params() const { return params_; }
-  glm::dvec2 centre() const;  // world (x, z) of the grid's centre
+  glm::dvec2 centre() const;  // world (x, z) of the grid's centre (as committed)
   double height_bound() const { return height_bound_; }
   void set_height_bound(double m) { height_bound_ = m; }
-  int steps_last_frame() const { return steps_last_frame_; }
+  int steps_last_frame() const { return now_.steps_last_frame; }
 
 private:
   struct Step {
     double t = 0;  // the time whose sources force it
     glm::ivec2 shift{0};
   };
-  // Writes the host buffers and declares the steps, first the water at rest
-  // under the sources at time *rest when given.
-  graph::BufferHandle declare(graph::Graph& g, double dt, const std::vector<Step>& steps, std::optional<double> rest,
-                              const Sources& sources);
+  // Where the field stands: what the state buffers hold, for which time and grid.
+  struct Clock {
+    int current = 0;        // the state buffer holding the latest step
+    bool valid = false;     // the state buffers hold a field (else the next frame starts at rest)
+    std::optional<double> t_prev;
+    glm::i64vec2 centre_cells{0};  // the grid's centre in whole cells of the world
+    int steps_last_frame = 0;
+    double last_dt = 0;     // the last step's length; 0: the field is at rest (or was set), any step fits
+  };
+  glm::dvec2 centre_of(const Clock& c) const;
+  // Writes the host buffers and declares the steps from `c`, first the water
+  // at rest under the sources at time *rest when given; advances `c`.
+  graph::BufferHandle declare(graph::Graph& g, Clock& c, double dt, const std::vector<Step>& steps,
+                              std::optional<double> rest, const Sources& sources);
 
   const vk::Context& ctx_;
   water::RippleParams params_;
   double time_step_s_, warmup_s_, height_bound_;
   std::unique_ptr<passes::RipplesPass> pass_;
   vk::Buffer state_[2], frame_, lines_;
-  int current_ = 0;           // the state buffer holding the latest step
-  bool valid_ = false;        // the state buffers hold a field (else the next frame clears)
-  std::optional<double> t_prev_;
-  glm::i64vec2 centre_cells_{0};  // the grid's centre in whole cells of the world
-  int steps_last_frame_ = 0;
-  double last_dt_ = 0;  // the last step's length; 0: the field is at rest (or was set), any step fits
+  Clock now_;                     // as the last committed frame left it
+  std::optional<Clock> pending_;  // as the frame add() declared will leave it
   graph::BufferHandle frame_h_, lines_h_;
 };
 

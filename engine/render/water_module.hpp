@@ -52,6 +52,11 @@ public:
   // Until called, still water.
   void set_ripple_sources(Ripples::Sources sources, double height_bound_m);
   const Ripples* ripples() const { return ripples_.get(); }
+  // The frame add_surfaces declared has run: what steps with time (the
+  // ripples) counts it as done. Not called for a frame built but not run.
+  void commit_frame() {
+    if (ripples_) ripples_->commit();
+  }
 
   // The volume the displaced surface stays inside (mean height, reach up, down, sideways).
   const water::WaterVolume& volume() const { return volume_; }

@@ -15,6 +15,7 @@
 #include <glm/common.hpp>
 
 #include <cmath>
+#include <algorithm>
 #include <filesystem>
 
 namespace snell::test {
@@ -64,6 +65,22 @@ protected:
   fs::path dir_;
 };
 
+// The .gltf and .glb files in `folders` (under gltf-samples/), each folder's whole tree; a missing folder fails.
+std::vector<fs::path> model_files(const fs::path& dir, const std::vector<std::string>& folders) {
+  std::vector<fs::path> out;
+  for (const auto& sub : folders) {
+    const fs::path folder = dir / sub;
+    if (!fs::is_directory(folder)) {
+      ADD_FAILURE() << folder << " is not in the shared assets";
+      continue;
+    }
+    for (const auto& e : fs::recursive_directory_iterator(folder))
+      if (e.path().extension() == ".gltf" || e.path().extension() == ".glb") out.push_back(e.path());
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
 double changed_fraction(const image::FloatImage& a, const image::FloatImage& b) {
   size_t n = 0;
   for (uint32_t y = 0; y < a.height; ++y)
@@ -112,24 +129,15 @@ TEST_F(GltfGpuTest, EveryValidSampleFileRendersFiniteOrNamesItsRequiredExtension
       "assimp/simple_skin", "assimp/BoxTexcoords-glTF", "tinygltf/Cube", "tinygltf/CubeImageUriSpaces",
       "tinygltf/Extensions-issue97", "tinygltf/Extensions-overwrite-issue261"};
   size_t rendered = 0, refused = 0;
-  for (const auto& sub : folders) {
-    const fs::path folder = dir_ / sub;
-    if (!fs::is_directory(folder)) {
-      ADD_FAILURE() << folder << " is not in the shared assets";
-      continue;
-    }
-    for (const auto& e : fs::recursive_directory_iterator(folder)) {
-      const auto ext = e.path().extension();
-      if (ext != ".gltf" && ext != ".glb") continue;
-      SCOPED_TRACE(e.path().string());
-      try {
-        const auto img = render(scene_with(e.path(), true));
-        EXPECT_TRUE(rgb_stats(img).finite);
-        ++rendered;
-      } catch (const Error& err) {
-        EXPECT_NE(std::string(err.what()).find("requires the extension"), std::string::npos) << err.what();
-        ++refused;
-      }
+  for (const fs::path& file : model_files(dir_, folders)) {
+    SCOPED_TRACE(file.string());
+    try {
+      const auto img = render(scene_with(file, true));
+      EXPECT_TRUE(rgb_stats(img).finite);
+      ++rendered;
+    } catch (const Error& err) {
+      EXPECT_NE(std::string(err.what()).find("requires the extension"), std::string::npos) << err.what();
+      ++refused;
     }
   }
   std::printf("  valid sample files: %zu rendered finite, %zu refused for a required extension\n", rendered, refused);
@@ -154,28 +162,19 @@ TEST_F(GltfGpuTest, TheModelsCameraSeesTheModel) {
 
 TEST_F(GltfGpuTest, BrokenSampleModelsAreRefusedOrRenderFinite) {
   size_t refused = 0, rendered = 0;
-  for (const char* sub : {"assimp/IndexOutOfRange", "assimp/BoxWithInfinites-glTF-Binary",
-                          "assimp/BoxBadNormals-glTF-Binary", "assimp/RecursiveNodes", "assimp/MissingBin",
-                          "assimp/IncorrectVertexArrays", "tinygltf/BoundsChecking", "assimp/wrongTypes",
-                          "assimp/issue_3269", "assimp/SchemaFailures", "assimp/TestNoRootNode",
-                          "tinygltf/regression"}) {
-    const fs::path folder = dir_ / sub;
-    if (!fs::is_directory(folder)) {
-      ADD_FAILURE() << folder << " is not in the shared assets";
-      continue;
-    }
-    for (const auto& e : fs::directory_iterator(folder)) {
-      const auto ext = e.path().extension();
-      if (ext != ".gltf" && ext != ".glb") continue;
-      SCOPED_TRACE(e.path().string());
-      try {
-        const auto img = render(scene_with(e.path(), true));
-        EXPECT_TRUE(rgb_stats(img).finite);
-        ++rendered;
-      } catch (const Error& err) {
-        EXPECT_NE(std::string(err.what()).find(e.path().filename().string()), std::string::npos) << err.what();
-        ++refused;
-      }
+  for (const fs::path& file :
+       model_files(dir_, {"assimp/IndexOutOfRange", "assimp/BoxWithInfinites-glTF-Binary", "assimp/BoxBadNormals-glTF-Binary",
+                          "assimp/RecursiveNodes", "assimp/MissingBin", "assimp/IncorrectVertexArrays",
+                          "tinygltf/BoundsChecking", "assimp/wrongTypes", "assimp/issue_3269", "assimp/SchemaFailures",
+                          "assimp/TestNoRootNode", "tinygltf/regression"})) {
+    SCOPED_TRACE(file.string());
+    try {
+      const auto img = render(scene_with(file, true));
+      EXPECT_TRUE(rgb_stats(img).finite);
+      ++rendered;
+    } catch (const Error& err) {
+      EXPECT_NE(std::string(err.what()).find(file.filename().string()), std::string::npos) << err.what();
+      ++refused;
     }
   }
   std::printf("  broken models: %zu refused, %zu rendered finite\n", refused, rendered);

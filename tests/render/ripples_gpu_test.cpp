@@ -11,7 +11,8 @@
 // - frames of changing length (a warm-up, then 1/60 s, then three steps)
 //   follow the reference, which keeps the velocity across the change;
 // - a scene schedules the ripple passes only with water.ripples.enabled,
-//   and a moving object's ripples reach the rendered frame.
+//   a moving object's ripples reach the rendered frame, and a frame only
+//   built, never run, does not advance them.
 #include "engine/render/renderer.hpp"
 #include "engine/render/ripples.hpp"
 #include "engine/render/upload.hpp"
@@ -142,6 +143,7 @@ TEST_F(RipplesGpuTest, MovingCameraShiftsTheField) {
     graph::Graph g;  // the first frame: still water, no steps (warm-up 0)
     r.add(g, 1.0, {0.0, 0.0}, {});
     render::run_once(ctx(), executor, g);
+    r.commit();
   }
   water::RippleField f{drop(p, 6.0, 7.0, 1.0), drop(p, 6.0, 7.0, 1.0)};
   r.set_state(executor, to_f(f.h), to_f(f.h_prev));
@@ -149,6 +151,7 @@ TEST_F(RipplesGpuTest, MovingCameraShiftsTheField) {
     graph::Graph g;  // one step; the camera moved 3 cells along +x and 2 along -z
     r.add(g, 1.0 + step, {3 * p.dx(), -2 * p.dx()}, {});
     render::run_once(ctx(), executor, g);
+    r.commit();
   }
   EXPECT_EQ(r.steps_last_frame(), 1);
   EXPECT_NEAR(r.centre().x, 3 * p.dx(), 1e-12);
@@ -188,6 +191,7 @@ TEST_F(RipplesGpuTest, FramesOfChangingLengthFollowTheReference) {
     graph::Graph g;
     r.add(g, times[frame], {0.0, 0.0}, sources);
     render::run_once(ctx(), executor, g);
+    r.commit();
     if (frame == 0) steps(8, step, 0);
     if (frame == 1) steps(1, 1.0 / 60, step);
     if (frame == 2) steps(3, step, 1.0 / 60);
@@ -225,6 +229,10 @@ TEST_F(RipplesGpuTest, OnlyAScenesWithRipplesScheduleThemAndTheyReachTheFrame) {
     EXPECT_EQ(any, on);
     frames.push_back(r.capture(1.0).radiance);
   }
+  // A frame only built (its graph inspected above, never run) leaves the
+  // ripples as they were: the frame after it is a fresh renderer's.
+  const auto fresh = render::Renderer(ctx(), wake_scene(true)).capture(1.0).radiance;
+  EXPECT_EQ(fresh.data, frames[1].data);
   // The ball has run from x = -3 to 0.5 over the warm-up; behind it the water moves.
   size_t changed = 0;
   for (size_t k = 0; k < frames[0].data.size(); ++k)
