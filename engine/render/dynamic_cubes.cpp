@@ -1,10 +1,10 @@
 #include "engine/render/dynamic_cubes.hpp"
-#include "engine/scene/motion.hpp"
 #include "engine/core/error.hpp"
 #include "engine/render/cube_camera.hpp"
 #include "engine/render/external_states.hpp"
 #include "engine/render/graph_import.hpp"
 #include "engine/render/upload.hpp"
+#include "engine/scene/motion.hpp"
 #include "passes/background_pass.hpp"
 #include "passes/cube_face_copy_pass.hpp"
 

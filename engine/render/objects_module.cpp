@@ -5,13 +5,13 @@
 #include "engine/objects/inner_distance.hpp"
 #include "engine/objects/mesh.hpp"
 #include "engine/render/external_states.hpp"
-#include "engine/scene/motion.hpp"
 #include "engine/render/frustum.hpp"
 #include "engine/render/graph_import.hpp"
 #include "engine/render/ibl.hpp"
 #include "engine/render/scene_fresnel.hpp"
 #include "engine/render/upload.hpp"
 #include "engine/render/gltf_objects.hpp"
+#include "engine/scene/motion.hpp"
 #include "engine/gltf/gltf_model.hpp"
 
 #include <map>
@@ -426,8 +426,8 @@ graph::ImageHandle ObjectsModule::add_water_view(WaterViewKind kind, graph::Grap
   }
   const auto out = pass->add_offscreen(g, reflection ? "water_reflection" : "water_refraction",
                                        reflection ? 0.0f : WaterView::kNothing, in, view, inputs, ordered);
-  // The blended objects over the reflection, back to front from the mirrored
-  // eye: premultiplied, so its alpha stays the coverage (local.a).
+  // The blended objects over the reflection, back to front along the
+  // mirrored view: premultiplied, so its alpha stays the coverage (local.a).
   if (!reflection || !draw || !reflection_blend_pass_) return out.hdr;
   std::vector<passes::ObjectDraw> blended;
   for (const size_t i : objects::back_to_front_by_depth(blend_centres_, eye, camera.forward))

@@ -80,9 +80,9 @@ graph::BufferHandle Ripples::declare(graph::Graph& g, Clock& c, double dt, const
     const glm::ivec2 shift = k < steps.size() ? steps[k].shift : glm::ivec2(0);
     s.grid = glm::ivec4(n, shift.x, shift.y, count);
     for (int i = 0; i < count; ++i) {
-      const glm::dvec2 c = (src[size_t(i)].centre - corner) / dx;
+      const glm::dvec2 cell = (src[size_t(i)].centre - corner) / dx;
       const double r = src[size_t(i)].radius_m / dx;
-      s.sources[i] = glm::vec4(float(c.x), float(c.y), float(1.0 / (r * r)), float(src[size_t(i)].depth_m));
+      s.sources[i] = glm::vec4(float(cell.x), float(cell.y), float(1.0 / (r * r)), float(src[size_t(i)].depth_m));
     }
   }
   frame.surface = glm::vec4(float(height_bound_), float(0.5 / dx), 0.0f, 0.0f);
