@@ -8,6 +8,8 @@
 #include <fstream>
 #include <iterator>
 #include <string>
+#include <utility>
+#include <vector>
 
 // One private copy of stb_image, for PNG only: JPEG goes through libjpeg-turbo
 // (jpeg_decode.hpp says why), HDR environments through OpenEXR.
@@ -21,6 +23,35 @@
 #pragma GCC diagnostic pop
 
 namespace snell::image {
+namespace {
+
+// The PNG with its empty IDAT chunks left out, or an empty vector when it has
+// none. Debian 12's stb_image hands memcpy a null destination when a PNG's
+// first IDAT chunk is empty (its data buffer is not allocated yet):
+// undefined behaviour, found by fuzz_gltf under UBSan. An empty IDAT carries
+// no data, so leaving it out changes nothing else. A chunk that runs past the
+// end stops the walk: stb then reports the file as broken.
+std::vector<uint8_t> without_empty_idat(const uint8_t* data, size_t size) {
+  static const uint8_t kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
+  if (size < 8 || std::memcmp(data, kSignature, 8) != 0) return {};
+  std::vector<std::pair<size_t, size_t>> empty;  // [begin, end) of each empty IDAT chunk
+  for (size_t at = 8; size - at >= 12;) {
+    const uint32_t length = uint32_t(data[at]) << 24 | uint32_t(data[at + 1]) << 16 | uint32_t(data[at + 2]) << 8 |
+                            uint32_t(data[at + 3]);
+    if (length > size - at - 12) break;
+    if (length == 0 && std::memcmp(data + at + 4, "IDAT", 4) == 0) empty.emplace_back(at, at + 12);
+    at += 12 + size_t(length);
+  }
+  if (empty.empty()) return {};
+  std::vector<uint8_t> out;
+  out.reserve(size);
+  size_t from = 0;
+  for (const auto& [begin, end] : empty) out.insert(out.end(), data + from, data + begin), from = end;
+  out.insert(out.end(), data + from, data + size);
+  return out;
+}
+
+} // namespace
 
 Rgba8Image decode_ldr_rgba8(const uint8_t* data, size_t size, const std::string& origin) {
   if (size == 0) bad_input("{}: empty image data", origin);
@@ -30,6 +61,8 @@ Rgba8Image decode_ldr_rgba8(const uint8_t* data, size_t size, const std::string&
     if (!j.error.empty()) bad_input("{}: {}", origin, j.error);
     return {j.width, j.height, std::move(j.rgba)};
   }
+  const std::vector<uint8_t> stripped = without_empty_idat(data, size);
+  if (!stripped.empty()) data = stripped.data(), size = stripped.size();
   int w = 0, h = 0, comp = 0;
   if (!stbi_info_from_memory(data, int(size), &w, &h, &comp))
     bad_input("{}: not a readable image ({})", origin, stbi_failure_reason());

@@ -1,7 +1,7 @@
 // Object textures through stb_image: a PNG written by png_write reads back
 // exactly; a missing file, a file that is not an image, a truncated PNG, a
 // header claiming more pixels than the limits and a JPEG Huffman table stb
-// would overrun are BadInput naming the file.
+// would overrun are BadInput naming the file; empty IDAT chunks read as absent.
 #include "engine/core/error.hpp"
 #include "engine/image/ldr_read.hpp"
 #include "engine/image/png_write.hpp"
@@ -45,6 +45,33 @@ TEST_F(LdrRead, PngRoundTrip) {
   EXPECT_EQ(img.width, 5u);
   EXPECT_EQ(img.height, 3u);
   EXPECT_EQ(img.rgba, rgba);
+}
+
+// A PNG with empty IDAT chunks (allowed, carrying nothing) reads as the same
+// PNG without them: one before the first image data (where Debian's
+// stb_image would hand memcpy a null destination; fuzz_gltf's find
+// stb-png-empty-idat.glb) and one between two.
+TEST_F(LdrRead, EmptyIdatChunksReadAsIfAbsent) {
+  std::vector<uint8_t> rgba(7 * 4 * 4);
+  for (size_t i = 0; i < rgba.size(); ++i) rgba[i] = uint8_t(i * 13 + 5);
+  write_png_srgb8(dir_ / "t.png", 7, 4, rgba);
+  std::ifstream in(dir_ / "t.png", std::ios::binary);
+  std::vector<uint8_t> png((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  // Find the first IDAT chunk (8-byte signature, then length, type, data, CRC).
+  size_t at = 8;
+  while (at + 8 <= png.size() && std::string(png.begin() + long(at) + 4, png.begin() + long(at) + 8) != "IDAT")
+    at += 12 + (size_t(png[at]) << 24 | size_t(png[at + 1]) << 16 | size_t(png[at + 2]) << 8 | png[at + 3]);
+  ASSERT_LT(at + 8, png.size());
+  const uint8_t empty[12] = {0, 0, 0, 0, 'I', 'D', 'A', 'T', 0x35, 0xAF, 0x06, 0x1E};  // CRC-32 of "IDAT"
+  std::vector<uint8_t> odd(png.begin(), png.begin() + long(at));
+  odd.insert(odd.end(), empty, empty + 12);
+  odd.insert(odd.end(), png.begin() + long(at), png.end());
+  const Rgba8Image img = decode_ldr_rgba8(odd.data(), odd.size(), "odd.png");
+  EXPECT_EQ(img.width, 7u);
+  EXPECT_EQ(img.rgba, rgba);
+  // A truncated chunk length still fails cleanly, naming the image.
+  std::vector<uint8_t> cut(odd.begin(), odd.begin() + long(at) + 6);
+  EXPECT_THROW(decode_ldr_rgba8(cut.data(), cut.size(), "cut.png"), Error);
 }
 
 // A JPEG written by libjpeg here (a flat colour) decodes to that colour.
