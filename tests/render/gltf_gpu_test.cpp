@@ -58,6 +58,18 @@ protected:
                                std::to_string(at.z) + "]"});
     return set;
   }
+  // Renders the model in front of the camera: true when it rendered (its
+  // pixels finite), false when it was refused with a message holding `refusal`.
+  bool renders_or_is_refused(const fs::path& file, const std::string& refusal) {
+    SCOPED_TRACE(file.string());
+    try {
+      EXPECT_TRUE(rgb_stats(render(scene_with(file, true))).finite);
+      return true;
+    } catch (const Error& err) {
+      EXPECT_NE(std::string(err.what()).find(refusal), std::string::npos) << err.what();
+      return false;
+    }
+  }
   image::FloatImage render(const std::vector<std::string>& set) {
     render::Renderer r(ctx(), default_scene(64, 36, set));
     return r.capture(0.0).radiance;
@@ -129,17 +141,8 @@ TEST_F(GltfGpuTest, EveryValidSampleFileRendersFiniteOrNamesItsRequiredExtension
       "assimp/simple_skin", "assimp/BoxTexcoords-glTF", "tinygltf/Cube", "tinygltf/CubeImageUriSpaces",
       "tinygltf/Extensions-issue97", "tinygltf/Extensions-overwrite-issue261"};
   size_t rendered = 0, refused = 0;
-  for (const fs::path& file : model_files(dir_, folders)) {
-    SCOPED_TRACE(file.string());
-    try {
-      const auto img = render(scene_with(file, true));
-      EXPECT_TRUE(rgb_stats(img).finite);
-      ++rendered;
-    } catch (const Error& err) {
-      EXPECT_NE(std::string(err.what()).find("requires the extension"), std::string::npos) << err.what();
-      ++refused;
-    }
-  }
+  for (const fs::path& file : model_files(dir_, folders))
+    ++(renders_or_is_refused(file, "requires the extension") ? rendered : refused);
   std::printf("  valid sample files: %zu rendered finite, %zu refused for a required extension\n", rendered, refused);
   EXPECT_GE(rendered, 30u);
   EXPECT_LE(refused, 1u);
@@ -166,17 +169,8 @@ TEST_F(GltfGpuTest, BrokenSampleModelsAreRefusedOrRenderFinite) {
        model_files(dir_, {"assimp/IndexOutOfRange", "assimp/BoxWithInfinites-glTF-Binary", "assimp/BoxBadNormals-glTF-Binary",
                           "assimp/RecursiveNodes", "assimp/MissingBin", "assimp/IncorrectVertexArrays",
                           "tinygltf/BoundsChecking", "assimp/wrongTypes", "assimp/issue_3269", "assimp/SchemaFailures",
-                          "assimp/TestNoRootNode", "tinygltf/regression"})) {
-    SCOPED_TRACE(file.string());
-    try {
-      const auto img = render(scene_with(file, true));
-      EXPECT_TRUE(rgb_stats(img).finite);
-      ++rendered;
-    } catch (const Error& err) {
-      EXPECT_NE(std::string(err.what()).find(file.filename().string()), std::string::npos) << err.what();
-      ++refused;
-    }
-  }
+                          "assimp/TestNoRootNode", "tinygltf/regression"}))
+    ++(renders_or_is_refused(file, file.filename().string()) ? rendered : refused);
   std::printf("  broken models: %zu refused, %zu rendered finite\n", refused, rendered);
   EXPECT_GT(refused, 5u);
 }

@@ -17,6 +17,7 @@
 #include "engine/render/ripples.hpp"
 #include "engine/render/upload.hpp"
 #include "tests/support/vulkan_fixture.hpp"
+#include "tests/water/ripple_grid.hpp"
 #include "water/ripples_reference.hpp"
 
 #include <algorithm>
@@ -25,15 +26,7 @@
 namespace snell::test {
 namespace {
 
-water::RippleParams grid(int n, double damping, int sponge) {
-  water::RippleParams p;
-  p.n = n;
-  p.size_m = n * 0.25;
-  p.speed_mps = 2.0;
-  p.damping = damping;
-  p.sponge_cells = sponge;
-  return p;
-}
+water::RippleParams grid(int n, double damping, int sponge) { return ripple_grid(n, damping, sponge); }
 
 std::vector<double> drop(const water::RippleParams& p, double cx, double cz, double r) {
   std::vector<double> h(size_t(p.n) * p.n);

@@ -9,6 +9,7 @@
 #include "water/ripples.hpp"
 #include "water/constants.hpp"
 #include "water/ripples_reference.hpp"
+#include "tests/water/ripple_grid.hpp"
 
 #include <gtest/gtest.h>
 
@@ -19,15 +20,7 @@ using namespace snell::water;
 
 namespace {
 
-RippleParams small(int n = 32, double damping = 0, int sponge = 0) {
-  RippleParams p;
-  p.n = n;
-  p.size_m = n * 0.25;
-  p.speed_mps = 2.0;
-  p.damping = damping;
-  p.sponge_cells = sponge;
-  return p;
-}
+RippleParams small(int n = 32, double damping = 0, int sponge = 0) { return snell::test::ripple_grid(n, damping, sponge); }
 
 // A Gaussian drop of amplitude 0.1 m and radius r at (cx, cz) cells.
 std::vector<double> drop(const RippleParams& p, double r_m = 1.0, double cx = -1, double cz = -1) {
