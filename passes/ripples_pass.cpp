@@ -32,113 +32,64 @@ RipplesPass::RipplesPass(const vk::Context& ctx)
       cols_(pipeline(ctx, "ripples_cols", snell_spv_ripples_cols_comp, {0, 1, 3, 4})),
       surface_(pipeline(ctx, "ripples_surface", snell_spv_ripples_surface_comp, {0, 1, 2, 5, 6})) {}
 
-graph::BufferHandle RipplesPass::add_rest(graph::Graph& g, const RippleInputs& in, graph::BufferHandle state) const {
-  auto pass = g.add_pass("ripples_rest", graph::QueueType::Compute);
+void RipplesPass::add_compute(graph::Graph& g, const char* name, const vk::Pipeline& pipeline,
+                              const RippleInputs& in, uint32_t step, std::initializer_list<Bound> buffers,
+                              uint32_t groups_x, uint32_t groups_y) const {
+  auto pass = g.add_pass(name, graph::QueueType::Compute);
+  std::vector<std::pair<uint32_t, graph::BufferHandle>> bound = {{0, in.frame}, {1, in.lines}};
   pass.read(in.frame, Access::StorageBufferReadCompute);
   pass.read(in.lines, Access::StorageBufferReadCompute);
-  state = pass.write(state, Access::StorageBufferWriteCompute);
-  const uint32_t n = in.n;
-  pass.execute([this, in, state, n](const graph::PassResources& r, VkCommandBuffer cmd) {
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, rest_.pipeline);
-    vk::PushDescriptors()
-        .storage_buffer(0, r.buffer(in.frame))
-        .storage_buffer(1, r.buffer(in.lines))
-        .storage_buffer(3, r.buffer(state))
-        .push(ctx_, cmd, rest_);
-    vk::push_constants(cmd, rest_, int32_t(0));
-    vkCmdDispatch(cmd, (n + 7) / 8, (n + 7) / 8, 1);
+  for (const Bound& b : buffers) {
+    if (b.write) *b.buffer = pass.write(*b.buffer, b.access);
+    else pass.read(*b.buffer, b.access);
+    bound.emplace_back(b.binding, *b.buffer);
+  }
+  pass.execute([this, p = &pipeline, bound, k = int32_t(step), groups_x, groups_y](const graph::PassResources& r,
+                                                                                   VkCommandBuffer cmd) {
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, p->pipeline);
+    vk::PushDescriptors d;
+    for (const auto& [binding, buffer] : bound) d.storage_buffer(binding, r.buffer(buffer));
+    d.push(ctx_, cmd, *p);
+    vk::push_constants(cmd, *p, k);
+    vkCmdDispatch(cmd, groups_x, groups_y, 1);
   });
+}
+
+graph::BufferHandle RipplesPass::add_rest(graph::Graph& g, const RippleInputs& in, graph::BufferHandle state) const {
+  const uint32_t tiles = (in.n + 7) / 8;
+  add_compute(g, "ripples_rest", rest_, in, 0, {{3, &state, Access::StorageBufferWriteCompute, true}}, tiles, tiles);
   return state;
 }
 
 graph::BufferHandle RipplesPass::add_step(graph::Graph& g, const RippleInputs& in, uint32_t step,
                                           graph::BufferHandle from, graph::BufferHandle to) const {
-  const uint32_t n = in.n;
+  const uint32_t n = in.n, tiles = (n + 7) / 8, lines = (n + 31) / 32;
   auto rhs = g.create_buffer("ripples_rhs", {VkDeviceSize(n) * n * sizeof(float)});
-  const int32_t k = int32_t(step);
-  auto common = [&](graph::PassBuilder& p) {
-    p.read(in.frame, Access::StorageBufferReadCompute);
-    p.read(in.lines, Access::StorageBufferReadCompute);
-  };
-  {
-    auto pass = g.add_pass("ripples_rhs", graph::QueueType::Compute);
-    common(pass);
-    pass.read(from, Access::StorageBufferReadCompute);
-    to = pass.write(to, Access::StorageBufferWriteCompute);
-    rhs = pass.write(rhs, Access::StorageBufferWriteCompute);
-    pass.execute([this, in, from, to, rhs, k, n](const graph::PassResources& r, VkCommandBuffer cmd) {
-      vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, rhs_.pipeline);
-      vk::PushDescriptors()
-          .storage_buffer(0, r.buffer(in.frame))
-          .storage_buffer(1, r.buffer(in.lines))
-          .storage_buffer(2, r.buffer(from))
-          .storage_buffer(3, r.buffer(to))
-          .storage_buffer(4, r.buffer(rhs))
-          .push(ctx_, cmd, rhs_);
-      vk::push_constants(cmd, rhs_, k);
-      vkCmdDispatch(cmd, (n + 7) / 8, (n + 7) / 8, 1);
-    });
-  }
-  {
-    auto pass = g.add_pass("ripples_rows", graph::QueueType::Compute);
-    common(pass);
-    rhs = pass.write(rhs, Access::StorageBufferReadWriteCompute);
-    pass.execute([this, in, rhs, k, n](const graph::PassResources& r, VkCommandBuffer cmd) {
-      vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, rows_.pipeline);
-      vk::PushDescriptors()
-          .storage_buffer(0, r.buffer(in.frame))
-          .storage_buffer(1, r.buffer(in.lines))
-          .storage_buffer(4, r.buffer(rhs))
-          .push(ctx_, cmd, rows_);
-      vk::push_constants(cmd, rows_, k);
-      vkCmdDispatch(cmd, (n + 31) / 32, 1, 1);
-    });
-  }
-  {
-    auto pass = g.add_pass("ripples_cols", graph::QueueType::Compute);
-    common(pass);
-    rhs = pass.write(rhs, Access::StorageBufferReadWriteCompute);
-    to = pass.write(to, Access::StorageBufferReadWriteCompute);
-    pass.execute([this, in, rhs, to, k, n](const graph::PassResources& r, VkCommandBuffer cmd) {
-      vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, cols_.pipeline);
-      vk::PushDescriptors()
-          .storage_buffer(0, r.buffer(in.frame))
-          .storage_buffer(1, r.buffer(in.lines))
-          .storage_buffer(3, r.buffer(to))
-          .storage_buffer(4, r.buffer(rhs))
-          .push(ctx_, cmd, cols_);
-      vk::push_constants(cmd, cols_, k);
-      vkCmdDispatch(cmd, (n + 31) / 32, 1, 1);
-    });
-  }
+  add_compute(g, "ripples_rhs", rhs_, in, step,
+              {{2, &from, Access::StorageBufferReadCompute, false},
+               {3, &to, Access::StorageBufferWriteCompute, true},
+               {4, &rhs, Access::StorageBufferWriteCompute, true}},
+              tiles, tiles);
+  add_compute(g, "ripples_rows", rows_, in, step, {{4, &rhs, Access::StorageBufferReadWriteCompute, true}}, lines, 1);
+  add_compute(g, "ripples_cols", cols_, in, step,
+              {{3, &to, Access::StorageBufferReadWriteCompute, true},
+               {4, &rhs, Access::StorageBufferReadWriteCompute, true}},
+              lines, 1);
   return to;
 }
 
 SurfaceImages RipplesPass::add_surface(graph::Graph& g, const RippleInputs& in, graph::BufferHandle state,
                                        double size_m, glm::dvec2 centre) const {
-  const uint32_t n = in.n;
+  const uint32_t n = in.n, tiles = (n + 7) / 8;
   const graph::ImageDesc desc{VK_FORMAT_R32G32B32A32_SFLOAT, n, n};
   SurfaceImages out{g.create_image("ripples_displacement", desc), g.create_image("ripples_normal", desc), size_m,
                     centre};
   auto texels = create_surface_texels(g, "ripples", n);
-  auto pass = g.add_pass("ripples_surface", graph::QueueType::Compute);
-  pass.read(in.frame, Access::StorageBufferReadCompute);
-  pass.read(in.lines, Access::StorageBufferReadCompute);
-  pass.read(state, Access::StorageBufferReadCompute);
-  texels.displacement = pass.write(texels.displacement, Access::StorageBufferWriteCompute);
-  texels.normal = pass.write(texels.normal, Access::StorageBufferWriteCompute);
-  pass.execute([this, in, state, texels, n](const graph::PassResources& r, VkCommandBuffer cmd) {
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, surface_.pipeline);
-    vk::PushDescriptors()
-        .storage_buffer(0, r.buffer(in.frame))
-        .storage_buffer(1, r.buffer(in.lines))
-        .storage_buffer(2, r.buffer(state))
-        .storage_buffer(5, r.buffer(texels.displacement))
-        .storage_buffer(6, r.buffer(texels.normal))
-        .push(ctx_, cmd, surface_);
-    vk::push_constants(cmd, surface_, int32_t(0));
-    vkCmdDispatch(cmd, (n + 7) / 8, (n + 7) / 8, 1);
-  });
+  add_compute(g, "ripples_surface", surface_, in, 0,
+              {{2, &state, Access::StorageBufferReadCompute, false},
+               {5, &texels.displacement, Access::StorageBufferWriteCompute, true},
+               {6, &texels.normal, Access::StorageBufferWriteCompute, true}},
+              tiles, tiles);
   return add_surface_copy_pass(g, "ripples_copy", texels, out, n);
 }
 

@@ -18,6 +18,8 @@
 
 #include <glm/vec2.hpp>
 
+#include <initializer_list>
+
 namespace snell::passes {
 
 struct RippleInputs {
@@ -39,6 +41,19 @@ public:
                             glm::dvec2 centre) const;
 
 private:
+  // A storage buffer of one ripples pass: read, or written (its handle then
+  // takes the new version), at its binding.
+  struct Bound {
+    uint32_t binding;
+    graph::BufferHandle* buffer;
+    graph::Access access;
+    bool write;
+  };
+  // Declares the compute pass `name`: the frame's constants and the line
+  // table at bindings 0 and 1, `buffers` at theirs, `step` as the push
+  // constant, groups_x x groups_y workgroups.
+  void add_compute(graph::Graph& g, const char* name, const vk::Pipeline& pipeline, const RippleInputs& in,
+                   uint32_t step, std::initializer_list<Bound> buffers, uint32_t groups_x, uint32_t groups_y) const;
   const vk::Context& ctx_;
   vk::Pipeline rest_, rhs_, rows_, cols_, surface_;
 };

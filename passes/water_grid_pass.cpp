@@ -12,15 +12,14 @@ namespace snell::passes {
 
 using graph::Access;
 
-WaterGridPass::WaterGridPass(const vk::Context& ctx, uint32_t cascades, bool tiles, int ripple_cascade)
+WaterGridPass::WaterGridPass(const vk::Context& ctx, uint32_t cascades, uint32_t tile_mask)
     : pipeline_(vk::make_compute_pipeline(
           ctx, "water_grid", snell_spv_water_grid_comp,
           {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT},
            {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_COMPUTE_BIT, SNELL_MAX_CASCADES},
            {2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT},
            {SNELL_VIEW_BINDING, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT}},
-          // Constant ids as water_surface.glsl numbers them (2..12 are the surface shader's).
-          0, {cascades, tiles ? 1u : 0u, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, uint32_t(ripple_cascade)})),
+          0, {cascades, tile_mask})),
       ctx_(ctx), cascades_(cascades) {
   if (cascades < 1 || cascades > SNELL_MAX_CASCADES)
     fail(ErrorKind::Internal, "water_grid: {} cascades (1..{} supported)", cascades, SNELL_MAX_CASCADES);

@@ -14,9 +14,9 @@ namespace snell::passes {
 
 class WaterGridPass {
 public:
-  // cascades: 1..SNELL_MAX_CASCADES; tiles: the images tile (FFT) rather than fade at their edge;
-  // ripple_cascade: the one holding the ripples, which fades whatever `tiles` says (-1: none).
-  WaterGridPass(const vk::Context& ctx, uint32_t cascades, bool tiles, int ripple_cascade = -1);
+  // cascades: 1..SNELL_MAX_CASCADES; tile_mask: bit i set where cascade i tiles (an FFT patch)
+  // rather than fades at its edge.
+  WaterGridPass(const vk::Context& ctx, uint32_t cascades, uint32_t tile_mask);
   // The grid of `view` (ViewUniforms::grid).
   graph::BufferHandle add(graph::Graph& g, const SceneInputs& in, const ViewInputs& view,
                           const std::vector<SurfaceImages>& surfaces, glm::ivec2 grid_vertices) const;

@@ -15,9 +15,9 @@ namespace snell::passes {
 
 using graph::Access;
 
-WaterSurfacePass::WaterSurfacePass(const vk::Context& ctx, uint32_t cascades, bool tiles, const FresnelChoice& fresnel,
+WaterSurfacePass::WaterSurfacePass(const vk::Context& ctx, uint32_t cascades, uint32_t tile_mask, const FresnelChoice& fresnel,
                                    uint32_t env_param, VkSampleCountFlagBits samples,
-                                   const WaterComposite& composite, bool masked, int ripple_cascade)
+                                   const WaterComposite& composite, bool masked)
     : pipeline_([&] {
         vk::GraphicsPipelineDesc d;
         d.vertex_spirv = snell_spv_water_surface_vert;
@@ -38,7 +38,7 @@ WaterSurfacePass::WaterSurfacePass(const vk::Context& ctx, uint32_t cascades, bo
         d.depth_test = true;
         d.depth_write = true;
         d.specialization = {cascades,
-                            tiles ? 1u : 0u,
+                            tile_mask,
                             uint32_t(fresnel.model),
                             std::bit_cast<uint32_t>(fresnel.cg_bias),
                             std::bit_cast<uint32_t>(fresnel.cg_scale),
@@ -49,8 +49,7 @@ WaterSurfacePass::WaterSurfacePass(const vk::Context& ctx, uint32_t cascades, bo
                             composite.refraction ? 1u : 0u,
                             std::bit_cast<uint32_t>(composite.refraction_ripple),
                             composite.foam ? 1u : 0u,
-                            composite.fog ? 1u : 0u,
-                            uint32_t(ripple_cascade)};
+                            composite.fog ? 1u : 0u};
         return vk::make_graphics_pipeline(ctx, "water_surface", d);
       }()),
       ctx_(ctx), cascades_(cascades), composite_(composite), masked_(masked) {}

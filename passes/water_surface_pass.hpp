@@ -41,15 +41,15 @@ struct WaterViews {
 
 class WaterSurfacePass {
 public:
-  // cascades: 1..SNELL_MAX_CASCADES; tiles: the images tile (FFT) rather than fade at their edge;
-  // ripple_cascade: the one holding the ripples, which fades whatever `tiles` says (-1: none).
+  // cascades: 1..SNELL_MAX_CASCADES; tile_mask: bit i set where cascade i tiles (an FFT patch)
+  // rather than fades at its edge.
   // env_param: the map reflections sample (0 the cube, 1 sphere, 2 dual-paraboloid, 3 latlong; SceneInputs::env_map).
   // masked: a planar mirror's view (techniques.planar_mirrors): the depth is
   // kMirrorDepthFormat and the water is drawn only where its stencil holds
   // the mirror's outline (add's depth is then that mask, and its hdr the view).
-  WaterSurfacePass(const vk::Context& ctx, uint32_t cascades, bool tiles, const FresnelChoice& fresnel = {},
+  WaterSurfacePass(const vk::Context& ctx, uint32_t cascades, uint32_t tile_mask, const FresnelChoice& fresnel = {},
                    uint32_t env_param = 0, VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT,
-                   const WaterComposite& composite = {}, bool masked = false, int ripple_cascade = -1);
+                   const WaterComposite& composite = {}, bool masked = false);
   struct Grid {
     graph::BufferHandle vertices;  // gpu::GridVertex per grid vertex (water_grid)
     graph::BufferHandle indices;   // uint32 triangle list (water::grid_triangle_indices)

@@ -10,15 +10,14 @@
 // Specialization constants (passes/water_surface_pass.cpp, water_grid_pass.cpp):
 // the shader carries no branch for cascades or edge fades the scene lacks.
 layout(constant_id = 0) const int kCascades = 1;    // 1..SNELL_MAX_CASCADES surface images
-layout(constant_id = 1) const bool kTiles = false;  // FFT patches tile; sines/Gerstner images fade at their edge
-// The cascade that holds the ripples (water.ripples), which fades at its edge
-// whatever kTiles says; -1: none.
-layout(constant_id = 13) const int kRippleCascade = -1;
+// Bit i set: cascade i tiles (an FFT patch); the others (the sines/Gerstner
+// images, the ripples) fade out toward their edge.
+layout(constant_id = 1) const int kTileMask = 0;
 
 vec2 cascade_uv(int i, vec2 p) { return (p - frame.cascades[i].yz) / frame.cascades[i].x + 0.5; }
 
 float cascade_weight(int i, vec2 p) {
-  if (kTiles && i != kRippleCascade) return 1.0;
+  if ((kTileMask & (1 << i)) != 0) return 1.0;
   vec2 d = abs(p - frame.cascades[i].yz) / (0.5 * frame.cascades[i].x);
   return 1.0 - smoothstep(0.7, 1.0, max(d.x, d.y));
 }

@@ -40,4 +40,15 @@ std::vector<glm::vec4> ripple_line_table(const RippleParams& p, const RippleStep
   return t;
 }
 
+std::optional<RippleSource> waterline_dip(const glm::dvec3& centre, double radius, double level, double strength) {
+  const double y = centre.y - level;
+  if (!(std::abs(y) < radius)) return std::nullopt;
+  const double a = std::sqrt(radius * radius - y * y);
+  return RippleSource{{centre.x, centre.z}, 0.7 * a, strength * std::min(radius - y, a)};
+}
+
+double ripple_height_bound(double largest_radius, double strength) {
+  return std::max(kMinHeightBound_m, kHeightBoundFactor * strength * largest_radius);
+}
+
 } // namespace snell::water

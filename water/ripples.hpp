@@ -25,8 +25,10 @@
 // rest: passes/ripples_pass.hpp); water/ripples_reference.hpp holds the
 // double-precision references, which share no code with it.
 #include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
+#include <optional>
 #include <vector>
 
 namespace snell::water {
@@ -75,10 +77,18 @@ struct RippleSource {
 inline constexpr double kSourceCutoff = 3.0;  // radii
 inline constexpr int kMaxRippleSources = 8;
 
+// The dip a body bounded by the sphere (centre, radius) holds down where it
+// crosses the water level (y = level): a Gaussian of 0.7 times its
+// waterline's radius a, strength x min(draft, a) deep; none when the sphere
+// does not reach the level.
+std::optional<RippleSource> waterline_dip(const glm::dvec3& centre, double radius, double level, double strength);
+
 // The ripple field is clamped to +-kHeightBoundFactor x the deepest source's
 // depth (at least kMinHeightBound_m), so the projected grid's water volume
 // bounds it.
 inline constexpr double kHeightBoundFactor = 2.0;
 inline constexpr double kMinHeightBound_m = 0.05;
+// That bound for bodies whose largest bounding radius is `largest_radius`.
+double ripple_height_bound(double largest_radius, double strength);
 
 } // namespace snell::water

@@ -232,7 +232,10 @@ ObjectsModule::ObjectsModule(const vk::Context& ctx, Executor& executor, const s
     motions_.push_back(scene.objects[i].motion);
     if (motions_.back().moves()) moving_.push_back(uint32_t(i));
   }
-  if (!moving_.empty()) gpu_ = gpu, opaque_centres_base_ = opaque_centres_, blend_centres_base_ = blend_centres_;
+  if (!moving_.empty()) {
+    for (const auto& e : gpu) base_translation_.emplace_back(e.model[3]);
+    opaque_centres_base_ = opaque_centres_, blend_centres_base_ = blend_centres_;
+  }
 
   // Image-based lighting, once per scene.
   gpu::IblUniforms ibl{};

@@ -195,8 +195,8 @@ private:
   // objects.N.motion (objects_motion.cpp): the parts as built, and whose they are.
   std::vector<scene::Motion> motions_;  // by object
   std::vector<uint32_t> moving_;        // the objects that move
-  std::vector<gpu::ObjectGpu> gpu_;     // the objects buffer as built (scene positions)
-  std::vector<uint32_t> gpu_owner_;     // objects.N of each entry of gpu_
+  std::vector<glm::dvec3> base_translation_;  // each objects-buffer entry's model translation as built
+  std::vector<uint32_t> gpu_owner_;     // objects.N of each objects-buffer entry
   std::vector<glm::dvec3> opaque_centres_base_, blend_centres_base_;
   std::vector<Sphere> spheres_;         // by object  // each glTF object's first camera
 };

@@ -70,9 +70,7 @@ Renderer::Renderer(const vk::Context& ctx, const scene::Scene& scene, VkFormat d
 }
 
 void Renderer::set_ripple_sources() {
-  // Each moving object's bounding sphere, where it crosses the mean water
-  // plane: a dip of strength x its draft (at most its waterline's radius a),
-  // a Gaussian of radius 0.7 a (water/ripples.hpp's RippleSource).
+  // Each moving object's bounding sphere, where it crosses the mean water plane (water::waterline_dip).
   struct Mover {
     glm::dvec3 centre;
     double radius;
@@ -91,16 +89,12 @@ void Renderer::set_ripple_sources() {
   water_->set_ripple_sources(
       [movers, level, strength](double t) {
         std::vector<water::RippleSource> out;
-        for (const Mover& m : movers) {
-          const glm::dvec3 c = m.centre + scene::motion_offset(m.motion, t);
-          const double y = c.y - level;
-          if (std::abs(y) >= m.radius) continue;
-          const double a = std::sqrt(m.radius * m.radius - y * y);
-          out.push_back({{c.x, c.z}, 0.7 * a, strength * std::min(m.radius - y, a)});
-        }
+        for (const Mover& m : movers)
+          if (const auto dip = water::waterline_dip(m.centre + scene::motion_offset(m.motion, t), m.radius, level, strength))
+            out.push_back(*dip);
         return out;
       },
-      std::max(water::kMinHeightBound_m, water::kHeightBoundFactor * strength * reach));
+      water::ripple_height_bound(reach, strength));
 }
 
 Renderer::~Renderer() = default;

@@ -44,34 +44,31 @@ WaterModule::WaterModule(const vk::Context& ctx, Executor& executor, const scene
   if (fft) setup_ocean(executor, scene_);
   else setup_waves(scene_, warnings);
   uint32_t cascades = fft ? uint32_t(oceans_.size()) : 1u;
-  int ripple_cascade = -1;
+  const uint32_t tile_mask = fft ? (1u << cascades) - 1u : 0u;  // the FFT patches tile; the ripples fade
   if (Ripples::needed(scene_)) {
     const auto& r = scene_.water.ripples;
     ripples_ = std::make_unique<Ripples>(ctx, ripple_params(scene_.water), r.time_step_s, r.warmup_s,
                                          water::kMinHeightBound_m);
-    ripple_cascade = int(cascades++);
+    ++cascades;
     volume_.up_m += water::kMinHeightBound_m, volume_.down_m += water::kMinHeightBound_m;
   }
-  grid_pass_ = std::make_unique<passes::WaterGridPass>(ctx, cascades, fft, ripple_cascade);
+  grid_pass_ = std::make_unique<passes::WaterGridPass>(ctx, cascades, tile_mask);
   const passes::FresnelChoice fresnel = scene_fresnel(scene_.techniques);
   // Foam needs a surface that can fold: the FFT ocean with choppiness, or Gerstner waves.
   const bool foam = scene_.water.foam_enabled && ((fft && scene_.water.choppiness > 0) || gerstner_);
   surface_pass_ = std::make_unique<passes::WaterSurfacePass>(
-      ctx, cascades, fft, fresnel, uint32_t(scene_.environment.parameterization), samples,
+      ctx, cascades, tile_mask, fresnel, uint32_t(scene_.environment.parameterization), samples,
       passes::WaterComposite{reflection, float(scene_.water.reflection_ripple), refraction,
-                             float(scene_.water.refraction_ripple), foam, scene_.environment.fog_density > 0},
-      false, ripple_cascade);
+                             float(scene_.water.refraction_ripple), foam, scene_.environment.fog_density > 0});
   passes::WaterComposite env_only;  // cube faces and mirrors' views reflect the environment only, without fog
   env_only.foam = foam;
   const auto param = uint32_t(scene_.environment.parameterization);
   if (cube_faces)
-    face_surface_pass_ = std::make_unique<passes::WaterSurfacePass>(ctx, cascades, fft, fresnel, param,
-                                                                    VK_SAMPLE_COUNT_1_BIT, env_only, false,
-                                                                    ripple_cascade);
+    face_surface_pass_ = std::make_unique<passes::WaterSurfacePass>(ctx, cascades, tile_mask, fresnel, param,
+                                                                    VK_SAMPLE_COUNT_1_BIT, env_only);
   if (mirror_views)
-    mirror_surface_pass_ = std::make_unique<passes::WaterSurfacePass>(ctx, cascades, fft, fresnel, param,
-                                                                      VK_SAMPLE_COUNT_1_BIT, env_only, true,
-                                                                      ripple_cascade);
+    mirror_surface_pass_ = std::make_unique<passes::WaterSurfacePass>(ctx, cascades, tile_mask, fresnel, param,
+                                                                      VK_SAMPLE_COUNT_1_BIT, env_only, true);
   grid_ = make_grid_mesh(uint32_t(scene_.render.width), uint32_t(scene_.render.height));
 }
 

@@ -57,7 +57,7 @@ protected:
     auto rb = gr.import_buffer("readback", {bytes}, {}, render::kHostRead, true);
     passes::SurfaceImages surface{disp, disp, 64.0, glm::dvec2(eye.x, eye.z), false};
     passes::SceneInputs in{ub, {}, linear.get(), linear.get()};
-    passes::WaterGridPass pass(ctx(), 1, false);
+    passes::WaterGridPass pass(ctx(), 1, 0u);
     auto verts = pass.add(gr, in, passes::ViewInputs{vb, 1, 1}, {surface}, dims);
     auto copy = gr.add_pass("readback", graph::QueueType::Transfer);
     copy.read(verts, graph::Access::TransferSrc);

@@ -219,6 +219,22 @@ TEST(RipplesReference, ChangingTheStepKeepsTheVelocity) {
   EXPECT_GT(errors[0], 0.3) << "the old levels read with the new step stand for 10x the velocity";
 }
 
+TEST(RipplesHost, WaterlineDipOfASphere) {
+  // A sphere of radius 0.6 with its centre 0.1 above the level: its waterline
+  // radius is sqrt(0.6^2 - 0.1^2), its draft 0.5.
+  const auto dip = waterline_dip({2, 0.1, -3}, 0.6, 0.0, 0.5);
+  ASSERT_TRUE(dip.has_value());
+  EXPECT_EQ(dip->centre, glm::dvec2(2, -3));
+  EXPECT_NEAR(dip->radius_m, 0.7 * std::sqrt(0.35), 1e-12);
+  EXPECT_NEAR(dip->depth_m, 0.5 * 0.5, 1e-12);
+  // Deep in the water the draft is more than the waterline's radius, which caps the dip.
+  EXPECT_NEAR(waterline_dip({0, -0.3, 0}, 0.6, 0.0, 1.0)->depth_m, std::sqrt(0.36 - 0.09), 1e-12);
+  EXPECT_FALSE(waterline_dip({0, 0.7, 0}, 0.6, 0.0, 1.0).has_value()) << "above the water";
+  EXPECT_FALSE(waterline_dip({0, -0.6, 0}, 0.6, 0.0, 1.0).has_value()) << "just under it";
+  EXPECT_EQ(ripple_height_bound(0.6, 0.25), 2.0 * 0.25 * 0.6);
+  EXPECT_EQ(ripple_height_bound(0.0, 0.25), kMinHeightBound_m);
+}
+
 TEST(RipplesHost, LineTableSolvesTheTridiagonal) {
   const RippleParams p = small(48);
   const RippleStep s = ripple_step(p, 7 * explicit_limit_s(p));
