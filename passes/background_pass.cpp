@@ -69,9 +69,9 @@ graph::ImageHandle BackgroundPass::add(graph::Graph& g, const SceneInputs& in, c
   pass.read(view.uniforms, Access::UniformBufferRead);
   pass.read(in.environment, Access::SampledFragment);
   hdr = pass.write(hdr, Access::ColorAttachmentWrite);
-  pass.execute([this, in, view, hdr](const graph::PassResources& r, VkCommandBuffer cmd) {
-    // The fullscreen triangle writes every pixel: nothing to clear or load.
-    begin_rendering(cmd, view.width, view.height, {r.view(hdr), VK_ATTACHMENT_LOAD_OP_DONT_CARE, {}});
+  pass.render_pass({.color = {{hdr, graph::Load::Discard}}});  // the fullscreen triangle writes every pixel
+  pass.execute([this, in, view](const graph::PassResources& r, VkCommandBuffer cmd) {
+    r.begin_rendering(cmd);
     draw(cmd, pipeline_, r, in, view);
   });
   return hdr;
@@ -90,9 +90,10 @@ graph::ImageHandle BackgroundPass::add_behind(graph::Graph& g, const SceneInputs
   if (resolve_into) resolved = pass.write(*resolve_into, Access::ResolveWrite);
   const bool single = g.image_desc(hdr.index).samples == VK_SAMPLE_COUNT_1_BIT && behind_single_.pipeline.get() != VK_NULL_HANDLE;
   const vk::Pipeline& pipeline = single ? behind_single_ : behind_pipeline_;
-  pass.execute([this, in, view, hdr, depth, resolved, &pipeline](const graph::PassResources& r, VkCommandBuffer cmd) {
-    // Resolving: the samples need not be stored when nothing reads them later.
-    begin_rendering_over(cmd, r, view.width, view.height, hdr, depth, resolved);
+  // Resolving: the samples are not stored when nothing reads them later.
+  pass.render_pass({.color = {{.image = hdr, .resolve = resolved}}, .depth = graph::DepthAttachment{depth}});
+  pass.execute([this, in, view, &pipeline](const graph::PassResources& r, VkCommandBuffer cmd) {
+    r.begin_rendering(cmd);
     draw(cmd, pipeline, r, in, view);
   });
   return resolved ? *resolved : hdr;

@@ -18,12 +18,12 @@ FloorPass::FloorPass(const vk::Context& ctx, VkFormat format)
         return vk::make_graphics_pipeline(ctx, "floor", d);
       }()) {}
 
-graph::ImageHandle FloorPass::add(graph::Graph& g, graph::ImageHandle target, uint32_t width, uint32_t height,
-                                  const std::string& name) const {
+graph::ImageHandle FloorPass::add(graph::Graph& g, graph::ImageHandle target, const std::string& name) const {
   auto pass = g.add_pass(name, graph::QueueType::Graphics);
   target = pass.write(target, graph::Access::ColorAttachmentWrite);
-  pass.execute([this, target, width, height](const graph::PassResources& r, VkCommandBuffer cmd) {
-    begin_rendering(cmd, width, height, {r.view(target), VK_ATTACHMENT_LOAD_OP_DONT_CARE, {}});
+  pass.render_pass({.color = {{target, graph::Load::Discard}}});  // the fullscreen triangle writes every pixel
+  pass.execute([this](const graph::PassResources& r, VkCommandBuffer cmd) {
+    r.begin_rendering(cmd);
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.pipeline);
     vk::push_constants(cmd, pipeline_, std::array<float, 4>{0.999f, 1e-3f, 0.0f, 0.0f});
     vkCmdDraw(cmd, 3, 1, 0, 0);

@@ -12,9 +12,8 @@ class FloorPass {
 public:
   static constexpr VkFormat kFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
   explicit FloorPass(const vk::Context& ctx, VkFormat format = kFormat);
-  // Writes (clears) `target`, returns its new version.
-  graph::ImageHandle add(graph::Graph& g, graph::ImageHandle target, uint32_t width, uint32_t height,
-                         const std::string& name = "floor") const;
+  // Writes every pixel of `target` (the whole image), returns its new version.
+  graph::ImageHandle add(graph::Graph& g, graph::ImageHandle target, const std::string& name = "floor") const;
 
 private:
   vk::Pipeline pipeline_;

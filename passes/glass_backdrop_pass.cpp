@@ -29,8 +29,9 @@ graph::ImageHandle GlassBackdropPass::add(graph::Graph& g, const ViewInputs& vie
   pass.read(hdr, Access::SampledFragment);
   pass.read(depth, Access::SampledFragment);
   backdrop = pass.write(backdrop, Access::ColorAttachmentWrite);
-  pass.execute([this, view, hdr, depth, backdrop](const graph::PassResources& r, VkCommandBuffer cmd) {
-    begin_rendering(cmd, view.width, view.height, {r.view(backdrop), VK_ATTACHMENT_LOAD_OP_DONT_CARE, {}});
+  pass.render_pass({.color = {{backdrop, graph::Load::Discard}}});  // the fullscreen triangle writes every pixel
+  pass.execute([this, hdr, depth](const graph::PassResources& r, VkCommandBuffer cmd) {
+    r.begin_rendering(cmd);
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.pipeline);
     vk::PushDescriptors()
         .sampled(0, r.view(hdr), nearest_.get())

@@ -34,10 +34,9 @@ graph::ImageHandle MirrorMaskPass::add(graph::Graph& g, const std::string& name,
   pass.read(o.vertices, Access::VertexBuffer);
   pass.read(o.indices, Access::IndexBuffer);
   mask = pass.write(mask, Access::DepthStencilWrite);
-  pass.execute([this, view, o, draws, mask](const graph::PassResources& r, VkCommandBuffer cmd) {
-    DepthTarget z{r.view(mask), VK_ATTACHMENT_LOAD_OP_CLEAR, 0.0f, VK_ATTACHMENT_STORE_OP_STORE};
-    z.stencil = true;
-    begin_rendering(cmd, view.width, view.height, {VK_NULL_HANDLE, VK_ATTACHMENT_LOAD_OP_DONT_CARE, {}}, z);
+  pass.render_pass({.depth = graph::DepthAttachment{mask, graph::Load::Clear}});  // depth far, stencil 0
+  pass.execute([this, view, o, draws](const graph::PassResources& r, VkCommandBuffer cmd) {
+    r.begin_rendering(cmd);
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.pipeline);
     vk::PushDescriptors()
         .uniform_buffer(SNELL_VIEW_BINDING, r.buffer(view.uniforms))

@@ -201,20 +201,13 @@ ObjectsPass::Output ObjectsPass::add(graph::Graph& g, const SceneInputs& in, con
     hdr = pass.write(hdr, Access::ColorAttachmentReadWrite);
     if (resolve_into) resolved = pass.write(*resolve_into, Access::ResolveWrite);
   }
-  pass.execute([this, in, view, o, draws, hdr, depth, resolved, opaque, glass](const graph::PassResources& r,
-                                                                                 VkCommandBuffer cmd) {
-    if (glass) {
-      const auto z = r.attachment_use(depth);
-      begin_rendering(cmd, view.width, view.height, {r.view(hdr), VK_ATTACHMENT_LOAD_OP_LOAD, {}},
-                      {r.view(depth), VK_ATTACHMENT_LOAD_OP_LOAD, 0.0f, z.store()});
-    } else if (opaque) {
-      const auto c = r.attachment_use(hdr), z = r.attachment_use(depth);
-      // Where no object is, a later pass (water, background) writes: colour need not be cleared.
-      begin_rendering(cmd, view.width, view.height, {r.view(hdr), c.load(VK_ATTACHMENT_LOAD_OP_DONT_CARE), {}},
-                      {r.view(depth), z.load(VK_ATTACHMENT_LOAD_OP_CLEAR), 0.0f, z.store()});
-    } else {
-      begin_rendering_over(cmd, r, view.width, view.height, hdr, depth, resolved, masked_);
-    }
+  // Opaque: where no object is, a later pass (water, background) writes, so
+  // colour is loaded only where an earlier pass drew; depth is cleared where
+  // nothing wrote it. Glass and blend draw over the frame: loaded; blend tests
+  // depth read-only and resolves the samples at the end.
+  pass.render_pass({.color = {{.image = hdr, .resolve = resolved}}, .depth = graph::DepthAttachment{depth}});
+  pass.execute([this, in, view, o, draws](const graph::PassResources& r, VkCommandBuffer cmd) {
+    r.begin_rendering(cmd);
     set_front_face(cmd, view);
     set_view_scissor(cmd, view);  // a mirror's view: its bounds
     draw(r, cmd, in, view, o, draws);
@@ -233,11 +226,10 @@ ObjectsPass::Output ObjectsPass::add_offscreen(graph::Graph& g, const std::strin
   read_objects(pass, in, view, o);
   target = pass.write(target, Access::ColorAttachmentWrite);
   depth = pass.write(depth, Access::DepthStencilWrite);
-  pass.execute([this, in, view, o, draws, target, depth, clear_alpha](const graph::PassResources& r,
-                                                                      VkCommandBuffer cmd) {
-    begin_rendering(cmd, view.width, view.height,
-                    {r.view(target), VK_ATTACHMENT_LOAD_OP_CLEAR, {{0.0f, 0.0f, 0.0f, clear_alpha}}},
-                    {r.view(depth), VK_ATTACHMENT_LOAD_OP_CLEAR, 0.0f, r.attachment_use(depth).store()});
+  pass.render_pass({.color = {{target, graph::Load::Clear, {{0.0f, 0.0f, 0.0f, clear_alpha}}}},
+                    .depth = graph::DepthAttachment{depth, graph::Load::Clear}});
+  pass.execute([this, in, view, o, draws](const graph::PassResources& r, VkCommandBuffer cmd) {
+    r.begin_rendering(cmd);
     set_front_face(cmd, view);
     if (!draws.empty()) draw(r, cmd, in, view, o, draws);
     vkCmdEndRendering(cmd);
@@ -255,11 +247,10 @@ ObjectsPass::Output ObjectsPass::add_masked(graph::Graph& g, const std::string& 
   pass.read(mask, Access::DepthStencilWrite);  // loads the mirror's outline
   target = pass.write(target, Access::ColorAttachmentWrite);
   mask = pass.write(mask, Access::DepthStencilWrite);
-  pass.execute([this, in, view, o, draws, target, mask](const graph::PassResources& r, VkCommandBuffer cmd) {
-    DepthTarget z{r.view(mask), VK_ATTACHMENT_LOAD_OP_LOAD, 0.0f, r.attachment_use(mask).store()};
-    z.stencil = true;
-    begin_rendering(cmd, view.width, view.height, {r.view(target), VK_ATTACHMENT_LOAD_OP_CLEAR, {{0.0f, 0.0f, 0.0f, 0.0f}}},
-                    z);
+  pass.render_pass({.color = {{target, graph::Load::Clear, {{0.0f, 0.0f, 0.0f, 0.0f}}}},
+                    .depth = graph::DepthAttachment{mask, graph::Load::Keep}});
+  pass.execute([this, in, view, o, draws](const graph::PassResources& r, VkCommandBuffer cmd) {
+    r.begin_rendering(cmd);
     set_front_face(cmd, view);
     set_view_scissor(cmd, view);  // the mirror's bounds
     if (!draws.empty()) draw(r, cmd, in, view, o, draws);

@@ -34,14 +34,15 @@ TonemapPass::TonemapPass(const vk::Context& ctx, VkFormat display_format)
       }()),
       ctx_(ctx) {}
 
-graph::ImageHandle TonemapPass::add(graph::Graph& g, const SceneInputs& in, const ViewInputs& view, graph::ImageHandle hdr,
+graph::ImageHandle TonemapPass::add(graph::Graph& g, const SceneInputs& in, graph::ImageHandle hdr,
                                     graph::ImageHandle display, float exposure) const {
   auto pass = g.add_pass("tonemap", graph::QueueType::Graphics);
   pass.read(hdr, Access::SampledFragment);
   display = pass.write(display, Access::ColorAttachmentWrite);
+  pass.render_pass({.color = {{display, graph::Load::Discard}}});  // the fullscreen triangle writes every pixel
   const std::array<float, 4> push{exposure, 0, 0, 0};
-  pass.execute([this, in, view, hdr, display, push](const graph::PassResources& r, VkCommandBuffer cmd) {
-    begin_rendering(cmd, view.width, view.height, {r.view(display), VK_ATTACHMENT_LOAD_OP_DONT_CARE, {}});
+  pass.execute([this, in, hdr, push](const graph::PassResources& r, VkCommandBuffer cmd) {
+    r.begin_rendering(cmd);
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.pipeline);
     vk::PushDescriptors().sampled(0, r.view(hdr), in.linear_clamp).push(ctx_, cmd, pipeline_);
     vk::push_constants(cmd, pipeline_, push);

@@ -15,7 +15,7 @@ bool is_srgb_format(VkFormat f);
 class TonemapPass {
 public:
   TonemapPass(const vk::Context& ctx, VkFormat display_format);
-  graph::ImageHandle add(graph::Graph& g, const SceneInputs& in, const ViewInputs& view, graph::ImageHandle hdr, graph::ImageHandle display,
+  graph::ImageHandle add(graph::Graph& g, const SceneInputs& in, graph::ImageHandle hdr, graph::ImageHandle display,
                          float exposure) const;
 
 private:

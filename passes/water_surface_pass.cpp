@@ -82,13 +82,12 @@ WaterSurfacePass::Output WaterSurfacePass::add(graph::Graph& g, const SceneInput
   if (over) pass.read(depth, Access::DepthStencilWrite);  // load: keeps the objects' depth
   hdr = pass.write(hdr, over ? Access::ColorAttachmentReadWrite : Access::ColorAttachmentWrite);
   depth = pass.write(depth, Access::DepthStencilWrite);
-  pass.execute([this, in, view, surfaces, grid, hdr, depth, local, below](const graph::PassResources& r, VkCommandBuffer cmd) {
-    // Pixels without water are written by the background pass, behind this
-    // one: as the first to draw, it neither clears nor loads colour.
-    const auto c = r.attachment_use(hdr), z = r.attachment_use(depth);
-    DepthTarget zt{r.view(depth), z.load(VK_ATTACHMENT_LOAD_OP_CLEAR), 0.0f, z.store()};
-    zt.stencil = masked_;  // a mirror's view: the stencil holds its outline
-    begin_rendering(cmd, view.width, view.height, {r.view(hdr), c.load(VK_ATTACHMENT_LOAD_OP_DONT_CARE), {}}, zt);
+  // Pixels without water are written by the background pass, behind this
+  // one: as the first to draw, it neither clears nor loads colour. Depth (and
+  // a mirror's view's stencil, which holds its outline) is cleared or loaded.
+  pass.render_pass({.color = {{hdr}}, .depth = graph::DepthAttachment{depth}});
+  pass.execute([this, in, view, surfaces, grid, local, below](const graph::PassResources& r, VkCommandBuffer cmd) {
+    r.begin_rendering(cmd);
     set_view_scissor(cmd, view);  // a mirror's view: its bounds
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.pipeline);
     vk::PushDescriptors d;

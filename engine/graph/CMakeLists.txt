@@ -11,6 +11,6 @@ add_library(snell_graph STATIC
   pooling.cpp
   dump_dot.cpp
   dump_json.cpp
-  attachment_use.cpp
+  render_pass.cpp
 )
 target_link_libraries(snell_graph PUBLIC Vulkan::Headers fmt::fmt nlohmann_json::nlohmann_json snell_base)

@@ -3,12 +3,14 @@
 // Indices: CompiledPass::pass is the declaration index (Graph::pass_*); image /
 // buffer indices are handle indices (ImageHandle::index, BufferHandle::index).
 #include "engine/graph/access.hpp"
+#include "engine/graph/render_pass.hpp"
 #include "engine/graph/resource_desc.hpp"
 
 #include <nlohmann/json_fwd.hpp>
 #include <vulkan/vulkan_core.h>
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -48,6 +50,7 @@ struct CompiledPass {
   std::vector<ImageBarrier> image_barriers;  // recorded before the pass
   std::vector<BufferBarrier> buffer_barriers;
   std::vector<PassAccess> accesses;
+  std::optional<CompiledRenderPass> render_pass;  // graphics passes that declared one (render_pass.hpp)
 };
 
 // Positions in CompiledGraph::passes; first == UINT32_MAX when unused.
@@ -106,19 +109,6 @@ struct CompiledGraph {
   std::vector<BufferBarrier> final_buffer_barriers;
 };
 
-// How the pass at `position` (in CompiledGraph::passes) uses an image as an
-// attachment, from the compiled lifetimes: first = no earlier pass touches it
-// and it has no contents from outside the frame (not imported, not history),
-// so the pass may clear it or not load it; last = no later pass touches it and
-// nothing outside the frame reads it (not an output, import or history), so
-// the pass need not store it. Passes derive their load and store ops from
-// this instead of writing them by hand.
-struct AttachmentUse {
-  bool first = false, last = false;
-  VkAttachmentLoadOp load(VkAttachmentLoadOp when_first) const { return first ? when_first : VK_ATTACHMENT_LOAD_OP_LOAD; }
-  VkAttachmentStoreOp store() const { return last ? VK_ATTACHMENT_STORE_OP_DONT_CARE : VK_ATTACHMENT_STORE_OP_STORE; }
-};
-AttachmentUse attachment_use(const CompiledGraph& c, uint32_t position, uint32_t image);
 
 // Deterministic text: scheduled passes, culled passes (dashed grey, "(culled)"),
 // resources, access edges, barriers.

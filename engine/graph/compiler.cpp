@@ -1,5 +1,6 @@
 // Graph::compile(): validation, dependencies, culling, ordering, lifetimes,
-// usage; then pooling (pooling.cpp) and barriers (barriers.cpp).
+// usage; then render passes (render_pass.cpp), pooling (pooling.cpp) and
+// barriers (barriers.cpp).
 #include "engine/core/error.hpp"
 #include "engine/graph/compiler_internal.hpp"
 #include "engine/graph/graph.hpp"
@@ -171,6 +172,7 @@ CompiledGraph Graph::compile() const {
     out.culled.push_back(g.passes[p].name);
     out.culled_passes.push_back(make_pass(p));
   }
+  compile_render_passes(g, an, out);
   const std::vector<uint32_t> alias_prev = assign_slots(g, out);
   compute_barriers(g, an, alias_prev, out);
   return out;

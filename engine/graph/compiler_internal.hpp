@@ -56,6 +56,10 @@ void build_dependencies(const GraphData& g, Analysis& an);
 std::vector<uint32_t> schedule(const GraphData& g, const Analysis& an, const std::vector<bool>& keep);
 // Slots for transients; returns per resource the previous occupant of its slot (kNone if first).
 std::vector<uint32_t> assign_slots(const GraphData& g, CompiledGraph& out);
+// Each scheduled pass's declared render pass, its load and store ops derived
+// from the accesses and the lifetimes in out; throws naming pass, image and
+// declaration site on an attachment the pass does not access as one.
+void compile_render_passes(const GraphData& g, const Analysis& an, CompiledGraph& out);
 // Per-pass and final barriers into out.passes / out.final_*.
 void compute_barriers(const GraphData& g, const Analysis& an, const std::vector<uint32_t>& alias_prev,
                       CompiledGraph& out);

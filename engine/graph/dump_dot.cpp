@@ -24,10 +24,24 @@ std::string range_text(const CompiledGraph& g, const PassAccess& a) {
   return fmt::format(" [mip {}+{} layer {}+{}]", r.base_mip, r.mip_count, r.base_layer, r.layer_count);
 }
 
-void pass_node(std::string& out, const CompiledPass& p, const char* pos, bool culled) {
-  out += fmt::format("  \"p{}\" [shape=box{}, label=\"{}{}\\n{}{}\"];\n", p.pass,
+// "\ncolor hdr: CLEAR/STORE -> resolve hdr_resolved" per attachment of a render pass.
+std::string attachments_text(const CompiledGraph& g, const CompiledPass& p) {
+  if (!p.render_pass) return {};
+  std::string t;
+  auto one = [&](const char* role, const CompiledAttachment& a) {
+    t += fmt::format("\\n{} {}: {}/{}", role, esc(g.images[a.image].name), load_op_string(a.load),
+                     store_op_string(a.store));
+    if (a.resolve != UINT32_MAX) t += fmt::format(" -> resolve {}", esc(g.images[a.resolve].name));
+  };
+  for (const auto& c : p.render_pass->color) one("color", c);
+  if (p.render_pass->depth) one(p.render_pass->depth->stencil ? "depth+stencil" : "depth", *p.render_pass->depth);
+  return t;
+}
+
+void pass_node(std::string& out, const CompiledGraph& g, const CompiledPass& p, const char* pos, bool culled) {
+  out += fmt::format("  \"p{}\" [shape=box{}, label=\"{}{}\\n{}{}{}\"];\n", p.pass,
                      culled ? ", style=dashed, color=grey, fontcolor=grey" : "", pos, esc(p.name),
-                     to_string(p.queue), culled ? "\\n(culled)" : "");
+                     to_string(p.queue), attachments_text(g, p), culled ? "\\n(culled)" : "");
 }
 
 void access_edges(std::string& out, const CompiledGraph& g, const CompiledPass& p, bool culled) {
@@ -76,8 +90,8 @@ std::string kind_text(bool imported, bool history, bool output, uint32_t slot) {
 
 std::string to_dot(const CompiledGraph& g) {
   std::string out = "digraph \"render_graph\" {\n  rankdir=LR;\n  node [fontname=\"monospace\", fontsize=10];\n";
-  for (size_t i = 0; i < g.passes.size(); ++i) pass_node(out, g.passes[i], fmt::format("#{} ", i).c_str(), false);
-  for (const CompiledPass& p : g.culled_passes) pass_node(out, p, "", true);
+  for (size_t i = 0; i < g.passes.size(); ++i) pass_node(out, g, g.passes[i], fmt::format("#{} ", i).c_str(), false);
+  for (const CompiledPass& p : g.culled_passes) pass_node(out, g, p, "", true);
   for (size_t i = 0; i < g.images.size(); ++i) {
     const CompiledImage& im = g.images[i];
     out += fmt::format("  \"i{}\" [shape=ellipse, label=\"{}\\n{}x{} {}{}{}{}\\n{}\"];\n", i, esc(im.name),

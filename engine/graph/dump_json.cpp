@@ -48,6 +48,29 @@ json barriers_json(const CompiledGraph& g, const std::vector<ImageBarrier>& ib, 
   return images;
 }
 
+json attachment_json(const CompiledGraph& g, const CompiledAttachment& a) {
+  json j = {{"image", a.image},
+            {"name", g.images[a.image].name},
+            {"range", range_json(a.range)},
+            {"layout", layout_string(a.layout)},
+            {"load", load_op_string(a.load)},
+            {"store", store_op_string(a.store)}};
+  if (a.stencil) j["stencil"] = true;
+  if (a.resolve != UINT32_MAX) j["resolve"] = {{"image", a.resolve}, {"name", g.images[a.resolve].name}};
+  return j;
+}
+
+json render_pass_json(const CompiledGraph& g, const CompiledRenderPass& rp) {
+  json color = json::array();
+  for (const auto& c : rp.color) color.push_back(attachment_json(g, c));
+  return {{"color", color},
+          {"depth", rp.depth ? attachment_json(g, *rp.depth) : json(nullptr)},
+          {"width", rp.width},
+          {"height", rp.height},
+          {"layers", rp.layers},
+          {"view_mask", rp.view_mask}};
+}
+
 json pass_json(const CompiledGraph& g, const CompiledPass& p) {
   json accesses = json::array();
   for (const PassAccess& a : p.accesses) {
@@ -63,8 +86,10 @@ json pass_json(const CompiledGraph& g, const CompiledPass& p) {
   }
   json buffers;
   json images = barriers_json(g, p.image_barriers, p.buffer_barriers, buffers);
-  return {{"pass", p.pass},         {"name", p.name},           {"queue", to_string(p.queue)},
-          {"accesses", accesses}, {"image_barriers", images}, {"buffer_barriers", buffers}};
+  json j = {{"pass", p.pass},         {"name", p.name},           {"queue", to_string(p.queue)},
+            {"accesses", accesses}, {"image_barriers", images}, {"buffer_barriers", buffers}};
+  if (p.render_pass) j["render_pass"] = render_pass_json(g, *p.render_pass);
+  return j;
 }
 
 json lifetime_json(const Lifetime& l) {

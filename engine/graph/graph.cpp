@@ -80,6 +80,15 @@ BufferHandle PassBuilder::read(BufferHandle h, Access a, std::source_location lo
 BufferHandle PassBuilder::write(BufferHandle h, Access a, std::source_location loc) {
   return BufferHandle{h.index, add(false, h.index, h.version, a, true, Subresource{0, 1, 0, 1}, loc)};
 }
+PassBuilder& PassBuilder::render_pass(RenderPassDecl decl, std::source_location loc) {
+  auto& p = g_->passes[pass_];
+  if (p.render_pass && p.render_pass_error.empty())
+    p.render_pass_error = fmt::format("graph: pass '{}' declares a second render pass at {} (the first at {})", p.name,
+                                      detail::where(loc), detail::where(p.render_pass_loc));
+  p.render_pass = std::move(decl);
+  p.render_pass_loc = loc;
+  return *this;
+}
 PassBuilder& PassBuilder::side_effect() {
   g_->passes[pass_].side_effect = true;
   return *this;

@@ -5,6 +5,7 @@
 #include "engine/graph/compiled_graph.hpp"
 #include "engine/graph/handles.hpp"
 #include "engine/graph/pass_resources.hpp"
+#include "engine/graph/render_pass.hpp"
 #include "engine/graph/resource_desc.hpp"
 
 #include <memory>
@@ -26,6 +27,9 @@ public:
                     std::source_location = std::source_location::current());
   BufferHandle read(BufferHandle, Access, std::source_location = std::source_location::current());
   BufferHandle write(BufferHandle, Access, std::source_location = std::source_location::current());
+  // The pass's attachments, among the images it declared attachment accesses
+  // for; load and store ops are derived at compile (render_pass.hpp). Once per pass.
+  PassBuilder& render_pass(RenderPassDecl, std::source_location = std::source_location::current());
   PassBuilder& side_effect();  // never culled
   PassBuilder& execute(ExecuteFn);
   uint32_t index() const { return pass_; }

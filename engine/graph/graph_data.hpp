@@ -2,9 +2,11 @@
 // Internal declaration records of a Graph (shared by graph.cpp and the compiler).
 #include "engine/graph/access.hpp"
 #include "engine/graph/pass_resources.hpp"
+#include "engine/graph/render_pass.hpp"
 #include "engine/graph/resource_desc.hpp"
 
 #include <cstdint>
+#include <optional>
 #include <source_location>
 #include <string>
 #include <vector>
@@ -50,6 +52,9 @@ struct PassRecord {
   bool side_effect = false;
   ExecuteFn fn;
   std::vector<uint32_t> accesses;  // indices into GraphData::accesses
+  std::optional<RenderPassDecl> render_pass;
+  std::source_location render_pass_loc;
+  std::string render_pass_error;  // declared twice: thrown by compile()
 };
 
 struct GraphData {

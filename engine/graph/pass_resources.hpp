@@ -18,9 +18,11 @@ public:
   // View of that subresource range (a cube view when the whole cube is asked for).
   virtual VkImageView view(ImageHandle, Subresource = {}) const = 0;
   virtual VkBuffer buffer(BufferHandle) const = 0;
-  // How this pass uses an image as an attachment (compiled_graph.hpp). The
-  // default, for executors without the compiled graph, is the safe one: load and store.
-  virtual AttachmentUse attachment_use(ImageHandle) const { return {}; }
+  // Begins dynamic rendering of the pass's declared render pass
+  // (PassBuilder::render_pass) with the load and store ops the compiler
+  // derived, and sets the viewport and scissor to the whole attachment. End
+  // it with vkCmdEndRendering. The no-op driver of the tests records nothing.
+  virtual void begin_rendering(VkCommandBuffer) const {}
 };
 
 using ExecuteFn = std::function<void(const PassResources&, VkCommandBuffer)>;

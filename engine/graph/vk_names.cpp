@@ -153,6 +153,24 @@ std::string format_string(VkFormat format) {
   return fmt::format("FORMAT_{}", static_cast<int64_t>(format));
 }
 
+std::string load_op_string(VkAttachmentLoadOp op) {
+  switch (op) {
+    case VK_ATTACHMENT_LOAD_OP_LOAD: return "LOAD";
+    case VK_ATTACHMENT_LOAD_OP_CLEAR: return "CLEAR";
+    case VK_ATTACHMENT_LOAD_OP_DONT_CARE: return "DONT_CARE";
+    default: return fmt::format("LOAD_OP_{}", static_cast<int64_t>(op));
+  }
+}
+
+std::string store_op_string(VkAttachmentStoreOp op) {
+  switch (op) {
+    case VK_ATTACHMENT_STORE_OP_STORE: return "STORE";
+    case VK_ATTACHMENT_STORE_OP_DONT_CARE: return "DONT_CARE";
+    case VK_ATTACHMENT_STORE_OP_NONE: return "NONE";
+    default: return fmt::format("STORE_OP_{}", static_cast<int64_t>(op));
+  }
+}
+
 VkAccessFlags2 write_access_bits(VkAccessFlags2 access) {
   constexpr VkAccessFlags2 kWrites =
       VK_ACCESS_2_SHADER_WRITE_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT |

@@ -14,6 +14,8 @@ std::string layout_string(VkImageLayout layout);
 std::string format_string(VkFormat format);
 std::string image_usage_string(VkImageUsageFlags usage);
 std::string buffer_usage_string(VkBufferUsageFlags usage);
+std::string load_op_string(VkAttachmentLoadOp op);    // "LOAD", "CLEAR", "DONT_CARE"
+std::string store_op_string(VkAttachmentStoreOp op);  // "STORE", "DONT_CARE", "NONE"
 
 // The write bits of an access mask (what a barrier needs to make available).
 VkAccessFlags2 write_access_bits(VkAccessFlags2 access);

@@ -1,4 +1,5 @@
 #include "engine/render/executor.hpp"
+#include "engine/render/begin_rendering.hpp"
 #include "engine/core/error.hpp"
 
 #include <chrono>
@@ -26,8 +27,13 @@ public:
   VkImage image(graph::ImageHandle h) const override { return e_.images_.at(h.index).image; }
   VkImageView view(graph::ImageHandle h, graph::Subresource r) const override { return e_.view(h.index, r); }
   VkBuffer buffer(graph::BufferHandle h) const override { return e_.buffers_.at(h.index); }
-  graph::AttachmentUse attachment_use(graph::ImageHandle h) const override {
-    return graph::attachment_use(*e_.compiled_, e_.recording_, h.index);
+  void begin_rendering(VkCommandBuffer cmd) const override {
+    const auto& p = e_.compiled_->passes.at(e_.recording_);
+    if (!p.render_pass)
+      fail(ErrorKind::Internal, "executor: pass '{}' begins rendering but declared no render pass "
+                                "(PassBuilder::render_pass)", p.name);
+    render::begin_rendering(cmd, *p.render_pass,
+                            [this](uint32_t image, const graph::Subresource& r) { return e_.view(image, r); });
   }
 
 private:

@@ -409,7 +409,7 @@ graph::ImageHandle ObjectsModule::add_cube_face_blended(graph::Graph& g, const p
         sphere_in_frustum(camera.view_proj, blend_centres_[i], blend_radii_[i]))
       ordered.push_back(blend_draws_[i]);
   if (ordered.empty() || !cube_face_blend_pass_) return hdr;
-  if (!depth_written) depth = passes::add_depth_clear(g, view, depth);
+  if (!depth_written) depth = passes::add_depth_clear(g, depth);
   return cube_face_blend_pass_->add(g, in, view, inputs, ordered, hdr, depth).hdr;
 }
 

@@ -308,7 +308,7 @@ FrameGraph Renderer::build_frame(double t, bool capture, const std::optional<Dis
   } else {
     display_h = g.create_image("display", g.output_relative(VK_FORMAT_R8G8B8A8_UNORM));
   }
-  tonemap_pass_->add(g, in, vin, hdr, display_h, float(scene_.render.exposure));
+  tonemap_pass_->add(g, in, hdr, display_h, float(scene_.render.exposure));
   f.compiled = g.compile();
   return f;
 }

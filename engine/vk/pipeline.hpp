@@ -59,7 +59,7 @@ struct GraphicsPipelineDesc {
   std::vector<VkVertexInputBindingDescription> vertex_bindings;
   std::vector<VkVertexInputAttributeDescription> vertex_attributes;
   bool alpha_to_coverage = false;
-  uint32_t view_mask = 0;           // multiview
+  uint32_t view_mask = 0;           // multiview: the render pass's view mask (graph::RenderPassDecl::view_mask)
   std::vector<uint32_t> specialization;  // constant_id i = specialization[i], both stages
 };
 

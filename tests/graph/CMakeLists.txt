@@ -5,7 +5,7 @@ add_executable(snell_graph_tests
   history_import_test.cpp
   errors_test.cpp
   pooling_test.cpp
-  attachment_use_test.cpp
+  render_pass_test.cpp
   cube_history_test.cpp
 )
 target_link_libraries(snell_graph_tests PRIVATE snell_graph GTest::gtest_main)
