@@ -2,8 +2,9 @@
 // env_prefilter (compute): the prefiltered specular cube for image-based
 // lighting, one pass per mip: mip m holds the environment integrated over the
 // GGX lobe of roughness m / (mips - 1) (shaders/env_prefilter.comp). Reads the
-// environment cube; writes that mip of the target cube. Run once per scene
-// (engine/render/objects_module.cpp); the result is imported into every frame.
+// environment cube; writes that mip of the target cube. Declared in a scene's
+// first frame only: the target is graph history that later frames read as it
+// was left (ObjectsModule::import).
 #include "engine/graph/graph.hpp"
 #include "engine/vk/pipeline.hpp"
 

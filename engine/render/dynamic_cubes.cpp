@@ -95,10 +95,13 @@ std::vector<graph::ImageHandle> DynamicCubes::add(graph::Graph& g, const DrawFac
       const graph::NameScope scope(g, c.name);
       cube = passes::add_cube_mip_passes(g, cube, faces, c.size, c.mips, blit_filter_);
     }
-    ++c.frames;
     out.push_back(cube);
   }
   return out;
+}
+
+void DynamicCubes::commit_frame() {
+  for (Cube& c : cubes_) ++c.frames;
 }
 
 std::vector<float> DynamicCubes::read(const vk::Context& ctx, Executor& executor, size_t slot) const {

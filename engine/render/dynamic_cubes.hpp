@@ -42,8 +42,12 @@ public:
   // cube it is.
   using DrawFace = std::function<graph::ImageHandle(const passes::ViewInputs& vin, View& view, uint32_t without)>;
   // This frame's faces of every cube, and the cubes by slot for the objects'
-  // draws (ObjectInputs::cubes). Advances each cube's frame count.
+  // draws (ObjectInputs::cubes). The same until commit_frame().
   std::vector<graph::ImageHandle> add(graph::Graph& g, const DrawFace& draw_face);
+  // The frame built last was submitted whole: each cube's update schedule
+  // moves on (a frame only built, or one pass run alone, leaves it, so the
+  // next frame neither skips faces nor reads a cube nothing has filled).
+  void commit_frame();
 
   // objects.N.motion: each cube's centre follows its object to time t.
   void move_to(double t);
@@ -68,7 +72,7 @@ private:
     scene::CubeUpdate update;
     vk::Image image;
     std::array<vk::Buffer, 6> view_uniforms;
-    uint64_t frames = 0;  // frames declared so far
+    uint64_t frames = 0;  // frames submitted so far
   };
   std::vector<Cube> cubes_;
   double far_ = 5000;

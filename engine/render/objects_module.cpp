@@ -65,25 +65,28 @@ ObjectsModule::Sphere enclosing(const ObjectsModule::Sphere& a, const ObjectsMod
 
 bool ObjectsModule::is_screen_glass(const passes::ObjectDraw& d) { return d.key.first == SNELL_MAT_GLASS; }
 
-vk::Image prefilter_environment(const vk::Context& ctx, Executor& executor, const vk::Image& environment,
-                                VkSampler sampler, uint32_t samples) {
+vk::Image make_prefiltered_cube(const vk::Context& ctx, const vk::Image& environment) {
   const uint32_t mips = ObjectsModule::kPrefilterMips;
   const uint32_t size = std::max(std::min(environment.spec().width, ObjectsModule::kPrefilterMaxSize), 1u << (mips - 1));
   vk::ImageSpec spec{passes::EnvPrefilterPass::kFormat, size, size, 6, mips, VK_SAMPLE_COUNT_1_BIT, true,
                      VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT};  // src: readbacks
-  vk::Image out(ctx, spec, "environment_prefiltered");
+  return vk::Image(ctx, spec, "environment_prefiltered");
+}
+
+vk::Image prefilter_environment(const vk::Context& ctx, Executor& executor, const vk::Image& environment,
+                                VkSampler sampler, uint32_t samples) {
+  vk::Image out = make_prefiltered_cube(ctx, environment);
   const passes::EnvPrefilterPass pass(ctx);
   graph::Graph g;
   const auto src = import_owned(g, "environment", environment, kSampledInFragment, kSampledInFragment);
   const auto dst = import_owned(g, "environment_prefiltered", out, {}, kSampledInFragment, true);
-  pass.add(g, src, sampler, dst, size, mips, samples);
+  pass.add(g, src, sampler, dst, out.spec().width, out.spec().mips, samples);
   run_once(ctx, executor, g);
   return out;
 }
 
 ObjectsModule::ObjectsModule(const vk::Context& ctx, Executor& executor, const scene::Scene& scene,
-                             const vk::Image& environment, const CubeFaces& cube, VkSampler linear_clamp,
-                             VkSampleCountFlagBits samples)
+                             const vk::Image& environment, const CubeFaces& cube, VkSampleCountFlagBits samples)
     : ctx_(ctx) {
   const std::string origin = scene.source.string();
   // Textures: slot 0 a white stand-in; then one per distinct image file
@@ -244,7 +247,8 @@ ObjectsModule::ObjectsModule(const vk::Context& ctx, Executor& executor, const s
   ibl.params = glm::vec4(float(kPrefilterMips), 1.0f, 0.0f, 0.0f);
   ibl_ = vk::Buffer(ctx, sizeof(ibl), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, vk::MemoryUse::Upload, "ibl_uniforms");
   std::memcpy(ibl_.mapped(), &ibl, sizeof(ibl));
-  prefiltered_ = prefilter_environment(ctx, executor, environment, linear_clamp);
+  prefiltered_ = make_prefiltered_cube(ctx, environment);  // filled by the first frame (import())
+  prefilter_pass_ = std::make_unique<passes::EnvPrefilterPass>(ctx);
   const std::vector<float> table = brdf_table(kBrdfTableSize);
   vk::ImageSpec lut{VK_FORMAT_R32G32_SFLOAT, kBrdfTableSize, kBrdfTableSize, 1, 1, VK_SAMPLE_COUNT_1_BIT, false,
                     VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT};
@@ -349,15 +353,23 @@ std::optional<scene::Camera> ObjectsModule::gltf_camera(const std::string& name,
   return std::nullopt;
 }
 
-passes::ObjectInputs ObjectsModule::import(graph::Graph& g) const {
+passes::ObjectInputs ObjectsModule::import(graph::Graph& g, const passes::SceneInputs& in) {
   // Once per frame: every objects pass of the frame reads the same.
   passes::ObjectInputs o;
+  const vk::ImageSpec& ps = prefiltered_.spec();
+  o.prefiltered = g.import_history("environment_prefiltered",
+                                   graph::ImageDesc{ps.format, ps.width, ps.height, 6, ps.mips, ps.samples, true},
+                                   prefiltered_ready_ ? kSampledInFragment : graph::ExternalState{}, kSampledInFragment,
+                                   prefiltered_.get());
+  prefilter_declared_ = !prefiltered_ready_;
+  if (prefilter_declared_)
+    o.prefiltered = prefilter_pass_->add(g, in.environment, in.linear_clamp, o.prefiltered, ps.width, ps.mips,
+                                         kPrefilterSamples);
   o.objects = import_owned(g, "objects", objects_, kHostWritten, {});
   o.vertices = import_owned(g, "object_vertices", vertices_, kHostWritten, {});
   o.indices = import_owned(g, "object_indices", indices_, kHostWritten, {});
   o.inner = import_owned(g, "object_inner_distances", inner_, kHostWritten, {});
   o.ibl = import_owned(g, "ibl_uniforms", ibl_, kHostWritten, {});
-  o.prefiltered = import_owned(g, "environment_prefiltered", prefiltered_, kSampledInFragment, kSampledInFragment);
   o.brdf_lut = import_owned(g, "brdf_lut", brdf_lut_, kSampledInFragment, kSampledInFragment);
   for (size_t i = 0; i < textures_.size(); ++i)
     o.textures.push_back(import_owned(g, fmt::format("object_texture{}", i), textures_[i], kSampledInFragment,

@@ -13,6 +13,7 @@
 #include "engine/scene/scene.hpp"
 #include "engine/vk/memory.hpp"
 #include "engine/gltf/gltf_model.hpp"
+#include "passes/env_prefilter_pass.hpp"
 #include "passes/glass_backdrop_pass.hpp"
 #include "passes/mirror_mask_pass.hpp"
 #include "passes/objects_pass.hpp"
@@ -33,15 +34,21 @@ public:
   static bool needed(const scene::Scene& s) { return !s.objects.empty(); }
   // cube: the environment as uploaded into `environment` (for the irradiance).
   ObjectsModule(const vk::Context& ctx, Executor& executor, const scene::Scene& scene, const vk::Image& environment,
-                const CubeFaces& cube, VkSampler linear_clamp, VkSampleCountFlagBits samples);
+                const CubeFaces& cube, VkSampleCountFlagBits samples);
   ~ObjectsModule();
 
   struct Output {
     graph::ImageHandle hdr, depth;
     passes::ObjectInputs inputs;  // the module's resources as this frame imported them
   };
-  // The module's resources imported into this frame's graph, for every objects pass of the frame.
-  passes::ObjectInputs import(graph::Graph& g) const;
+  // The module's resources imported into this frame's graph, for every
+  // objects pass of the frame. The prefiltered environment is graph history:
+  // until a frame that declared it was submitted whole (commit_frame), the
+  // frame declares env_prefilter, which fills it from in.environment; later
+  // frames read it as the first left it and schedule no filtering.
+  passes::ObjectInputs import(graph::Graph& g, const passes::SceneInputs& in);
+  // The frame built last was submitted whole: what it prefiltered is kept.
+  void commit_frame() { prefiltered_ready_ = prefiltered_ready_ || prefilter_declared_; }
   // Draws the objects that are not blended into hdr (the geometry's target)
   // and depth (cleared when there are none), front to back from `eye`,
   // reading `inputs` (import(), with the frame's dynamic cube maps); with
@@ -144,7 +151,6 @@ public:
   static constexpr uint32_t kPrefilterMaxSize = 128;
   static constexpr uint32_t kPrefilterSamples = 256;
   static constexpr uint32_t kBrdfTableSize = 32;
-  const vk::Image& prefiltered() const { return prefiltered_; }
   // The scene camera from the first camera of the glTF object named `name`, if it has one.
   std::optional<scene::Camera> gltf_camera(const std::string& name, const scene::Camera& base) const;
   // What loading the scene's glTF models reported (unsupported extensions, skipped primitives).
@@ -156,6 +162,8 @@ private:
   const vk::Context& ctx_;
   vk::Buffer vertices_, indices_, inner_, objects_, ibl_;
   vk::Image prefiltered_, brdf_lut_;
+  std::unique_ptr<passes::EnvPrefilterPass> prefilter_pass_;
+  bool prefilter_declared_ = false, prefiltered_ready_ = false;
   std::vector<vk::Image> textures_;  // [0] is a 1x1 white stand-in for unused slots
   vk::UniqueSampler trilinear_;
   std::vector<vk::UniqueSampler> texture_samplers_;  // by gltf_objects' sampler_key
@@ -201,9 +209,10 @@ private:
   std::vector<Sphere> spheres_;         // by object  // each glTF object's first camera
 };
 
-// Builds the GGX-prefiltered cube of `environment` (a cube sampled in
-// fragment shaders) through a one-off graph: kPrefilterMips mips, face size
-// min(environment's, kPrefilterMaxSize). Left sampled in fragment shaders.
+// The GGX-prefiltered cube of `environment` (a cube sampled in fragment
+// shaders): kPrefilterMips mips, face size min(environment's, kPrefilterMaxSize).
+vk::Image make_prefiltered_cube(const vk::Context& ctx, const vk::Image& environment);
+// Builds it through a one-off graph. Left sampled in fragment shaders.
 vk::Image prefilter_environment(const vk::Context& ctx, Executor& executor, const vk::Image& environment,
                                 VkSampler sampler, uint32_t samples = ObjectsModule::kPrefilterSamples);
 

@@ -38,7 +38,7 @@ Renderer::Renderer(const vk::Context& ctx, const scene::Scene& scene, VkFormat d
   linear_repeat_ = vk::make_sampler(ctx, "linear repeat", VK_FILTER_LINEAR, VK_SAMPLER_ADDRESS_MODE_REPEAT);
   const CubeFaces cube = upload_environment();
   if (ObjectsModule::needed(scene_)) {
-    objects_ = std::make_unique<ObjectsModule>(ctx, executor_, scene_, environment_, cube, linear_clamp_.get(), samples());
+    objects_ = std::make_unique<ObjectsModule>(ctx, executor_, scene_, environment_, cube, samples());
     warnings_.insert(warnings_.end(), objects_->warnings().begin(), objects_->warnings().end());
     if (const auto& name = scene_.camera.gltf_object; !name.empty()) {
       const auto cam = objects_->gltf_camera(name, scene_.camera);
@@ -214,7 +214,7 @@ FrameGraph Renderer::build_frame(double t, bool capture, const std::optional<Dis
   passes::ObjectInputs object_inputs;
   if (objects_) objects_->move_to(t);  // objects.N.motion
   if (cubes_) cubes_->move_to(t);
-  if (objects_) object_inputs = objects_->import(g);
+  if (objects_) object_inputs = objects_->import(g, in);
   std::vector<passes::SurfaceImages> surfaces;
   if (water_) surfaces = water_->add_surfaces(g, scene_.camera, t, layout);
   if (cubes_) {
@@ -313,23 +313,29 @@ FrameGraph Renderer::build_frame(double t, bool capture, const std::optional<Dis
   return f;
 }
 
+void Renderer::commit_frame() {
+  if (water_) water_->commit_frame();
+  if (objects_) objects_->commit_frame();
+  if (cubes_) cubes_->commit_frame();
+}
+
 void Renderer::record(FrameGraph& f, VkCommandBuffer cmd) {
   // Per-pass timestamps only where they are GPU times (the demo shows them there).
   executor_.record(f.graph, f.compiled, cmd, whole_frame_mode_for(ctx_) == PassTimingMode::Timestamps);
-  if (water_) water_->commit_frame();  // the caller submits what was recorded
+  commit_frame();  // the caller submits what was recorded
 }
 
 SubmittedFrame Renderer::display_frame(double t, const DisplayTarget& display, PassTimingMode timing) {
   auto frame = build_frame(t, false, display);
   auto submitted = submit_frame(ctx_, executor_, frame.graph, frame.compiled, timing);
-  if (water_) water_->commit_frame();
+  commit_frame();
   return submitted;
 }
 
 FrameCapture Renderer::capture(double t, PassTimingMode timing, std::optional<uint32_t> alone) {
   auto frame = build_frame(t, true, std::nullopt);
   auto submitted = submit_frame(ctx_, executor_, frame.graph, frame.compiled, timing, alone);
-  if (water_ && !alone) water_->commit_frame();  // one pass alone did not step the ripples
+  if (!alone) commit_frame();  // one pass alone did not run the frame
   FrameCapture out;
   out.timing = timing;
   out.passes = std::move(submitted.passes);

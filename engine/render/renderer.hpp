@@ -78,9 +78,10 @@ public:
   uint32_t dynamic_cube_size(size_t k) const;
   FrameGraph build_frame(double t, bool capture, const std::optional<DisplayTarget>& display);
   // Writes per-frame constants and records the compiled frame into cmd,
-  // which the caller then submits: what steps with time (water.ripples)
-  // counts the frame as run. A frame only built (a graph dump, a test) or
-  // run one pass alone leaves it as it was.
+  // which the caller then submits: what a frame moves on (the ripples, the
+  // dynamic cubes' update schedules, the prefiltered environment's first
+  // filtering) counts the frame as run. A frame only built (a graph dump, a
+  // test) or run one pass alone leaves them as they were.
   void record(FrameGraph& frame, VkCommandBuffer cmd);
   // Headless: build, record, submit, wait, read back. With PerPassSubmit each
   // pass is its own submission and its gpu_ms is that submission's wall clock.
@@ -106,6 +107,7 @@ private:
   CubeFaces upload_environment();  // returns the cube as uploaded (the objects' irradiance reads it)
   VkSampleCountFlagBits samples() const;  // render.msaa
   void set_ripple_sources();  // water.ripples: the moving objects force them
+  void commit_frame();        // the frame built last was submitted whole (record())
 
   const vk::Context& ctx_;
   scene::Scene scene_;

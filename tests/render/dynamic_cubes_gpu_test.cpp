@@ -179,7 +179,11 @@ TEST_F(DynamicCubesGpuTest, FacesAreScheduledByTheUpdatePolicyOnly) {
   }
   {  // once: the first frame renders the six faces, later frames none, and the ball still reads the cube
     render::Renderer r(ctx(), two_balls({"objects.0.cube_map.update=\"once\""}));
-    EXPECT_EQ(count_prefix(pass_names(r), "cube_a/") > 0, true);
+    const auto first = pass_names(r);
+    EXPECT_GT(count_prefix(first, "cube_a/"), 6u * 2u);  // the sky and the copy in each face, and more
+    // Only built, that frame filled nothing: the next renders the faces again.
+    EXPECT_EQ(pass_names(r), first);
+    r.capture(0.0);
     for (int frame = 1; frame < 3; ++frame) {
       const auto f = r.build_frame(0.0, true, std::nullopt);
       std::vector<std::string> names;
@@ -191,9 +195,13 @@ TEST_F(DynamicCubesGpuTest, FacesAreScheduledByTheUpdatePolicyOnly) {
   {  // two faces a frame, in turn
     render::Renderer r(ctx(), two_balls({"objects.0.cube_map.update=\"faces-per-frame:2\""}));
     EXPECT_EQ(count_prefix(pass_names(r), "cube_a/") > 0, true);
+    r.capture(0.0);
     const char* expected[3][2] = {{"px", "nx"}, {"py", "ny"}, {"pz", "nz"}};
     for (int frame = 1; frame <= 3; ++frame) {
       const auto names = pass_names(r);
+      // The schedule moves on only when a frame is submitted whole.
+      EXPECT_EQ(pass_names(r), names) << frame;
+      r.capture(0.0);
       size_t copies = 0;
       for (const auto& n : names) copies += n.size() > 5 && n.substr(n.size() - 5) == "/copy";
       EXPECT_EQ(copies, 2u) << frame;

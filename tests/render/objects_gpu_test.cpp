@@ -154,12 +154,22 @@ TEST_F(ObjectsGpuTest, ASceneWithoutObjectsSchedulesTodaysPasses) {
             (std::vector<std::string>{"water_waves", "water_waves_copy", "water_grid", "water_surface", "background",
                                       "capture"}));
   // The surface images first: every view of the frame (the dynamic cube maps' faces too) draws the same.
+  // The first frame with objects also filters the environment for them, once.
+  const std::vector<std::string> prefilter{"env_prefilter_mip0", "env_prefilter_mip1", "env_prefilter_mip2",
+                                           "env_prefilter_mip3", "env_prefilter_mip4"};
+  auto first = [&](std::vector<std::string> later) {
+    later.insert(later.begin(), prefilter.begin(), prefilter.end());
+    return later;
+  };
+  const std::vector<std::string> with_water{"water_waves", "water_waves_copy", "objects_opaque", "water_grid",
+                                            "water_reflection", "water_surface", "background", "capture"};
   render::Renderer with(ctx(), default_scene(64, 36, {"objects.0.position=[0,1,0]"}));
-  EXPECT_EQ(pass_names(with.capture(0.0)),
-            (std::vector<std::string>{"water_waves", "water_waves_copy", "objects_opaque", "water_grid",
-                                      "water_reflection", "water_surface", "background", "capture"}));
+  EXPECT_EQ(pass_names(with.capture(0.0)), first(with_water));
+  EXPECT_EQ(pass_names(with.capture(0.0)), with_water);
+  const std::vector<std::string> dry_passes{"objects_opaque", "background", "capture"};
   render::Renderer dry(ctx(), default_scene(64, 36, {"objects.0.position=[0,1,0]", "water.model=none"}));
-  EXPECT_EQ(pass_names(dry.capture(0.0)), (std::vector<std::string>{"objects_opaque", "background", "capture"}));
+  EXPECT_EQ(pass_names(dry.capture(0.0)), first(dry_passes));
+  EXPECT_EQ(pass_names(dry.capture(0.0)), dry_passes);
 }
 
 } // namespace

@@ -10,12 +10,15 @@
 #include "engine/render/external_states.hpp"
 #include "engine/render/graph_import.hpp"
 #include "engine/render/objects_module.hpp"
+#include "engine/render/renderer.hpp"
+#include "engine/scene/scene.hpp"
 #include "engine/render/upload.hpp"
 #include "tests/support/vulkan_fixture.hpp"
 
 #include <glm/geometric.hpp>
 #include <glm/gtc/packing.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <numbers>
@@ -106,6 +109,40 @@ TEST_F(PrefilterGpuTest, EachMipIsTheGgxLobeIntegralOfItsRoughness) {
         }
   }
   std::printf("  worst relative difference %.2e\n", worst);
+}
+
+size_t prefilter_passes(render::Renderer& r) {
+  const auto f = r.build_frame(0.0, true, std::nullopt);
+  return size_t(std::count_if(f.compiled.passes.begin(), f.compiled.passes.end(),
+                              [](const auto& p) { return p.name.rfind("env_prefilter_mip", 0) == 0; }));
+}
+
+// In the renderer the prefiltered cube is graph history: the frames until
+// one is submitted whole filter it (one pass per mip), later frames read it
+// as that frame left it, and the image stays what it was.
+TEST_F(PrefilterGpuTest, TheRendererFiltersOnceAndReadsTheResultAsHistory) {
+  const scene::Scene s = scene::load_scene_text(R"({
+    "camera": { "position": [0, 1, -4], "target": [0, 1, 0], "fov_y_deg": 40 },
+    "environment": { "type": "sky", "sun_direction": [0.3, 0.5, -0.8], "turbidity": 3 },
+    "water": { "model": "none" },
+    "render": { "width": 96, "height": 64 },
+    "objects": [ { "name": "ball", "shape": "sphere", "radius": 1, "position": [0, 1, 0],
+                   "material": { "type": "metal", "metal": "gold", "roughness": 0.5 } } ]
+  })", "rough_gold.json");
+  render::Renderer r(ctx(), s);
+  EXPECT_EQ(prefilter_passes(r), render::ObjectsModule::kPrefilterMips);
+  EXPECT_EQ(prefilter_passes(r), render::ObjectsModule::kPrefilterMips) << "a frame only built filtered nothing";
+  const auto first = r.capture(0.0).radiance;
+  EXPECT_EQ(prefilter_passes(r), 0u);
+  const auto second = r.capture(0.0).radiance;
+  ASSERT_EQ(first.data.size(), second.data.size());
+  size_t differ = 0;
+  for (size_t i = 0; i < first.data.size(); ++i) differ += first.data[i] != second.data[i];
+  EXPECT_EQ(differ, 0u) << "the second frame reads the cube the first filtered";
+  // The gold reflects the filtered sky (the goldens check how): the frame is not black.
+  double sum = 0;
+  for (size_t i = 0; i < first.data.size(); ++i) sum += first.data[i];
+  EXPECT_GT(sum, 0.0);
 }
 
 } // namespace
