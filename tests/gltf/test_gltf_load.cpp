@@ -1,5 +1,7 @@
-// The loader on small files written here: the node hierarchy's transforms,
-// flat normals when none are given, strips expanded, the material
+// The loader on small files written here: the node hierarchy's transforms
+// (TRS and column-major matrices), flat normals when none are given,
+// tangents generated from the texture coordinates, COLOR_0 in its three
+// encodings, strips expanded, the material
 // extensions no sample model has (volume, dispersion, emissive strength),
 // and each kind of bad reference refused with a message naming the file and
 // the object.
@@ -9,7 +11,9 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <array>
 #include <cstring>
+#include <initializer_list>
 #include <string>
 #include <tuple>
 
@@ -231,6 +235,130 @@ TEST(GltfLoad, AMirroringNodeKeepsFrontFacesCounterClockwise) {
     const glm::vec3 winding = glm::cross(b - a, c - a);
     for (const auto& v : mesh.vertices) EXPECT_GT(glm::dot(winding, v.normal), 0.0f) << "scale " << scale;
   }
+}
+
+// A triangle (0,0,0), (1,0,0), (0,1,0) with +Z normals, texture coordinates
+// `uv` (three pairs) and any further attribute accessors appended by the caller.
+json lit_triangle_doc(const std::array<float, 6>& uv) {
+  std::vector<uint8_t> bytes(36 + 36 + 24);
+  const float p[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0}, n[9] = {0, 0, 1, 0, 0, 1, 0, 0, 1};
+  std::memcpy(bytes.data(), p, 36);
+  std::memcpy(bytes.data() + 36, n, 36);
+  std::memcpy(bytes.data() + 72, uv.data(), 24);
+  return json::parse(R"({
+    "asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}],
+    "nodes": [{"mesh": 0}],
+    "meshes": [{"primitives": [{"attributes": {"POSITION": 0, "NORMAL": 1, "TEXCOORD_0": 2}}]}],
+    "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3", "min": [0, 0, 0], "max": [1, 1, 0]},
+                  {"bufferView": 1, "componentType": 5126, "count": 3, "type": "VEC3"},
+                  {"bufferView": 2, "componentType": 5126, "count": 3, "type": "VEC2"}],
+    "bufferViews": [{"buffer": 0, "byteLength": 36}, {"buffer": 0, "byteOffset": 36, "byteLength": 36},
+                    {"buffer": 0, "byteOffset": 72, "byteLength": 24}],
+    "buffers": [{"byteLength": 96, "uri": "data:application/octet-stream;base64,)" + base64(bytes) + R"("}]
+  })");
+}
+
+// Appends `bytes` as buffer 1 with one buffer view and an accessor of it;
+// returns the accessor's index.
+int add_accessor(json& d, const std::vector<uint8_t>& bytes, int component_type, const char* type, bool normalized) {
+  const int buffer = int(d["buffers"].size()), view = int(d["bufferViews"].size()), acc = int(d["accessors"].size());
+  d["buffers"].push_back({{"byteLength", bytes.size()}, {"uri", "data:application/octet-stream;base64," + base64(bytes)}});
+  d["bufferViews"].push_back({{"buffer", buffer}, {"byteLength", bytes.size()}});
+  json a = {{"bufferView", view}, {"componentType", component_type}, {"count", 3}, {"type", type}};
+  if (normalized) a["normalized"] = true;
+  d["accessors"].push_back(a);
+  return acc;
+}
+template <class T>
+std::vector<uint8_t> bytes_of(std::initializer_list<T> v) {
+  std::vector<uint8_t> out(v.size() * sizeof(T));
+  std::memcpy(out.data(), std::data(v), out.size());
+  return out;
+}
+
+// glTF 2.0, 5.25 (node.matrix): a 4x4 column-major local transform. Here a
+// quarter turn about +Z (x -> y, y -> -x) then a shift of 5 along +Y, under a
+// parent shifted 10 along +X; the expected corners are worked by hand.
+TEST(GltfLoad, AMatrixNodeIsColumnMajorAndComposesWithItsParent) {
+  json d = triangle_doc();
+  d["nodes"][1].erase("scale");
+  d["nodes"][1]["matrix"] = {0, 1, 0, 0, -1, 0, 0, 0, 0, 0, 1, 0, 0, 5, 0, 1};
+  const Model m = load(d);
+  const auto& v = m.primitives.at(0).mesh.vertices;
+  ASSERT_EQ(v.size(), 3u);
+  auto near = [](glm::vec3 a, glm::vec3 b) { return glm::length(a - b) < 1e-5f; };
+  EXPECT_PRED2(near, v[0].position, glm::vec3(10, 5, 0));  // (0,0,0)
+  EXPECT_PRED2(near, v[1].position, glm::vec3(10, 6, 0));  // (1,0,0) -> (0,1,0) + (0,5,0) + (10,0,0)
+  EXPECT_PRED2(near, v[2].position, glm::vec3(9, 5, 0));   // (0,1,0) -> (-1,0,0) + ...
+  for (const auto& x : v) EXPECT_NEAR(x.normal.z, 1.0f, 1e-6);  // still counter-clockwise about +Z
+
+  json bad = triangle_doc();
+  bad["nodes"][1]["matrix"] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0};  // 15 numbers
+  EXPECT_NE(error_of(bad).find("t.gltf"), std::string::npos) << error_of(bad);
+  EXPECT_NE(error_of(bad).find("matrix"), std::string::npos) << error_of(bad);
+}
+
+// Without TANGENT the loader derives it from the texture coordinates (glTF
+// 2.0, 3.7.2.1: MikkTSpace-style, w the bitangent sign; v grows down the
+// image, so cross(N, T) * w points toward decreasing v). Worked by hand for
+// this triangle: dP/du = +X and dP/dv = +Y give T = (1, 0, 0, -1); mirroring
+// u gives T = (-1, 0, 0, +1).
+TEST(GltfLoad, TangentsAreGeneratedFromTheTextureCoordinatesWhenAbsent) {
+  struct Case {
+    std::array<float, 6> uv;
+    glm::vec4 tangent;
+  };
+  for (const Case& c : {Case{{0, 0, 1, 0, 0, 1}, {1, 0, 0, -1}}, Case{{1, 0, 0, 0, 1, 1}, {-1, 0, 0, 1}},
+                        Case{{0, 1, 1, 1, 0, 0}, {1, 0, 0, 1}}}) {
+    const Model m = load(lit_triangle_doc(c.uv));
+    for (const auto& v : m.primitives.at(0).mesh.vertices) {
+      EXPECT_NEAR(glm::length(glm::vec3(v.tangent) - glm::vec3(c.tangent)), 0.0f, 1e-5f)
+          << "uv " << c.uv[2] << "," << c.uv[3] << ": " << v.tangent.x << " " << v.tangent.y << " " << v.tangent.z;
+      EXPECT_EQ(v.tangent.w, c.tangent.w) << "uv " << c.uv[2] << "," << c.uv[3];
+    }
+  }
+  // A TANGENT the file gives is kept; a zero one is replaced by the derived tangent.
+  for (const bool zero : {false, true}) {
+    json d = lit_triangle_doc({0, 0, 1, 0, 0, 1});
+    const float t = zero ? 0.0f : 1.0f;
+    const int acc = add_accessor(d, bytes_of<float>({0, t, 0, 1, 0, t, 0, 1, 0, t, 0, 1}), 5126, "VEC4", false);
+    d["meshes"][0]["primitives"][0]["attributes"]["TANGENT"] = acc;
+    const glm::vec4 want = zero ? glm::vec4(1, 0, 0, -1) : glm::vec4(0, 1, 0, 1);
+    const Model m = load(d);
+    for (const auto& v : m.primitives.at(0).mesh.vertices)
+      EXPECT_NEAR(glm::length(v.tangent - want), 0.0f, 1e-5f) << (zero ? "zero TANGENT" : "given TANGENT");
+  }
+}
+
+// glTF 2.0, 3.7.2.1: COLOR_0 is VEC3 or VEC4 of float, or of normalized
+// unsigned byte or short (x / 255, x / 65535); VEC3 has alpha 1.
+TEST(GltfLoad, VertexColoursInEveryEncoding) {
+  struct Case {
+    const char* name;
+    std::vector<uint8_t> bytes;
+    int component_type;
+    const char* type;
+    glm::vec4 want0;
+  };
+  const std::vector<Case> cases = {
+      {"float VEC3", bytes_of<float>({0.25f, 0.5f, 1, 0, 0, 0, 0, 0, 0}), 5126, "VEC3", {0.25f, 0.5f, 1, 1}},
+      {"float VEC4", bytes_of<float>({0.25f, 0.5f, 1, 0.75f, 0, 0, 0, 0, 0, 0, 0, 0}), 5126, "VEC4", {0.25f, 0.5f, 1, 0.75f}},
+      {"ubyte VEC4", bytes_of<uint8_t>({51, 102, 255, 0, 0, 0, 0, 0, 0, 0, 0, 0}), 5121, "VEC4", {0.2f, 0.4f, 1, 0}},
+      {"ushort VEC3", bytes_of<uint16_t>({65535, 13107, 0, 0, 0, 0, 0, 0, 0, 0}), 5123, "VEC3", {1, 0.2f, 0, 1}},
+  };
+  for (const Case& c : cases) {
+    json d = triangle_doc();
+    auto bytes = c.bytes;
+    bytes.resize(std::max<size_t>(bytes.size(), 4));
+    const int acc = add_accessor(d, bytes, c.component_type, c.type, c.component_type != 5126);
+    d["meshes"][0]["primitives"][0]["attributes"]["COLOR_0"] = acc;
+    const Model m = load(d);
+    // Flat normals: one vertex per corner, in index order, so vertex 0 is corner 0.
+    const glm::vec4 got = m.primitives.at(0).mesh.vertices.at(0).color;
+    EXPECT_NEAR(glm::length(got - c.want0), 0.0f, 1e-6f) << c.name << ": " << got.x << " " << got.y << " " << got.z << " " << got.w;
+  }
+  // Without COLOR_0 the colour is white.
+  EXPECT_EQ(load(triangle_doc()).primitives.at(0).mesh.vertices.at(0).color, glm::vec4(1.0f));
 }
 
 } // namespace
