@@ -25,6 +25,21 @@ if(TARGET snell-demo)
               --size 160x90 --press CCCCC)
     set_tests_properties(demo_cube_maps_toggles_under_xvfb PROPERTIES ENVIRONMENT XDG_RUNTIME_DIR=/tmp TIMEOUT 120
       PASS_REGULAR_EXPRESSION "refraction single, cube maps faces-per-frame:2 \\| 7 frame")
+    # The objects issue's scenes (exit 0, validation-clean: expect.sh checks
+    # the code too). Metals: F, M (1 -> 4) and P. glTF models: F, P, G.
+    # Transparency: M cannot drop to one sample, because its foliage is
+    # drawn by alpha-to-coverage; the demo says so and stays on 4.
+    function(demo_scene_test scene keys regex)
+      add_test(NAME demo_${scene}_toggles_under_xvfb
+        COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/expect.sh 0 "${regex}" --
+                ${XVFB_RUN} -a $<TARGET_FILE:snell-demo> ${CMAKE_SOURCE_DIR}/scenes/${scene}.json --frames 5 --validate
+                --size 160x90 --press ${keys})
+      set_tests_properties(demo_${scene}_toggles_under_xvfb PROPERTIES
+        ENVIRONMENT "XDG_RUNTIME_DIR=/tmp;EXPECT_TIMEOUT=110" TIMEOUT 120)
+    endfunction()
+    demo_scene_test(metals FMP "fresnel exact, msaa 4, reflections sphere, refraction single [|] 5 frame")
+    demo_scene_test(gltf-models FPG "fresnel exact, msaa 1, reflections sphere, refraction double [|] 5 frame")
+    demo_scene_test(transparency MFP "cannot switch to render.msaa 1: .*alpha_to_coverage needs render.msaa = 4")
   else()
     message(STATUS "tests/demo: xvfb-run not found, demo_runs_under_xvfb not registered")
   endif()
