@@ -216,8 +216,8 @@ ObjectsPass::Output ObjectsPass::add(graph::Graph& g, const SceneInputs& in, con
   return {resolved ? *resolved : hdr, depth};
 }
 
-ObjectsPass::Output ObjectsPass::add_offscreen(graph::Graph& g, const std::string& name, float clear_alpha,
-                                               const SceneInputs& in, const ViewInputs& view, const ObjectInputs& o,
+ObjectsPass::Output ObjectsPass::add_offscreen(graph::Graph& g, const std::string& name, const SceneInputs& in,
+                                               const ViewInputs& view, const ObjectInputs& o,
                                                const std::vector<ObjectDraw>& draws) const {
   if (stage_ != Stage::Opaque) fail(ErrorKind::Internal, "{}: drawn by a blend-stage objects pass", name);
   auto target = g.create_image(name, {BackgroundPass::kHdrFormat, view.width, view.height});
@@ -226,7 +226,7 @@ ObjectsPass::Output ObjectsPass::add_offscreen(graph::Graph& g, const std::strin
   read_objects(pass, in, view, o);
   target = pass.write(target, Access::ColorAttachmentWrite);
   depth = pass.write(depth, Access::DepthStencilWrite);
-  pass.render_pass({.color = {{target, graph::Load::Clear, {{0.0f, 0.0f, 0.0f, clear_alpha}}}},
+  pass.render_pass({.color = {{target, graph::Load::Clear, {{0.0f, 0.0f, 0.0f, 0.0f}}}},
                     .depth = graph::DepthAttachment{depth, graph::Load::Clear}});
   pass.execute([this, in, view, o, draws](const graph::PassResources& r, VkCommandBuffer cmd) {
     r.begin_rendering(cmd);

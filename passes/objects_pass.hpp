@@ -134,10 +134,10 @@ public:
   // water_reflection, water_refraction or glass_back (`name`; an
   // Opaque-stage pass with single-sample pipelines): the draws seen from
   // `view` into a target of the view's size named `name` (the HDR format),
-  // cleared first to (0, 0, 0, clear_alpha), with a depth of its own
-  // (`name`_depth). Returns the target and the depth (stored when a later
-  // pass tests against it: the blended objects in the water's reflection).
-  Output add_offscreen(graph::Graph& g, const std::string& name, float clear_alpha, const SceneInputs& in,
+  // cleared first to transparent, with a depth of its own (`name`_depth).
+  // Returns the target and the depth (stored when a later pass tests
+  // against it: the blended objects in the water's views).
+  Output add_offscreen(graph::Graph& g, const std::string& name, const SceneInputs& in,
                        const ViewInputs& view, const ObjectInputs& objects, const std::vector<ObjectDraw>& draws) const;
 
   // mirror_view (`name`; an Opaque-stage pass built masked): the draws seen

@@ -361,5 +361,19 @@ void main() {
   else if (kAlpha == SNELL_ALPHA_ADDITIVE) radiance = vec4(color * alpha, 0.0);   // adds, covers nothing
   else if (kAlpha == SNELL_ALPHA_COVERAGE) radiance = vec4(color, alpha);         // alpha -> sample mask
   else radiance = vec4(color, 1.0);
-  if (kOutput == SNELL_OUTPUT_DISTANCE) radiance.a = length(view.camera_pos.xyz - world_pos) + max(frame.water.x - world_pos.y, 0.0);
+  if (kOutput == SNELL_OUTPUT_UNDER_WATER) {
+    // water_refraction: the light as it reaches the surface. It crossed the
+    // water from the plane down to here along the camera's ray and, as the
+    // sun's and sky's light, its depth on the way down: it keeps
+    // T = exp(-absorption d), and the water body's own light fills the rest
+    // of what it covers (refr = obj T + body (1 - T), the seed's refr).
+    // Premultiplied with the coverage in alpha, so a blended layer composites
+    // over what is behind it as in air.
+    const vec3 cam = view.camera_pos.xyz;
+    const float len = length(cam - world_pos);
+    const float in_air = cam.y > world_pos.y ? clamp((cam.y - frame.water.x) / (cam.y - world_pos.y), 0.0, 1.0) : 0.0;
+    const float d = len * (1.0 - in_air) + max(frame.water.x - world_pos.y, 0.0);
+    const vec3 t = exp(-frame.water_absorption.rgb * d);
+    radiance = vec4(t * radiance.rgb + radiance.a * (1.0 - t) * frame.water_color.rgb, radiance.a);
+  }
 }

@@ -6,7 +6,9 @@
 //   pixel's light attenuated by Beer-Lambert over the water it crossed, down
 //   to the object and up to the surface, T = exp(-absorption d), with the
 //   water body's light scattered up over the rest: refr = obj T + body (1 - T);
-//   the water body alone where no object is below.
+//   the water body alone where no object is below. The objects' pass applies
+//   T and stores the result premultiplied with the coverage in alpha, so
+//   blended objects under the water go over it as in air.
 // - local: the objects' planar reflection (the water_reflection pass), stored
 //   premultiplied (rgb = local.rgb * local.a); env + sun elsewhere.
 // Both lookups are at this pixel, shifted by the surface slope.
@@ -41,14 +43,13 @@ layout(binding = 6) uniform sampler2D local_reflection;
 // The refraction of the objects under the water (a scene with objects below it and water.refraction.enabled).
 layout(constant_id = 9) const bool kRefraction = false;
 layout(constant_id = 10) const float kRefractionRipple = 0.03;
-layout(binding = 7) uniform sampler2D refraction_tex;  // rgb radiance, a: distance from the camera (m)
+layout(binding = 7) uniform sampler2D refraction_tex;  // premultiplied light at the surface, a: coverage
 // Foam where the surface folds (water.foam): the Jacobian of the displacement,
 // summed over the cascades as 1 + sum (J_i - 1), below frame.foam.y.
 layout(constant_id = 11) const bool kFoam = false;
 const float kFoamRamp = 0.1;  // from no foam at the threshold to full foam this far below it
 // environment.fog_density (the camera's pass): as object.frag's kFog.
 layout(constant_id = 12) const bool kFog = false;
-const float kNothingBelow = 0.5e6;                      // water_views.hpp kNothing / 2
 
 vec3 reflected_environment(vec3 dir) {
   if (kEnvParam == 0) return environment_radiance(env_cube, dir);
@@ -118,11 +119,10 @@ void main() {
   }
   if (kRefraction) {
     vec2 uv = gl_FragCoord.xy * view.viewport.zw - kRefractionRipple * n.xz;
-    vec4 below = textureLod(refraction_tex, uv, 0.0);
-    // Seen from above only; past kNothingBelow (no object, or its filtered edge) the water body.
-    float d = max(below.a - length(view.camera_pos.xyz - world_pos), 0.0);
-    vec3 t = (below.a < kNothingBelow ? local_weight : 0.0) * exp(-frame.water_absorption.rgb * d);
-    refr = below.rgb * t + refr * (1.0 - t);
+    // Seen from above only: the objects' light at the surface, absorbed and
+    // with the water body's between (premultiplied), over the water body.
+    vec4 below = textureLod(refraction_tex, uv, 0.0) * local_weight;
+    refr = below.rgb + (1.0 - below.a) * refr;
   }
   vec3 result = (1.0 - w) * refr + w * reflected;
   if (kFoam) {

@@ -156,7 +156,9 @@ ObjectsModule::ObjectsModule(const vk::Context& ctx, Executor& executor, const s
     for (int c = 0; c < 8; ++c) {  // the bounds' corners in the world, wherever it moves
       const glm::vec3 corner(c & 1 ? hi.x : lo.x, c & 2 ? hi.y : lo.y, c & 4 ? hi.z : lo.z);
       const double y = (part.gpu.model * glm::vec4(corner, 1.0f)).y;
-      if (blended_part) highest_blend_y_ = std::max(highest_blend_y_, y + moves_up);
+      if (blended_part)
+        highest_blend_y_ = std::max(highest_blend_y_, y + moves_up),
+        lowest_blend_y_ = std::min(lowest_blend_y_, y + moves_down);
       else lowest_y_ = std::min(lowest_y_, y + moves_down), highest_y_ = std::max(highest_y_, y + moves_up);
     }
     spheres_[owner] = enclosing(spheres_[owner], Sphere{centre, radius});
@@ -331,17 +333,21 @@ ObjectsModule::ObjectsModule(const vk::Context& ctx, Executor& executor, const s
                                                                   passes::ObjectsPass::Options{});
   const auto& w = scene.water;
   const bool wanted[2] = {w.enabled && w.reflection_enabled && std::max(highest_y_, highest_blend_y_) > w.height_m,
-                          w.enabled && w.refraction_enabled && lowest_y_ < w.height_m};
-  if (wanted[0] && !blend_draws_.empty())  // the blended objects in the reflection
-    reflection_blend_pass_ = std::make_unique<passes::ObjectsPass>(ctx, Stage::Blend, fresnel, param,
-                                                                   VK_SAMPLE_COUNT_1_BIT, keys_of(blend_draws_),
-                                                                   passes::ObjectsPass::Options{});
+                          w.enabled && w.refraction_enabled && std::min(lowest_y_, lowest_blend_y_) < w.height_m};
+  // The blended objects in each view (the refraction's absorbed on their way up).
+  for (int k = 0; k < 2; ++k)
+    if (wanted[k] && !blend_draws_.empty())
+      water_view_blend_passes_[k] = std::make_unique<passes::ObjectsPass>(
+          ctx, Stage::Blend, fresnel, param, VK_SAMPLE_COUNT_1_BIT, keys_of(blend_draws_),
+          passes::ObjectsPass::Options{.output = uint32_t(WaterViewKind(k) == WaterViewKind::Refraction
+                                                              ? SNELL_OUTPUT_UNDER_WATER
+                                                              : SNELL_OUTPUT_RADIANCE)});
   for (int k = 0; k < 2; ++k)
     if (wanted[k])
       water_view_passes_[k] = std::make_unique<passes::ObjectsPass>(
           ctx, Stage::Opaque, fresnel, param, VK_SAMPLE_COUNT_1_BIT, keys_of(water_view_draws_),
           passes::ObjectsPass::Options{.output = uint32_t(WaterViewKind(k) == WaterViewKind::Refraction
-                                                              ? SNELL_OUTPUT_DISTANCE
+                                                              ? SNELL_OUTPUT_UNDER_WATER
                                                               : SNELL_OUTPUT_RADIANCE)});
 }
 
@@ -389,7 +395,7 @@ ObjectsModule::Output ObjectsModule::add_opaque(graph::Graph& g, const passes::S
   for (auto it = order.rbegin(); it != order.rend(); ++it)
     if (!screen_glass_pass_ || !is_screen_glass(opaque_draws_[*it])) ordered.push_back(opaque_draws_[*it]);
   if (glass_back_pass_)  // techniques.refraction double: the glass's back faces first
-    inputs.glass_back = glass_back_pass_->add_offscreen(g, "glass_back", 0.0f, in, view, inputs, glass_draws_).hdr;
+    inputs.glass_back = glass_back_pass_->add_offscreen(g, "glass_back", in, view, inputs, glass_draws_).hdr;
   const auto out = opaque_pass_->add(g, in, view, inputs, ordered, hdr, depth);
   return {out.hdr, out.depth, std::move(inputs)};
 }
@@ -439,16 +445,17 @@ graph::ImageHandle ObjectsModule::add_water_view(WaterViewKind kind, graph::Grap
     const auto order = objects::back_to_front(opaque_centres_, eye);
     for (auto it = order.rbegin(); it != order.rend(); ++it) ordered.push_back(water_view_draws_[*it]);
   }
-  const auto out = pass->add_offscreen(g, reflection ? "water_reflection" : "water_refraction",
-                                       reflection ? 0.0f : WaterView::kNothing, in, view, inputs, ordered);
-  // The blended objects over the reflection, back to front along the
-  // mirrored view: premultiplied, so its alpha stays the coverage (local.a).
-  if (!reflection || !draw || !reflection_blend_pass_) return out.hdr;
+  const char* name = reflection ? "water_reflection" : "water_refraction";
+  const auto out = pass->add_offscreen(g, name, in, view, inputs, ordered);
+  // The blended objects over it, back to front along the view: premultiplied,
+  // so its alpha stays the coverage (local.a, and the refraction's).
+  const auto& blend_pass = water_view_blend_passes_[int(kind)];
+  if (!draw || !blend_pass) return out.hdr;
   std::vector<passes::ObjectDraw> blended;
   for (const size_t i : objects::back_to_front_by_depth(blend_centres_, eye, camera.forward))
     blended.push_back(blend_draws_[i]);
-  const graph::NameScope scope(g, "water_reflection");
-  return reflection_blend_pass_->add(g, in, view, inputs, blended, out.hdr, out.depth).hdr;
+  const graph::NameScope scope(g, name);
+  return blend_pass->add(g, in, view, inputs, blended, out.hdr, out.depth).hdr;
 }
 
 graph::ImageHandle ObjectsModule::add_blended(graph::Graph& g, const passes::SceneInputs& in,

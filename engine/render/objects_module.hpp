@@ -138,8 +138,8 @@ public:
   // water_reflection / water_refraction: the objects that are not blended,
   // seen from `view` (single-sample; alpha-to-coverage drawn as a mask) front
   // to back from its `camera`, into a target of the view's size, which it
-  // returns; in the reflection the blended ones then go over them, back to
-  // front by view depth (water_reflection/objects_blend).
+  // returns; the blended ones then go over them, back to front by view depth
+  // (water_reflection/objects_blend, water_refraction/objects_blend).
   // With draw = false the target is only cleared (the view has nothing in
   // front of its near plane).
   graph::ImageHandle add_water_view(WaterViewKind kind, graph::Graph& g, const passes::SceneInputs& in,
@@ -191,13 +191,14 @@ private:
   std::unique_ptr<passes::ObjectsPass> mirror_blend_pass_;  // the blended objects in the mirrors' views
   // The water's views, by WaterViewKind, each only when draws() says so.
   std::unique_ptr<passes::ObjectsPass> water_view_passes_[2];
-  std::unique_ptr<passes::ObjectsPass> reflection_blend_pass_;  // the blended objects in water_reflection
+  std::unique_ptr<passes::ObjectsPass> water_view_blend_passes_[2];  // the blended objects in them (<view>/objects_blend)
   std::unique_ptr<passes::ObjectsPass> cube_face_pass_;  // objects.N.cube_map: the other objects in its faces
   std::unique_ptr<passes::ObjectsPass> cube_face_blend_pass_;  // and the blended ones over them
   std::vector<passes::ObjectDraw> water_view_draws_;  // opaque_draws_ with coverage drawn as a mask
   // World-space vertical extent of the objects that are not blended (empty: +inf, -inf).
   double lowest_y_ = std::numeric_limits<double>::infinity(), highest_y_ = -std::numeric_limits<double>::infinity();
   double highest_blend_y_ = -std::numeric_limits<double>::infinity();  // of the blended ones (the reflection shows them)
+  double lowest_blend_y_ = std::numeric_limits<double>::infinity();     // (and the refraction)
   std::vector<std::string> warnings_;
   std::vector<std::pair<scene::Object, gltf::Camera>> cameras_;
   // objects.N.motion (objects_motion.cpp): the parts as built, and whose they are.

@@ -10,17 +10,18 @@
 //     (1 - F) refr + F (local.rgb local.a + (1 - local.a) (env + sun)),
 //   stored premultiplied (rgb = local.rgb local.a).
 // - water_refraction: the objects below the plane seen from the camera, its
-//   near plane on the water so that nothing above leaks in; alpha holds each
-//   pixel's distance from the camera plus its depth under the plane
-//   (kNothing where there is no object), from which the water shader takes
-//   the length of water the light crossed, down from the surface to the
-//   object and up to the eye, for Beer-Lambert absorption. The composite's
-//   refr.
+//   near plane on the water so that nothing above leaks in; each pixel's
+//   light as it reaches the surface: absorbed by Beer-Lambert over the water
+//   it crossed (down from the surface to the object along the camera's ray,
+//   plus its depth, the light's way down), with the water body's own light
+//   over the rest of what it covers (SNELL_OUTPUT_UNDER_WATER). Cleared to
+//   transparent and stored premultiplied, coverage in alpha: the composite's
+//   refr = below.rgb + (1 - below.a) body.
 // The water samples both at its own pixel, shifted by the surface slope
 // (water.reflection.ripple, water.refraction.ripple). Blended objects are
-// drawn over the reflection, back to front (premultiplied: its alpha stays
-// the coverage), and are not in the refraction, whose alpha is a distance;
-// alpha-to-coverage objects are drawn as a mask (one sample).
+// drawn over each, back to front (premultiplied: the alpha stays the
+// coverage; <view>/objects_blend); alpha-to-coverage objects are drawn as a
+// mask (one sample).
 #include "engine/render/view.hpp"
 #include "engine/scene/scene.hpp"
 #include "engine/vk/memory.hpp"
@@ -34,7 +35,6 @@ enum class WaterViewKind { Reflection, Refraction };
 
 class WaterView {
 public:
-  static constexpr float kNothing = 1e6f;  // water_refraction's alpha where no object is (m)
   WaterView(const vk::Context& ctx, const scene::Scene& scene, WaterViewKind kind);
 
   // This view of `main` (the camera's view), at the resolution's fraction of

@@ -34,7 +34,7 @@ namespace snell::gpu {
 
 // What an objects pass writes (its fragment shader's kOutput).
 #define SNELL_OUTPUT_RADIANCE 0    // the shaded colour
-#define SNELL_OUTPUT_DISTANCE 1    // colour, alpha the distance (water_refraction)
+#define SNELL_OUTPUT_UNDER_WATER 1  // the light reaching the water surface, premultiplied, coverage in alpha (water_refraction)
 #define SNELL_OUTPUT_BACK_FACES 2  // outward normal and distance of back faces (glass_back)
 #define SNELL_GLASS_BACK_BINDING 15
 #define SNELL_MIRROR_VIEW_BINDING 17  // a planar mirror's view (mirror_view: premultiplied, alpha the coverage)

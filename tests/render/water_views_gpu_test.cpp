@@ -328,6 +328,75 @@ TEST_F(WaterViewsGpuTest, TheRefractionIsAbsorbedOnItsWayThroughTheWater) {
   std::printf("  %d pixels over the sphere, worst error %.2e of L\n", tested, worst);
 }
 
+// A half-transparent horizontal pane under flat water, the water body
+// behind it: each water pixel over it minus the same pixel without it equals
+// (1 - F) a T (R - body), with a the pane's alpha, R its radiance where the
+// pixel's ray meets it (the split-sum quadrature, as above) and T from the
+// water along the ray plus the pane's depth, all in double from the pixel's
+// ray. The pane draws after the objects' refraction (blended, back to front).
+TEST_F(WaterViewsGpuTest, TheRefractionShowsTheBlendedObjectsAbsorbedOnTheirWayUp) {
+  ConstantEnv env("water_refraction_pane", kL);
+  const glm::dvec3 eye(0, 1.5, -5), target(0, -0.5, 0), up(0, 1, 0);
+  const double fov = 40, pane_y = -0.8, alpha = 0.5;
+  const glm::dvec3 absorption(0.5, 0.2, 0.05), base(0.8, 0.7, 0.6);
+  const std::vector<std::string> common = {"environment.type=exr", "environment.path=" + env.path(), "water.waves=[]",
+                                           "water.refraction.resolution=1", "water.absorption=[0.5,0.2,0.05]",
+                                           "camera.position=[0,1.5,-5]", "camera.target=[0,-0.5,0]",
+                                           "camera.fov_y_deg=40"};
+  const auto without = render::Renderer(ctx(), default_scene(kW, kH, common)).capture(0.0).radiance;
+  const scene::Scene s = default_scene(
+      kW, kH, joined(common, {"objects.0.shape=plane", "objects.0.size=[3, 3]", "objects.0.position=[0, -0.8, 0]",
+                              "objects.0.material.type=transparent", "objects.0.material.alpha=0.5",
+                              "objects.0.material.alpha_mode=blend", "objects.0.material.base_color=[0.8,0.7,0.6]",
+                              "objects.0.material.roughness=1"}));
+  render::Renderer r(ctx(), s);
+  const auto frame = r.capture(0.0);
+  const auto names = passes_of(frame);
+  ASSERT_NE(std::find(names.begin(), names.end(), "water_refraction/objects_blend"), names.end());
+  ASSERT_EQ(std::find(names.begin(), names.end(), "water_reflection"), names.end());  // nothing above the water
+  const gpu::ObjectGpu o = objects::object_gpu(s.objects[0]);
+  const double f0_water = std::pow((1.0 - 1.333) / (1.0 + 1.333), 2.0);
+  // The water along the pixel's ray and the pane (|x|, |z| < 1.5 at y = pane_y) behind it.
+  auto below = [&](int x, int y) -> std::optional<std::pair<double, double>> {
+    const glm::dvec3 d = pixel_ray(eye, target, up, fov, kW, kH, x, y);
+    if (d.y >= 0) return std::nullopt;
+    const double tw = -eye.y / d.y, tp = (pane_y - eye.y) / d.y;
+    const glm::dvec3 p = eye + d * tp;
+    if (std::abs(p.x) >= 1.5 || std::abs(p.z) >= 1.5) return std::nullopt;
+    return std::pair(tw, tp);
+  };
+  int tested = 0;
+  double worst = 0;
+  for (int y = 1; y + 1 < kH; ++y)
+    for (int x = 1; x + 1 < kW; ++x) {
+      const auto h = below(x, y);
+      if (!h) continue;
+      bool edge = false;
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) edge |= !below(x + dx, y + dy);
+      if (edge) continue;
+      const glm::dvec3 d = pixel_ray(eye, target, up, fov, kW, kH, x, y);
+      const double f = optics::fresnel_schlick(-d.y, f0_water);
+      const double nv = -d.y;  // the pane faces +Y
+      const glm::dvec2 ab = ggx_lobe_albedo(nv, o.f0.w, 600, 300);
+      for (int c = 0; c < 3; ++c) {
+        const double rad = kL[c] * (o.f0[c] * ab.x + ab.y + base[c] * (1.0 - optics::fresnel_schlick(nv, o.f0[c])));
+        const double body = (without.at(x, y, c) - f * kL[c]) / (1.0 - f);
+        const double t = std::exp(-absorption[c] * (h->second - h->first - pane_y));
+        const double want = (1.0 - f) * alpha * t * (rad - body);
+        const double got = frame.radiance.at(x, y, c) - without.at(x, y, c);
+        const double e = std::abs(got - want) / kL[c];
+        worst = std::max(worst, e);
+        // 1.5e-3 of L: measured 5.3e-4; leaving out the water body's light
+        // between the surface and the pane (a (1 - T) body) gives 2.9e-3.
+        EXPECT_LT(e, 1.5e-3) << "pixel " << x << "," << y << " channel " << c << ": " << got << " vs " << want;
+      }
+      ++tested;
+    }
+  EXPECT_GT(tested, 150);
+  std::printf("  %d pixels over the pane, worst error %.2e of L\n", tested, worst);
+}
+
 TEST_F(WaterViewsGpuTest, AnObjectAboveTheWaterNeverShowsInTheRefraction) {
   ConstantEnv env("water_refraction_above", kL);
   // Waves and the largest ripple move the lookup by many pixels; a sphere
