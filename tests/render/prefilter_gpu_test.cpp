@@ -11,8 +11,9 @@
 #include "engine/render/graph_import.hpp"
 #include "engine/render/objects_module.hpp"
 #include "engine/render/renderer.hpp"
-#include "engine/scene/scene.hpp"
 #include "engine/render/upload.hpp"
+#include "engine/scene/scene.hpp"
+#include "tests/render/image_readback.hpp"
 #include "tests/support/vulkan_fixture.hpp"
 
 #include <glm/geometric.hpp>
@@ -74,23 +75,8 @@ TEST_F(PrefilterGpuTest, EachMipIsTheGgxLobeIntegralOfItsRoughness) {
   for (uint32_t m = 0; m < ps.mips; ++m) {
     const uint32_t size = ps.width >> m;
     const double roughness = double(m) / (ps.mips - 1);
-    vk::Buffer rb(ctx(), VkDeviceSize(size) * size * 6 * 8, VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::MemoryUse::Readback,
-                  "prefilter readback");
-    graph::Graph g;
-    const auto img = render::import_owned(g, "prefiltered", pre, render::kSampledInFragment, render::kSampledInFragment);
-    const auto buf = render::import_owned(g, "readback", rb, {}, render::kHostRead, true);
-    auto pass = g.add_pass("readback", graph::QueueType::Transfer);
-    pass.read(img, graph::Access::TransferSrc, {m, 1, 0, graph::kAll});
-    pass.write(buf, graph::Access::TransferDst);
-    pass.execute([img, buf, size, m](const graph::PassResources& r, VkCommandBuffer cmd) {
-      VkBufferImageCopy region{};
-      region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, m, 0, 6};
-      region.imageExtent = {size, size, 1};
-      vkCmdCopyImageToBuffer(cmd, r.image(img), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, r.buffer(buf), 1, &region);
-    });
-    render::run_once(ctx(), executor, g);
-    rb.invalidate();
-    const auto* half = static_cast<const uint16_t*>(rb.mapped());
+    const std::vector<uint8_t> texels = read_mip(ctx(), executor, pre, m, 8);  // RGBA16F
+    const auto* half = reinterpret_cast<const uint16_t*>(texels.data());
     // A spread of texels on every face (all of them on the small mips).
     const uint32_t step = std::max(1u, size / 4);
     for (uint32_t f = 0; f < 6; ++f)

@@ -10,9 +10,12 @@
 #include "engine/vk/pipeline.hpp"
 #include "shaders/fullscreen.vert.spv.h"
 #include "shaders/two_targets.frag.spv.h"
+#include "tests/render/image_readback.hpp"
 #include "tests/support/vulkan_fixture.hpp"
 
+#include <array>
 #include <cstring>
+#include <functional>
 #include <vector>
 
 namespace snell::test {
@@ -34,26 +37,9 @@ vk::Pipeline two_targets(const vk::Context& ctx, uint32_t view_mask) {
 
 // Every texel of mip `mip` (all its layers), as floats.
 std::vector<float> read_back(const vk::Context& ctx, render::Executor& executor, const vk::Image& image, uint32_t mip) {
-  const auto& s = image.spec();
-  const uint32_t size = s.width >> mip;
-  vk::Buffer rb(ctx, VkDeviceSize(size) * size * s.layers * 16, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                vk::MemoryUse::Readback, "readback");
-  graph::Graph g;
-  const auto img = render::import_owned(g, "image", image, render::kSampledInFragment, render::kSampledInFragment);
-  const auto buf = render::import_owned(g, "readback", rb, {}, render::kHostRead, true);
-  auto pass = g.add_pass("readback", graph::QueueType::Transfer);
-  pass.read(img, graph::Access::TransferSrc, {mip, 1, 0, graph::kAll});
-  pass.write(buf, graph::Access::TransferDst);
-  pass.execute([img, buf, size, mip, layers = s.layers](const graph::PassResources& r, VkCommandBuffer cmd) {
-    VkBufferImageCopy region{};
-    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, mip, 0, layers};
-    region.imageExtent = {size, size, 1};
-    vkCmdCopyImageToBuffer(cmd, r.image(img), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, r.buffer(buf), 1, &region);
-  });
-  render::run_once(ctx, executor, g);
-  rb.invalidate();
-  std::vector<float> out(size_t(size) * size * s.layers * 4);
-  std::memcpy(out.data(), rb.mapped(), out.size() * sizeof(float));
+  const std::vector<uint8_t> bytes = read_mip(ctx, executor, image, mip, 16);
+  std::vector<float> out(bytes.size() / sizeof(float));
+  std::memcpy(out.data(), bytes.data(), bytes.size());
   return out;
 }
 

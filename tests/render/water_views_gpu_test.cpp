@@ -58,6 +58,26 @@ std::vector<std::string> joined(std::vector<std::string> a, const std::vector<st
   return a;
 }
 
+// Calls at(x, y, hit) for each pixel whose 3x3 neighbourhood all hit
+// (`hit(x, y)`: an optional, the pixel's water and object distances along
+// its ray), so no filtered outline is measured; returns how many.
+template <class Hit, class At>
+int for_each_inner_pixel(const Hit& hit, const At& at) {
+  int n = 0;
+  for (int y = 1; y + 1 < kH; ++y)
+    for (int x = 1; x + 1 < kW; ++x) {
+      const auto h = hit(x, y);
+      if (!h) continue;
+      bool edge = false;
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) edge |= !hit(x + dx, y + dy);
+      if (edge) continue;
+      at(x, y, *h);
+      ++n;
+    }
+  return n;
+}
+
 class WaterViewsGpuTest : public VulkanTest {};
 
 TEST_F(WaterViewsGpuTest, TheCompositeIsTheSeedsFormula) {
@@ -295,35 +315,26 @@ TEST_F(WaterViewsGpuTest, TheRefractionIsAbsorbedOnItsWayThroughTheWater) {
     if (!ts || *ts <= tw) return std::nullopt;
     return std::pair(tw, *ts);
   };
-  int tested = 0;
   double worst = 0;
-  for (int y = 1; y + 1 < kH; ++y)
-    for (int x = 1; x + 1 < kW; ++x) {
-      const auto h = below(x, y);
-      if (!h) continue;
-      bool edge = false;
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx) edge |= !below(x + dx, y + dy);
-      if (edge) continue;
-      const glm::dvec3 d = pixel_ray(eye, target, up, fov, kW, kH, x, y);
-      const double f = optics::fresnel_schlick(-d.y, f0_water);
-      const glm::dvec3 p = eye + d * h->second, n = glm::normalize(p - centre);
-      const double nv = glm::dot(n, -d);
-      const glm::dvec2 ab = ggx_lobe_albedo(nv, o.f0.w, 600, 300);
-      for (int c = 0; c < 3; ++c) {
-        const double rad = kL[c] * (o.f0[c] * ab.x + ab.y + s.objects[0].material.base_color[c] *
-                                                              (1.0 - optics::fresnel_schlick(nv, o.f0[c])));
-        const double body = (without.at(x, y, c) - f * kL[c]) / (1.0 - f);
-        const double t = std::exp(-absorption[c] * (h->second - h->first - p.y));  // p.y < 0: its depth
-        const double want = (1.0 - f) * t * (rad - body);
-        const double got = frame.radiance.at(x, y, c) - without.at(x, y, c);
-        const double e = std::abs(got - want) / kL[c];
-        worst = std::max(worst, e);
-        EXPECT_LT(e, 0.015) << "pixel " << x << "," << y << " d " << h->second - h->first << " channel " << c
-                            << ": " << got << " vs " << want;
-      }
-      ++tested;
+  const int tested = for_each_inner_pixel(below, [&](int x, int y, const std::pair<double, double>& h) {
+    const glm::dvec3 d = pixel_ray(eye, target, up, fov, kW, kH, x, y);
+    const double f = optics::fresnel_schlick(-d.y, f0_water);
+    const glm::dvec3 p = eye + d * h.second, n = glm::normalize(p - centre);
+    const double nv = glm::dot(n, -d);
+    const glm::dvec2 ab = ggx_lobe_albedo(nv, o.f0.w, 600, 300);
+    for (int c = 0; c < 3; ++c) {
+      const double rad = kL[c] * (o.f0[c] * ab.x + ab.y + s.objects[0].material.base_color[c] *
+                                                            (1.0 - optics::fresnel_schlick(nv, o.f0[c])));
+      const double body = (without.at(x, y, c) - f * kL[c]) / (1.0 - f);
+      const double t = std::exp(-absorption[c] * (h.second - h.first - p.y));  // p.y < 0: its depth
+      const double want = (1.0 - f) * t * (rad - body);
+      const double got = frame.radiance.at(x, y, c) - without.at(x, y, c);
+      const double e = std::abs(got - want) / kL[c];
+      worst = std::max(worst, e);
+      EXPECT_LT(e, 0.015) << "pixel " << x << "," << y << " d " << h.second - h.first << " channel " << c
+                          << ": " << got << " vs " << want;
     }
+  });
   EXPECT_GT(tested, 150);
   std::printf("  %d pixels over the sphere, worst error %.2e of L\n", tested, worst);
 }
@@ -365,34 +376,25 @@ TEST_F(WaterViewsGpuTest, TheRefractionShowsTheBlendedObjectsAbsorbedOnTheirWayU
     if (std::abs(p.x) >= 1.5 || std::abs(p.z) >= 1.5) return std::nullopt;
     return std::pair(tw, tp);
   };
-  int tested = 0;
   double worst = 0;
-  for (int y = 1; y + 1 < kH; ++y)
-    for (int x = 1; x + 1 < kW; ++x) {
-      const auto h = below(x, y);
-      if (!h) continue;
-      bool edge = false;
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx) edge |= !below(x + dx, y + dy);
-      if (edge) continue;
-      const glm::dvec3 d = pixel_ray(eye, target, up, fov, kW, kH, x, y);
-      const double f = optics::fresnel_schlick(-d.y, f0_water);
-      const double nv = -d.y;  // the pane faces +Y
-      const glm::dvec2 ab = ggx_lobe_albedo(nv, o.f0.w, 600, 300);
-      for (int c = 0; c < 3; ++c) {
-        const double rad = kL[c] * (o.f0[c] * ab.x + ab.y + base[c] * (1.0 - optics::fresnel_schlick(nv, o.f0[c])));
-        const double body = (without.at(x, y, c) - f * kL[c]) / (1.0 - f);
-        const double t = std::exp(-absorption[c] * (h->second - h->first - pane_y));
-        const double want = (1.0 - f) * alpha * t * (rad - body);
-        const double got = frame.radiance.at(x, y, c) - without.at(x, y, c);
-        const double e = std::abs(got - want) / kL[c];
-        worst = std::max(worst, e);
-        // 1.5e-3 of L: measured 5.3e-4; leaving out the water body's light
-        // between the surface and the pane (a (1 - T) body) gives 2.9e-3.
-        EXPECT_LT(e, 1.5e-3) << "pixel " << x << "," << y << " channel " << c << ": " << got << " vs " << want;
-      }
-      ++tested;
+  const int tested = for_each_inner_pixel(below, [&](int x, int y, const std::pair<double, double>& h) {
+    const glm::dvec3 d = pixel_ray(eye, target, up, fov, kW, kH, x, y);
+    const double f = optics::fresnel_schlick(-d.y, f0_water);
+    const double nv = -d.y;  // the pane faces +Y
+    const glm::dvec2 ab = ggx_lobe_albedo(nv, o.f0.w, 600, 300);
+    for (int c = 0; c < 3; ++c) {
+      const double rad = kL[c] * (o.f0[c] * ab.x + ab.y + base[c] * (1.0 - optics::fresnel_schlick(nv, o.f0[c])));
+      const double body = (without.at(x, y, c) - f * kL[c]) / (1.0 - f);
+      const double t = std::exp(-absorption[c] * (h.second - h.first - pane_y));
+      const double want = (1.0 - f) * alpha * t * (rad - body);
+      const double got = frame.radiance.at(x, y, c) - without.at(x, y, c);
+      const double e = std::abs(got - want) / kL[c];
+      worst = std::max(worst, e);
+      // 1.5e-3 of L: measured 5.3e-4; leaving out the water body's light
+      // between the surface and the pane (a (1 - T) body) gives 2.9e-3.
+      EXPECT_LT(e, 1.5e-3) << "pixel " << x << "," << y << " channel " << c << ": " << got << " vs " << want;
     }
+  });
   EXPECT_GT(tested, 150);
   std::printf("  %d pixels over the pane, worst error %.2e of L\n", tested, worst);
 }
