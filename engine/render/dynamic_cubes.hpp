@@ -45,7 +45,7 @@ public:
   // draws (ObjectInputs::cubes). The same until commit_frame().
   std::vector<graph::ImageHandle> add(graph::Graph& g, const DrawFace& draw_face);
   // The frame built last was submitted whole: each cube's update schedule
-  // moves on (a frame only built, or one pass run alone, leaves it, so the
+  // moves on (a frame only built, or one timing a pass alone, leaves it, so the
   // next frame neither skips faces nor reads a cube nothing has filled).
   void commit_frame();
 

@@ -335,7 +335,7 @@ SubmittedFrame Renderer::display_frame(double t, const DisplayTarget& display, P
 FrameCapture Renderer::capture(double t, PassTimingMode timing, std::optional<uint32_t> alone) {
   auto frame = build_frame(t, true, std::nullopt);
   auto submitted = submit_frame(ctx_, executor_, frame.graph, frame.compiled, timing, alone);
-  if (!alone) commit_frame();  // one pass alone did not run the frame
+  if (!alone) commit_frame();  // timed alone: the same frame is run again to compare
   FrameCapture out;
   out.timing = timing;
   out.passes = std::move(submitted.passes);

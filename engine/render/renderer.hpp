@@ -81,7 +81,8 @@ public:
   // which the caller then submits: what a frame moves on (the ripples, the
   // dynamic cubes' update schedules, the prefiltered environment's first
   // filtering) counts the frame as run. A frame only built (a graph dump, a
-  // test) or run one pass alone leaves them as they were.
+  // test) leaves them as they were, and so does a capture with one pass timed
+  // alone: it runs the frame as the one it is compared with, which then runs again.
   void record(FrameGraph& frame, VkCommandBuffer cmd);
   // Headless: build, record, submit, wait, read back. With PerPassSubmit each
   // pass is its own submission and its gpu_ms is that submission's wall clock.
