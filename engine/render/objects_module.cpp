@@ -334,9 +334,11 @@ ObjectsModule::ObjectsModule(const vk::Context& ctx, Executor& executor, const s
   const auto& w = scene.water;
   const bool wanted[2] = {w.enabled && w.reflection_enabled && std::max(highest_y_, highest_blend_y_) > w.height_m,
                           w.enabled && w.refraction_enabled && std::min(lowest_y_, lowest_blend_y_) < w.height_m};
-  // The blended objects in each view (the refraction's absorbed on their way up).
+  // The blended objects in each view that one of them reaches into (the
+  // refraction's absorbed on their way up).
+  const bool blended_in[2] = {highest_blend_y_ > w.height_m, lowest_blend_y_ < w.height_m};
   for (int k = 0; k < 2; ++k)
-    if (wanted[k] && !blend_draws_.empty())
+    if (wanted[k] && blended_in[k] && !blend_draws_.empty())
       water_view_blend_passes_[k] = std::make_unique<passes::ObjectsPass>(
           ctx, Stage::Blend, fresnel, param, VK_SAMPLE_COUNT_1_BIT, keys_of(blend_draws_),
           passes::ObjectsPass::Options{.output = uint32_t(WaterViewKind(k) == WaterViewKind::Refraction

@@ -37,6 +37,8 @@
 #include "tests/render/render_test_util.hpp"
 #include "tests/support/vulkan_fixture.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <optional>
@@ -447,6 +449,19 @@ TEST_F(WaterViewsGpuTest, EachViewIsScheduledOnlyWhenAnObjectIsOnItsSide) {
   EXPECT_EQ(scheduled({"objects.0.position=[0,0,10]", "water.model=none"}), P(false, false));
   // Nothing when the camera looks away from the water (no grid, no surface, no views).
   EXPECT_EQ(scheduled({"objects.0.position=[0,0,10]", "camera.target=[0,50,1]"}), P(false, false));
+  // The blended objects' pass in a view only when one of them reaches into it:
+  // a pane above the water is in the reflection, not the refraction, and below it the other way.
+  auto blended_in = [&](const char* y) {
+    render::Renderer r(ctx(), default_scene(48, 27, {"objects.0.position=[0,0,10]", "objects.1.shape=plane",
+                                                     "objects.1.size=[1, 1]", fmt::format("objects.1.position=[1,{},10]", y),
+                                                     "objects.1.material.type=transparent", "objects.1.material.alpha=0.5",
+                                                     "objects.1.material.alpha_mode=blend"}));
+    const auto names = passes_of(r.capture(0.0));
+    auto has = [&](const char* n) { return std::find(names.begin(), names.end(), n) != names.end(); };
+    return std::pair(has("water_reflection/objects_blend"), has("water_refraction/objects_blend"));
+  };
+  EXPECT_EQ(blended_in("1"), P(true, false));
+  EXPECT_EQ(blended_in("-1"), P(false, true));
 }
 
 } // namespace
