@@ -4,7 +4,6 @@
 // (graph::RenderPassDecl), which derives the load and store ops.
 #include <vulkan/vulkan.h>
 
-#include <optional>
 
 #include "engine/graph/graph.hpp"
 #include "passes/scene_inputs.hpp"

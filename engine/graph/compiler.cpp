@@ -172,7 +172,7 @@ CompiledGraph Graph::compile() const {
     out.culled.push_back(g.passes[p].name);
     out.culled_passes.push_back(make_pass(p));
   }
-  compile_render_passes(g, an, out);
+  compile_render_passes(g, out);
   const std::vector<uint32_t> alias_prev = assign_slots(g, out);
   compute_barriers(g, an, alias_prev, out);
   return out;

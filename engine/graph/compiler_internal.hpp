@@ -59,7 +59,7 @@ std::vector<uint32_t> assign_slots(const GraphData& g, CompiledGraph& out);
 // Each scheduled pass's declared render pass, its load and store ops derived
 // from the accesses and the lifetimes in out; throws naming pass, image and
 // declaration site on an attachment the pass does not access as one.
-void compile_render_passes(const GraphData& g, const Analysis& an, CompiledGraph& out);
+void compile_render_passes(const GraphData& g, CompiledGraph& out);
 // Per-pass and final barriers into out.passes / out.final_*.
 void compute_barriers(const GraphData& g, const Analysis& an, const std::vector<uint32_t>& alias_prev,
                       CompiledGraph& out);

@@ -108,7 +108,7 @@ struct Context {
 
 } // namespace
 
-void compile_render_passes(const GraphData& g, const Analysis&, CompiledGraph& out) {
+void compile_render_passes(const GraphData& g, CompiledGraph& out) {
   for (uint32_t pos = 0; pos < out.passes.size(); ++pos) {
     CompiledPass& cp = out.passes[pos];
     const PassRecord& pr = g.passes[cp.pass];
