@@ -36,6 +36,11 @@ void read_objects(graph::PassBuilder& pass, const SceneInputs& in, const ViewInp
 
 } // namespace
 
+std::optional<graph::ImageHandle> ObjectsPass::mirror_distance(const ObjectInputs& o, const ObjectDraw& dr) const {
+  if (!mirrors_ || dr.mirror < 0 || size_t(dr.mirror) >= o.mirror_distances.size()) return std::nullopt;
+  return o.mirror_distances[size_t(dr.mirror)];
+}
+
 void set_object_vertex_input(vk::GraphicsPipelineDesc& d) {
   using V = objects::Vertex;
   d.vertex_bindings = {{0, sizeof(V), VK_VERTEX_INPUT_RATE_VERTEX}};
@@ -78,7 +83,8 @@ ObjectsPass::ObjectsPass(const vk::Context& ctx, Stage stage, const FresnelChoic
                   {SNELL_EMISSIVE_BINDING, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, fs},
                   {SNELL_GLASS_BACK_BINDING, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, fs},
                   {SNELL_BACKDROP_BINDING, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, fs},
-                  {SNELL_MIRROR_VIEW_BINDING, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, fs}};
+                  {SNELL_MIRROR_VIEW_BINDING, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, fs},
+                  {SNELL_MIRROR_DISTANCE_BINDING, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, fs}};
     // Vertex input, not pulling: the fixed-function fetch is the fast path
     // on GPUs, every mesh (analytic or glTF, repacked after its accessors
     // are checked) has this one layout, and on lavapipe the fetch compiles
@@ -132,6 +138,7 @@ void ObjectsPass::push(const graph::PassResources& r, VkCommandBuffer cmd, const
       .sampled(SNELL_BACKDROP_BINDING, r.view(backdrop_ && o.backdrop ? *o.backdrop : o.textures.at(0)), in.linear_clamp)
       .sampled(SNELL_MIRROR_VIEW_BINDING,
                r.view(mirrors_ && dr.mirror >= 0 ? o.mirrors.at(size_t(dr.mirror)) : o.textures.at(0)), in.linear_clamp)
+      .sampled(SNELL_MIRROR_DISTANCE_BINDING, r.view(mirror_distance(o, dr).value_or(o.textures.at(0))), in.linear_clamp)
       .push(ctx_, cmd, pipelines_.front().second);  // one layout for every pipeline
 }
 
@@ -185,8 +192,11 @@ ObjectsPass::Output ObjectsPass::add(graph::Graph& g, const SceneInputs& in, con
   if (double_ && o.glass_back) pass.read(*o.glass_back, Access::SampledFragment);
   if (cubes_)
     for (const auto& c : o.cubes) pass.read(c, Access::SampledFragment);
-  if (mirrors_)
+  if (mirrors_) {
     for (const auto& m : o.mirrors) pass.read(m, Access::SampledFragment);
+    for (const auto& m : o.mirror_distances)
+      if (m) pass.read(*m, Access::SampledFragment);
+  }
   if (glass) pass.read(*o.backdrop, Access::SampledFragment);
   std::optional<graph::ImageHandle> resolved;
   if (glass) {  // over the frame: loads both

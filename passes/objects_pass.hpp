@@ -61,7 +61,10 @@ struct ObjectInputs {
   std::vector<graph::ImageHandle> cubes;
   // The planar mirrors' views this frame (mirror_view: premultiplied, alpha
   // the coverage), by ObjectDraw::mirror; empty in the passes that draw them.
+  // A rough mirror's is its blurred chain, with its distance chain beside it
+  // (passes/mirror_blur_pass.hpp); a sharp mirror has none.
   std::vector<graph::ImageHandle> mirrors;
+  std::vector<std::optional<graph::ImageHandle>> mirror_distances;
 };
 
 // The objects' one vertex layout (objects::Vertex) as vertex input binding 0.
@@ -152,6 +155,8 @@ public:
 private:
   void draw(const graph::PassResources& r, VkCommandBuffer cmd, const SceneInputs& in, const ViewInputs& view,
             const ObjectInputs& o, const std::vector<ObjectDraw>& draws) const;
+  // A draw's rough mirror's distance chain (ObjectInputs::mirror_distances), if it has one and this pass reads it.
+  std::optional<graph::ImageHandle> mirror_distance(const ObjectInputs& o, const ObjectDraw& dr) const;
   void push(const graph::PassResources& r, VkCommandBuffer cmd, const SceneInputs& in, const ViewInputs& view,
             const ObjectInputs& o, const ObjectDraw& d) const;
   const vk::Context& ctx_;

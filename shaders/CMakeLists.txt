@@ -12,7 +12,7 @@ snell_add_shaders(TARGET snell_shaders SOURCES
   fft_rows_1f.comp fft_cols_1f.comp
   env_prefilter.comp
   object.vert object_inner.vert object.frag
-  glass_backdrop.frag stencil_mark.frag
+  glass_backdrop.frag stencil_mark.frag mirror_blur_base.frag
   optics_probe.comp material_probe.comp
   ripples_rest.comp ripples_rhs.comp ripples_rows.comp ripples_cols.comp ripples_surface.comp)
 add_library(snell_shader_headers INTERFACE)

@@ -66,6 +66,11 @@ layout(binding = SNELL_BACKDROP_BINDING) uniform sampler2D backdrop;
 // environment behind them. Only the camera's passes.
 layout(constant_id = 11) const bool kPlanarMirrors = false;
 layout(binding = SNELL_MIRROR_VIEW_BINDING) uniform sampler2D mirror_view;
+// A rough one's view is a mip chain blurred from it, with the distances it
+// shows beside it (passes/mirror_blur_pass.hpp): rg = (w d, w) box-filtered,
+// so rg / g at a level is the mean distance beyond the mirror of what was
+// drawn in that texel (g = 0: only the environment).
+layout(binding = SNELL_MIRROR_DISTANCE_BINDING) uniform sampler2D mirror_distance;
 // environment.fog_density (the camera's passes): what is drawn at distance d
 // keeps T = exp(-density d) of its light and gains (1 - T) of the fog's
 // (FrameUniforms::sky_fog); additive light is only attenuated.
@@ -102,6 +107,46 @@ bool own_cube(ObjectGpu o) { return kDynamicCubes && o.kind.y == 1; }
 // pick the 1x1 level there (RMSE against the tracer 0.030, clamped 0.013).
 float own_cube_lod(samplerCube c, vec3 d) {
   return min(textureQueryLod(c, d).x, max(float(textureQueryLevels(c)) - 6.0, 0.0));
+}
+
+// A rough planar mirror (alpha = roughness^2): its view blurred over the
+// GGX lobe's footprint. The lobe spreads the mirrored ray by about
+// kLobeSpread alpha radians, so what lies d beyond the mirror is blurred over
+// kLobeSpread alpha d / (eye + d) of the mirrored view's field (eye: the
+// camera's distance to the mirror), and the view is looked up at the level
+// whose texels span that (pixel: the radians one pixel spans here). d is the
+// distance the view drew at this pixel, or where it drew nothing (the
+// environment), the mean distance of what it drew within the widest
+// footprint such a lobe can have, refined once. So what touches the mirror
+// stays sharp and what is far from it blurs (contact hardening). The lookup
+// follows the lobe's dominant direction (Lagarde and de Rousiers, "Moving
+// Frostbite to PBR", 2014, eq. 55: towards the normal as the roughness
+// grows): the point d along it, seen through the mirror. kLobeSpread is
+// calibrated against a quadrature of the GGX lobe
+// (tests/render/rough_mirror_gpu_test.cpp).
+const float kLobeSpread = 2.0;
+float rough_mirror_level(float alpha, float eye, float d, float pixel) {
+  return log2(max(kLobeSpread * alpha * d / ((eye + d) * pixel), 1.0));
+}
+vec4 rough_mirror_view(float alpha, float pixel, vec3 n, vec3 r) {
+  const vec2 uv = gl_FragCoord.xy * view.viewport.zw;
+  const float eye = length(view.camera_pos.xyz - world_pos);
+  const vec2 here = texelFetch(mirror_distance, ivec2(gl_FragCoord.xy), 0).rg;
+  float d = here.g > 0.5 ? here.r / here.g : 0.0;
+  if (here.g <= 0.5) {
+    float level = log2(max(kLobeSpread * alpha / pixel, 1.0));
+    for (int i = 0; i < 2; ++i) {
+      const vec2 wd = textureLod(mirror_distance, uv, level).rg;
+      if (wd.g <= 1e-4) break;  // nothing drawn in the footprint: nothing to blur
+      d = wd.r / wd.g;
+      level = rough_mirror_level(alpha, eye, d, pixel);
+    }
+  }
+  const float s = 1.0 - alpha;
+  const vec3 dominant = normalize(mix(n, r, s * (sqrt(s) + alpha)));
+  const vec4 clip = view.view_proj * vec4(world_pos + d * reflect(dominant, n), 1.0);  // unfolded through the mirror
+  const vec2 at = clip.w > 0.0 ? clip.xy / clip.w * 0.5 + 0.5 : uv;
+  return textureLod(mirror_view, at, rough_mirror_level(alpha, eye, d, pixel));
 }
 
 // Glass: this pixel's roughness (set in main); 0 = sharp.
@@ -262,6 +307,8 @@ void main() {
     return;
   }
   const vec3 v = normalize(view.camera_pos.xyz - world_pos);
+  // The radians a pixel spans here (a rough planar mirror's blur; derivatives outside any branch).
+  const float pixel_angle = kPlanarMirrors && kKind == SNELL_MAT_MIRROR ? max(length(dFdx(v)), length(dFdy(v))) : 0.0;
   vec3 n = normalize(world_normal);
   const bool back = dot(n, v) < 0.0;  // a plane seen from below: its other side
   if (back) n = -n;
@@ -312,7 +359,8 @@ void main() {
     f = schlick3(nv, f0_here);
 
   vec3 color;
-  // A rough mirror is a metal of reflectance 1 (the prefiltered environment and the sun's GGX lobe).
+  // A rough mirror is a metal of reflectance 1 (the prefiltered environment
+  // and the sun's GGX lobe), and a rough planar mirror shows its blurred view over them.
   if ((kind == SNELL_MAT_MIRROR && roughness == 0.0) || kind == SNELL_MAT_GLASS) {
     if (kind == SNELL_MAT_GLASS) g_rough = roughness;
     // Sharp: the environment itself along r, and the sun's disk in it.
@@ -332,7 +380,15 @@ void main() {
     // the environment's cube has.
     const bool own = own_cube(o);
     const float own_lod = max(own_cube_lod(prefiltered, r), roughness * float(textureQueryLevels(prefiltered) - 1));
-    const vec3 spec_env = textureLod(prefiltered, r, own ? own_lod : roughness * (mips - 1.0)).rgb * (own ? 1.0 : frame.env.x);
+    vec3 spec_env = textureLod(prefiltered, r, own ? own_lod : roughness * (mips - 1.0)).rgb * (own ? 1.0 : frame.env.x);
+    // A rough planar mirror: its blurred view over the environment, the seed's
+    // composite local.rgb + (1 - local.a) env inside the lobe's split sum.
+    float sun_seen = 1.0;
+    if (kPlanarMirrors && kind == SNELL_MAT_MIRROR && o.kind.w == 1) {
+      const vec4 local = rough_mirror_view(roughness * roughness, max(pixel_angle, 1e-5), n, r);
+      spec_env = local.rgb + (1.0 - local.a) * spec_env;
+      sun_seen = 1.0 - local.a;
+    }
     const vec2 ab = textureLod(brdf_lut, vec2(nv, roughness), 0.0).rg;
     // Split sum: the Schlick weights A, B scale F0; the exact conductor uses F(n.v) instead.
     const vec3 spec_weight = (kind == SNELL_MAT_METAL && kFresnel == 1) ? f * (ab.x + ab.y) : f0_here * ab.x + ab.y;
@@ -348,8 +404,8 @@ void main() {
       const vec3 e_sun = frame.sun_color.rgb * frame.sun_dir.w * solid_angle * nl;
       const float aa = max(a, 0.02);  // the disk is not a point: no lobe narrower than it
       const vec3 fs = schlick3(clamp(dot(v, h), 0.0, 1.0), kind == SNELL_MAT_METAL && kFresnel == 1 ? f : f0_here);
-      color += e_sun * (fs * ggx_d(clamp(dot(n, h), 0.0, 1.0), aa) * smith_visibility(nl, nv, aa) +
-                        albedo * (1.0 - metallic) / PI);
+      color += e_sun * sun_seen * (fs * ggx_d(clamp(dot(n, h), 0.0, 1.0), aa) * smith_visibility(nl, nv, aa) +
+                                   albedo * (1.0 - metallic) / PI);
     }
   }
   color += o.emissive.rgb * (o.maps.w > 0.5 ? texture(emissive_tex, tuv).rgb : vec3(1.0));

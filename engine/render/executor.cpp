@@ -25,7 +25,7 @@ class Executor::Resources final : public graph::PassResources {
 public:
   explicit Resources(const Executor& e) : e_(e) {}
   VkImage image(graph::ImageHandle h) const override { return e_.images_.at(h.index).image; }
-  VkImageView view(graph::ImageHandle h, graph::Subresource r) const override { return e_.view(h.index, r); }
+  VkImageView view(graph::ImageHandle h, graph::Subresource r) const override { return e_.view(h.index, r, true); }
   VkBuffer buffer(graph::BufferHandle h) const override { return e_.buffers_.at(h.index); }
   void begin_rendering(VkCommandBuffer cmd) const override {
     const auto& p = e_.compiled_->passes.at(e_.recording_);
@@ -33,7 +33,7 @@ public:
       fail(ErrorKind::Internal, "executor: pass '{}' begins rendering but declared no render pass "
                                 "(PassBuilder::render_pass)", p.name);
     render::begin_rendering(cmd, *p.render_pass,
-                            [this](uint32_t image, const graph::Subresource& r) { return e_.view(image, r); });
+                            [this](uint32_t image, const graph::Subresource& r) { return e_.view(image, r, false); });
   }
 
 private:
@@ -103,18 +103,20 @@ void Executor::resolve(const graph::Graph& g, const graph::CompiledGraph& c) {
   }
 }
 
-VkImageView Executor::view(uint32_t image, graph::Subresource r) const {
+VkImageView Executor::view(uint32_t image, graph::Subresource r, bool sampled) const {
   const Physical& p = images_.at(image);
   auto range = range_of(p.spec, r);
   bool cube = p.spec.cube && range.baseArrayLayer % 6 == 0 && range.layerCount % 6 == 0 && range.levelCount >= 1 &&
               r.layer_count == graph::kAll;
-  ViewKey key{p.image, range.baseMipLevel, range.levelCount, range.baseArrayLayer, range.layerCount, cube};
+    // A depth-stencil image's depth alone for a shader; both aspects as an attachment.
+  const bool depth_only = sampled && range.aspectMask == (VK_IMAGE_ASPECT_DEPTH_BIT | VK_IMAGE_ASPECT_STENCIL_BIT);
+  ViewKey key{p.image, range.baseMipLevel, range.levelCount, range.baseArrayLayer, range.layerCount, cube, depth_only};
   auto it = views_.find(key);
   if (it == views_.end()) {
     std::string name = fmt::format("{} view mip {}+{} layer {}+{}", image_names_.at(image), range.baseMipLevel,
                                    range.levelCount, range.baseArrayLayer, range.layerCount);
     it = views_.emplace(key, vk::make_view(ctx_, p.image, p.spec, range.baseMipLevel, range.levelCount,
-                                           range.baseArrayLayer, range.layerCount, cube, name))
+                                           range.baseArrayLayer, range.layerCount, cube, name, depth_only))
              .first;
   }
   return it->second.get();

@@ -57,10 +57,11 @@ private:
   };
   using ImageKey = std::tuple<graph::ImageDesc, VkImageUsageFlags, uint32_t>;
   using BufferKey = std::tuple<VkDeviceSize, VkBufferUsageFlags, uint32_t>;
-  using ViewKey = std::tuple<VkImage, uint32_t, uint32_t, uint32_t, uint32_t, bool>;
+  using ViewKey = std::tuple<VkImage, uint32_t, uint32_t, uint32_t, uint32_t, bool, bool>;
 
   void resolve(const graph::Graph& g, const graph::CompiledGraph& c);
-  VkImageView view(uint32_t image, graph::Subresource r) const;
+  // sampled: for a descriptor (a depth-stencil image's depth alone), not an attachment.
+  VkImageView view(uint32_t image, graph::Subresource r, bool sampled) const;
 
   const vk::Context& ctx_;
   std::map<ImageKey, vk::Image> image_pool_;

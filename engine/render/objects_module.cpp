@@ -128,11 +128,12 @@ ObjectsModule::ObjectsModule(const vk::Context& ctx, Executor& executor, const s
   for (size_t i = 0; i < scene.objects.size(); ++i) {
     const auto& o = scene.objects[i];
     if (!scene.techniques.planar_mirrors || o.shape != scene::Object::Shape::Plane ||
-        o.material.type != scene::Material::Type::Mirror || o.material.roughness > 0)
-      continue;  // a rough mirror reflects the prefiltered environment, as a metal
+        o.material.type != scene::Material::Type::Mirror)
+      continue;
     mirror_slot[i] = int32_t(mirrors_.size());
     PlanarMirror m;
     m.owner = uint32_t(i);
+    m.roughness = o.material.roughness;
     m.uniforms = vk::Buffer(ctx, sizeof(gpu::ViewUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, vk::MemoryUse::Upload,
                             fmt::format("mirror{}_view", mirrors_.size()));
     mirrors_.push_back(std::move(m));
@@ -315,6 +316,8 @@ ObjectsModule::ObjectsModule(const vk::Context& ctx, Executor& executor, const s
     if (d.key.second == SNELL_ALPHA_COVERAGE) d.key.second = SNELL_ALPHA_MASK;
   if (planar) {  // the mirrors' views: the same single-sample draws, stencil-tested
     mirror_mask_pass_ = std::make_unique<passes::MirrorMaskPass>(ctx);
+    if (std::any_of(mirrors_.begin(), mirrors_.end(), [](const PlanarMirror& m) { return m.roughness > 0; }))
+      mirror_blur_pass_ = std::make_unique<passes::MirrorBlurPass>(ctx);
     mirror_view_pass_ = std::make_unique<passes::ObjectsPass>(ctx, Stage::Opaque, fresnel, param, VK_SAMPLE_COUNT_1_BIT,
                                                               keys_of(water_view_draws_),
                                                               passes::ObjectsPass::Options{.masked = true});

@@ -15,6 +15,7 @@
 #include "engine/gltf/gltf_model.hpp"
 #include "passes/env_prefilter_pass.hpp"
 #include "passes/glass_backdrop_pass.hpp"
+#include "passes/mirror_blur_pass.hpp"
 #include "passes/mirror_mask_pass.hpp"
 #include "passes/objects_pass.hpp"
 #include "shaders/shared/object.h"
@@ -85,14 +86,21 @@ public:
   // shows (the water) into it, and the blended objects go over all that,
   // back to front along the mirrored view (mirror<k>/objects_blend), under the
   // name scope mirror<k>. A camera behind the mirror sees its other side
-  // mirror. Returns the views by mirror (ObjectInputs::mirrors).
+  // mirror. A rough mirror's finished view is then blurred into a mip chain
+  // with the distances it shows (mirror<k>/blur_base, mirror<k>/mip<m>,
+  // passes/mirror_blur_pass.hpp). Returns the views by mirror, and the
+  // distance chains (ObjectInputs::mirrors, mirror_distances).
   // `more`: given the view's inputs, its View (the mirrored camera; what it
   // projects into the View's grid reaches the view constants, written
   // after it), the view's target and its mask (depth and stencil,
   // kMirrorDepthFormat), returns the target and the mask as it left them.
   using MirrorViewMore = std::function<std::pair<graph::ImageHandle, graph::ImageHandle>(
       const passes::ViewInputs&, View&, graph::ImageHandle target, graph::ImageHandle mask)>;
-  std::vector<graph::ImageHandle> add_mirror_views(graph::Graph& g, const passes::SceneInputs& in,
+  struct MirrorViews {
+    std::vector<graph::ImageHandle> views;
+    std::vector<std::optional<graph::ImageHandle>> distances;  // a rough mirror's; none for a sharp one
+  };
+  MirrorViews add_mirror_views(graph::Graph& g, const passes::SceneInputs& in,
                                                    const passes::ViewInputs& view, const View& main,
                                                    const passes::ObjectInputs& inputs,
                                                    const MirrorViewMore& more = {}) const;
@@ -183,12 +191,14 @@ private:
     Plane plane;                            // its front: the side of its +Y normal
     std::vector<passes::ObjectDraw> parts;  // the mirror's own draws (the mask)
     std::vector<glm::dvec3> corners;        // its parts' bounds' corners in the world (its view's scissor)
+    double roughness = 0;                   // > 0: its view is blurred (mirror_blur_pass_)
     vk::Buffer uniforms;                    // the mirrored view's ViewUniforms
   };
   std::vector<PlanarMirror> mirrors_;
   std::unique_ptr<passes::MirrorMaskPass> mirror_mask_pass_;
   std::unique_ptr<passes::ObjectsPass> mirror_view_pass_;
   std::unique_ptr<passes::ObjectsPass> mirror_blend_pass_;  // the blended objects in the mirrors' views
+  std::unique_ptr<passes::MirrorBlurPass> mirror_blur_pass_;  // the rough mirrors' blurred views
   // The water's views, by WaterViewKind, each only when draws() says so.
   std::unique_ptr<passes::ObjectsPass> water_view_passes_[2];
   std::unique_ptr<passes::ObjectsPass> water_view_blend_passes_[2];  // the blended objects in them (<view>/objects_blend)

@@ -31,11 +31,11 @@ ObjectsModule::Output ObjectsModule::add_screen_glass(graph::Graph& g, const pas
   return {out.hdr, out.depth, std::move(inputs)};
 }
 
-std::vector<graph::ImageHandle> ObjectsModule::add_mirror_views(graph::Graph& g, const passes::SceneInputs& in,
+ObjectsModule::MirrorViews ObjectsModule::add_mirror_views(graph::Graph& g, const passes::SceneInputs& in,
                                                                 const passes::ViewInputs& view, const View& main,
                                                                 const passes::ObjectInputs& inputs,
                                                                 const MirrorViewMore& more) const {
-  std::vector<graph::ImageHandle> out;
+  MirrorViews out;
   for (size_t k = 0; k < mirrors_.size(); ++k) {
     const PlanarMirror& m = mirrors_[k];
     Plane front = m.plane;  // the side the camera is on
@@ -70,7 +70,16 @@ std::vector<graph::ImageHandle> ObjectsModule::add_mirror_views(graph::Graph& g,
     // After `more`: the water projects its grid into mv.
     const auto u = make_view_uniforms(mv);
     std::memcpy(m.uniforms.mapped(), &u, sizeof(u));
-    out.push_back(seen.hdr);
+    if (m.roughness > 0 && cam) {  // its view blurred, level by level, and the distances it shows
+      const graph::NameScope scope(g, name);
+      const auto blurred = mirror_blur_pass_->add(g, name, vin, seen.hdr, seen.depth,
+                                                  glm::vec4(glm::vec3(front.normal), float(front.offset)));
+      out.views.push_back(blurred.color);
+      out.distances.emplace_back(blurred.distance);
+      continue;
+    }
+    out.views.push_back(seen.hdr);
+    out.distances.emplace_back();
   }
   return out;
 }

@@ -247,7 +247,9 @@ FrameGraph Renderer::build_frame(double t, bool capture, const std::optional<Dis
           const auto w = water_->add_mirror(g, in, mv_in, mv, view.camera.proj, surfaces, t, mask);
           return w.hdr ? std::pair(*w.hdr, *w.depth) : std::pair(t, mask);
         };
-      object_inputs.mirrors = objects_->add_mirror_views(g, in, vin, view, object_inputs, water_in_mirror);
+      auto mirrors = objects_->add_mirror_views(g, in, vin, view, object_inputs, water_in_mirror);
+      object_inputs.mirrors = std::move(mirrors.views);
+      object_inputs.mirror_distances = std::move(mirrors.distances);
     }
     auto o = objects_->add_opaque(g, in, vin, view.camera.position, std::move(object_inputs), *target, *depth);
     target = o.hdr, depth = o.depth;

@@ -115,7 +115,7 @@ VkImageAspectFlags Image::aspect() const { return aspect_of(spec_.format); }
 
 UniqueImageView make_view(const Context& ctx, VkImage image, const ImageSpec& spec, uint32_t base_mip,
                           uint32_t mip_count, uint32_t base_layer, uint32_t layer_count, bool cube,
-                          const std::string& name) {
+                          const std::string& name, bool sampled) {
   VkImageViewCreateInfo ci{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
   ci.image = image;
   ci.viewType = cube ? (layer_count > 6 ? VK_IMAGE_VIEW_TYPE_CUBE_ARRAY : VK_IMAGE_VIEW_TYPE_CUBE)
@@ -124,7 +124,7 @@ UniqueImageView make_view(const Context& ctx, VkImage image, const ImageSpec& sp
   VkImageAspectFlags aspect = aspect_of(spec.format);
   // Sampling a depth/stencil image reads depth only.
   if (aspect == (VK_IMAGE_ASPECT_DEPTH_BIT | VK_IMAGE_ASPECT_STENCIL_BIT) &&
-      !(spec.usage & VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT))
+      (sampled || !(spec.usage & VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT)))
     aspect = VK_IMAGE_ASPECT_DEPTH_BIT;
   ci.subresourceRange = {aspect, base_mip, mip_count, base_layer, layer_count};
   VkImageView v;

@@ -54,8 +54,10 @@ bool has_stencil(VkFormat f);
 VkImageAspectFlags aspect_of(VkFormat f);
 
 // A view of part of an image; `cube` asks for VK_IMAGE_VIEW_TYPE_CUBE (layer_count 6).
+// A depth-stencil image is viewed by its depth alone where it cannot be an
+// attachment, or where `sampled` says the view is for a shader to read.
 UniqueImageView make_view(const Context& ctx, VkImage image, const ImageSpec& spec, uint32_t base_mip,
                           uint32_t mip_count, uint32_t base_layer, uint32_t layer_count, bool cube,
-                          const std::string& name);
+                          const std::string& name, bool sampled = false);
 
 } // namespace snell::vk

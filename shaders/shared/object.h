@@ -38,6 +38,7 @@ namespace snell::gpu {
 #define SNELL_OUTPUT_BACK_FACES 2  // outward normal and distance of back faces (glass_back)
 #define SNELL_GLASS_BACK_BINDING 15
 #define SNELL_MIRROR_VIEW_BINDING 17  // a planar mirror's view (mirror_view: premultiplied, alpha the coverage)
+#define SNELL_MIRROR_DISTANCE_BINDING 18  // a rough planar mirror's distance chain (passes/mirror_blur_pass.hpp)
 #define SNELL_BACKDROP_BINDING 16  // objects_glass: the frame behind the glass (rgb) and its depth (a; 0 = none)
 
 // ObjectGpu.kind.x

@@ -2,14 +2,16 @@
 // shaders/object.frag): rough glass reflects and refracts the GGX-prefiltered
 // environment at its roughness's level; a rough mirror is a metal of
 // reflectance 1 (the prefiltered environment by the split sum, and the sun's
-// lobe).
+// lobe), and a rough plane mirror shows its blurred mirrored view over that.
 // - energy: in a constant environment L a rough glass ball (no absorption)
 //   shows F L + (1 - F) L = L, and a rough mirror ball L (A + B), the split
 //   sum's albedo of reflectance 1, computed here by quadrature;
 // - blur: in an environment with a sharp horizon (bright above, dark below)
 //   the spread of a glass ball's pixels falls as its roughness rises, and
 //   their mean stays;
-// - a plane mirror with a roughness gets no mirrored view of its own.
+// - a plane mirror with a roughness blurs its mirrored view (its chain's
+//   passes), and a sharp one does not (rough_mirror_gpu_test.cpp measures
+//   the blur against the GGX lobe).
 #include "engine/render/renderer.hpp"
 #include "tests/render/constant_env.hpp"
 #include "tests/render/ggx_reference.hpp"
@@ -18,6 +20,7 @@
 #include "tests/support/vulkan_fixture.hpp"
 
 #include <cmath>
+#include <set>
 
 #include <fmt/format.h>
 
@@ -94,9 +97,9 @@ TEST_F(FuzzyGpuTest, RougherGlassBlursTheHorizonAndKeepsItsMean) {
   }
 }
 
-TEST_F(FuzzyGpuTest, ARoughPlaneMirrorHasNoMirroredView) {
+TEST_F(FuzzyGpuTest, OnlyARoughPlaneMirrorBlursItsMirroredView) {
   const FunctionEnv env("fuzzy_passes", [](const glm::dvec3&) { return glm::dvec3(0.5); }, 16);
-  auto mirrored = [&](const std::string& roughness) {
+  auto passes = [&](const std::string& roughness) {
     const std::string text = fmt::format(
         R"({{ "camera": {{ "position": [0, 1, -4], "target": [0, 0, 0] }}, "environment": {{ "type": "exr", "path": "{}" }},
              "water": {{ "enabled": false }}, "render": {{ "width": 32, "height": 24 }},
@@ -104,12 +107,19 @@ TEST_F(FuzzyGpuTest, ARoughPlaneMirrorHasNoMirroredView) {
                           {{ "name": "b", "shape": "sphere", "radius": 0.3, "position": [0, 0.5, 0] }} ] }})",
         env.path(), roughness);
     render::Renderer r(ctx(), scene::load_scene_text(text, "fuzzy.json"));
-    for (const auto& p : r.capture(0.0).passes)
-      if (p.name == "mirror0_view") return true;
-    return false;
+    std::set<std::string> names;
+    for (const auto& p : r.capture(0.0).passes) names.insert(p.name);
+    return names;
   };
-  EXPECT_TRUE(mirrored(""));  // mirrors are sharp unless a roughness is given
-  EXPECT_FALSE(mirrored(R"(, "roughness": 0.2)"));
+  const auto sharp = passes("");  // mirrors are sharp unless a roughness is given
+  EXPECT_TRUE(sharp.count("mirror0_view"));
+  EXPECT_FALSE(sharp.count("mirror0/blur_base"));
+  const auto rough = passes(R"(, "roughness": 0.2)");
+  EXPECT_TRUE(rough.count("mirror0_view"));
+  EXPECT_TRUE(rough.count("mirror0/blur_base"));
+  EXPECT_TRUE(rough.count("mirror0/mip1"));
+  EXPECT_TRUE(rough.count("mirror0/mip5"));  // 32 x 24: mips down to 1 x 1
+  EXPECT_FALSE(rough.count("mirror0/mip6"));
 }
 
 } // namespace

@@ -93,6 +93,9 @@ TEST_F(GoldenTest, FftOcean) {
 TEST_F(GoldenTest, LookingThrough) {  // glass refracting the gold ball behind it in screen space
   check_golden(ctx(), "looking-through-160x90", {}, SNELL_SOURCE_DIR "/scenes/looking-through.json");
 }
+TEST_F(GoldenTest, RoughMirrors) {
+  check_golden(ctx(), "rough-mirrors-160x90", {}, SNELL_SOURCE_DIR "/scenes/rough-mirrors.json");
+}
 TEST_F(GoldenTest, Metals) { check_golden(ctx(), "metals-160x90", {}, SNELL_SOURCE_DIR "/scenes/metals.json"); }
 TEST_F(GoldenTest, MetalsExactFresnel) {
   check_golden(ctx(), "metals-exact-160x90", {"techniques.fresnel=exact"}, SNELL_SOURCE_DIR "/scenes/metals.json");
