@@ -16,5 +16,6 @@ add_library(snell_passes STATIC
   objects_pass.cpp
   glass_backdrop_pass.cpp
   mirror_mask_pass.cpp
-  mirror_blur_pass.cpp)
+  mirror_blur_pass.cpp
+  blur_chain.cpp)
 target_link_libraries(snell_passes PUBLIC snell_graph snell_vk snell_shaders snell_shader_headers snell_objects glm::glm)

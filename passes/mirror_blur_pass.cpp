@@ -1,13 +1,9 @@
 #include "passes/mirror_blur_pass.hpp"
+#include "passes/blur_chain.hpp"
 #include "passes/render_targets.hpp"
 
 #include "shaders/fullscreen.vert.spv.h"
 #include "shaders/mirror_blur_base.frag.spv.h"
-
-#include <algorithm>
-#include <bit>
-
-#include <fmt/format.h>
 
 namespace snell::passes {
 
@@ -29,14 +25,10 @@ MirrorBlurPass::MirrorBlurPass(const vk::Context& ctx)
       nearest_(vk::make_sampler(ctx, "mirror_blur nearest", VK_FILTER_NEAREST, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE)),
       ctx_(ctx) {}
 
-uint32_t MirrorBlurPass::mips_of(uint32_t width, uint32_t height) {
-  return uint32_t(std::bit_width(std::max({width, height, 1u})));
-}
-
 MirrorBlurPass::Output MirrorBlurPass::add(graph::Graph& g, const std::string& name, const ViewInputs& view,
                                            graph::ImageHandle color, graph::ImageHandle mask,
                                            const glm::vec4& plane) const {
-  const uint32_t w = view.width, h = view.height, mips = mips_of(w, h);
+  const uint32_t w = view.width, h = view.height, mips = blur_chain_mips(w, h);
   auto blur = g.create_image(name + "_blur", {kColorFormat, w, h, 1, mips});
   auto dist = g.create_image(name + "_distance", {kDistanceFormat, w, h, 1, mips});
   const graph::Subresource mip0{0, 1, 0, 1};
@@ -64,27 +56,8 @@ MirrorBlurPass::Output MirrorBlurPass::add(graph::Graph& g, const std::string& n
       vkCmdEndRendering(cmd);
     });
   }
-  for (uint32_t m = 1; m < mips; ++m) {
-    auto pass = g.add_pass(fmt::format("mip{}", m), graph::QueueType::Transfer);
-    const graph::Subresource src{m - 1, 1, 0, 1}, dst{m, 1, 0, 1};
-    pass.read(blur, Access::TransferSrc, src);
-    pass.read(dist, Access::TransferSrc, src);
-    blur = pass.write(blur, Access::TransferDst, dst);
-    dist = pass.write(dist, Access::TransferDst, dst);
-    const int32_t sw = int32_t(std::max(w >> (m - 1), 1u)), sh = int32_t(std::max(h >> (m - 1), 1u));
-    const int32_t dw = int32_t(std::max(w >> m, 1u)), dh = int32_t(std::max(h >> m, 1u));
-    pass.execute([blur, dist, m, sw, sh, dw, dh](const graph::PassResources& r, VkCommandBuffer cmd) {
-      VkImageBlit b{};
-      b.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, m - 1, 0, 1};
-      b.srcOffsets[1] = {sw, sh, 1};
-      b.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, m, 0, 1};
-      b.dstOffsets[1] = {dw, dh, 1};
-      for (const VkImage image : {r.image(blur), r.image(dist)})
-        vkCmdBlitImage(cmd, image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1,
-                       &b, VK_FILTER_LINEAR);
-    });
-  }
-  return {blur, dist};
+  const auto chained = add_blur_chain_mips(g, {blur, dist}, w, h);
+  return {chained[0], chained[1]};
 }
 
 } // namespace snell::passes

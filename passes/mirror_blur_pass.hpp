@@ -7,7 +7,7 @@
 //   beyond the mirror's plane (RG16F: w d and w, w = 1 where something was
 //   drawn), from the view's depth and its constants;
 // - mirror<k>/mip<m> (transfer): each level of both blitted from the one above
-//   (a 2x2 box, linear), down to 1x1.
+//   (a 2x2 box, linear), down to 1x1 (passes/blur_chain.hpp).
 // The camera's objects pass then looks the colour up at a level from the
 // mirror's roughness and the mean distance at that pixel (object.frag's
 // rough_mirror_view), so what touches the mirror stays sharp and what is far
@@ -34,8 +34,6 @@ public:
   // last pass left them; plane: the mirror's (xyz unit normal, w offset).
   Output add(graph::Graph& g, const std::string& name, const ViewInputs& view, graph::ImageHandle color,
              graph::ImageHandle mask, const glm::vec4& plane) const;
-  // Levels down to 1x1 of a width x height image.
-  static uint32_t mips_of(uint32_t width, uint32_t height);
 
 private:
   vk::Pipeline pipeline_;

@@ -84,7 +84,9 @@ ObjectsPass::ObjectsPass(const vk::Context& ctx, Stage stage, const FresnelChoic
                   {SNELL_GLASS_BACK_BINDING, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, fs},
                   {SNELL_BACKDROP_BINDING, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, fs},
                   {SNELL_MIRROR_VIEW_BINDING, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, fs},
-                  {SNELL_MIRROR_DISTANCE_BINDING, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, fs}};
+                  {SNELL_MIRROR_DISTANCE_BINDING, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, fs},
+                  {SNELL_BACKDROP_BLUR_BINDING, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, fs},
+                  {SNELL_BACKDROP_DISTANCE_BINDING, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, fs}};
     // Vertex input, not pulling: the fixed-function fetch is the fast path
     // on GPUs, every mesh (analytic or glTF, repacked after its accessors
     // are checked) has this one layout, and on lavapipe the fetch compiles
@@ -108,7 +110,8 @@ ObjectsPass::ObjectsPass(const vk::Context& ctx, Stage stage, const FresnelChoic
     d.specialization = {uint32_t(fresnel.model), env_param, uint32_t(kind), uint32_t(alpha), output,
                         double_refraction ? 1u : 0u, dynamic_cubes ? 1u : 0u, std::bit_cast<uint32_t>(fresnel.cg_bias),
                         std::bit_cast<uint32_t>(fresnel.cg_scale), std::bit_cast<uint32_t>(fresnel.cg_power),
-                        backdrop_ ? 1u : 0u, opt.planar_mirrors ? 1u : 0u, opt.fog ? 1u : 0u, opt.screen_steps};
+                        backdrop_ ? 1u : 0u, opt.planar_mirrors ? 1u : 0u, opt.fog ? 1u : 0u, opt.screen_steps,
+                        opt.blurred_backdrop ? 1u : 0u, opt.rough_mirrors ? 1u : 0u};
     pipelines_.emplace_back(key, vk::make_graphics_pipeline(ctx, fmt::format("objects kind {} alpha {}", kind, alpha), d));
   }
 }
@@ -139,6 +142,10 @@ void ObjectsPass::push(const graph::PassResources& r, VkCommandBuffer cmd, const
       .sampled(SNELL_MIRROR_VIEW_BINDING,
                r.view(mirrors_ && dr.mirror >= 0 ? o.mirrors.at(size_t(dr.mirror)) : o.textures.at(0)), in.linear_clamp)
       .sampled(SNELL_MIRROR_DISTANCE_BINDING, r.view(mirror_distance(o, dr).value_or(o.textures.at(0))), in.linear_clamp)
+      .sampled(SNELL_BACKDROP_BLUR_BINDING, r.view(backdrop_ && o.backdrop_blur ? *o.backdrop_blur : o.textures.at(0)),
+               in.linear_clamp)
+      .sampled(SNELL_BACKDROP_DISTANCE_BINDING,
+               r.view(backdrop_ && o.backdrop_distance ? *o.backdrop_distance : o.textures.at(0)), in.linear_clamp)
       .push(ctx_, cmd, pipelines_.front().second);  // one layout for every pipeline
 }
 
@@ -197,7 +204,11 @@ ObjectsPass::Output ObjectsPass::add(graph::Graph& g, const SceneInputs& in, con
     for (const auto& m : o.mirror_distances)
       if (m) pass.read(*m, Access::SampledFragment);
   }
-  if (glass) pass.read(*o.backdrop, Access::SampledFragment);
+  if (glass) {
+    pass.read(*o.backdrop, Access::SampledFragment);
+    if (o.backdrop_blur) pass.read(*o.backdrop_blur, Access::SampledFragment);
+    if (o.backdrop_distance) pass.read(*o.backdrop_distance, Access::SampledFragment);
+  }
   std::optional<graph::ImageHandle> resolved;
   if (glass) {  // over the frame: loads both
     pass.read(depth, Access::DepthStencilWrite);

@@ -50,6 +50,8 @@ struct ObjectInputs {
   graph::BufferHandle inner;     // float per vertex: d_N (vertex input binding 1; 0 but for double-refracting glass)
   std::optional<graph::ImageHandle> glass_back;  // techniques.refraction double: the glass_back pass's target
   std::optional<graph::ImageHandle> backdrop;    // objects_glass: the glass_backdrop pass's target
+  // and, for rough glass, the chains it blurs its refraction from (glass_backdrop_pass.hpp).
+  std::optional<graph::ImageHandle> backdrop_blur, backdrop_distance;
   graph::BufferHandle ibl;       // gpu::IblUniforms
   graph::ImageHandle prefiltered;
   graph::ImageHandle brdf_lut;
@@ -110,6 +112,8 @@ public:
     bool masked = false;          // the pipelines test the stencil of a kMirrorDepthFormat image (add_masked)
     bool fog = false;             // environment.fog_density over what is drawn: the camera's passes
     uint32_t screen_steps = 3;    // Stage Glass: techniques.screen_refraction_steps
+    bool blurred_backdrop = false;  // Stage Glass: rough glass looks through ObjectInputs::backdrop_blur
+    bool rough_mirrors = false;     // with planar_mirrors: some mirror's view is a blurred chain (mirror_distances)
   };
   // fresnel: techniques.fresnel, for metals (Schlick with the seed's R0, the
   // exact conductor Fresnel, or for cg Schlick's form) and for glass seen from

@@ -4,12 +4,32 @@
 // scene depth (reversed Z; 0 where nothing was drawn: the environment). The
 // glass turns depth into a point only where its rays look (half this pass's
 // cost when done here for every pixel).
+// With kChains (the scene has rough glass), also mip 0 of the two chains its
+// refraction is blurred from (passes/glass_backdrop_pass.hpp): the radiance
+// of what was drawn, premultiplied by w (w = 1 where the depth is not the far
+// plane), with w in alpha; and (w d, w), d the drawn point's distance from
+// the camera.
+#extension GL_GOOGLE_include_directive : require
+#include "shared/view.h"
 layout(binding = 0) uniform sampler2D hdr;
 layout(binding = 1) uniform sampler2D depth;  // reversed Z: 0 = nothing drawn
+layout(std140, binding = 2) uniform View { ViewUniforms view; };
+layout(constant_id = 0) const bool kChains = false;
 
 layout(location = 0) out vec4 backdrop;
+layout(location = 1) out vec4 blur;
+layout(location = 2) out vec2 distance;
 
 void main() {
   const ivec2 p = ivec2(gl_FragCoord.xy);
-  backdrop = vec4(texelFetch(hdr, p, 0).rgb, texelFetch(depth, p, 0).r);
+  const vec3 rgb = texelFetch(hdr, p, 0).rgb;
+  const float z = texelFetch(depth, p, 0).r;
+  backdrop = vec4(rgb, z);
+  if (!kChains) return;
+  blur = vec4(0.0);
+  distance = vec2(0.0);
+  if (z <= 0.0) return;
+  const vec4 w = view.inv_view_proj * vec4(gl_FragCoord.xy * view.viewport.zw * 2.0 - 1.0, z, 1.0);
+  blur = vec4(rgb, 1.0);
+  distance = vec2(length(w.xyz / w.w - view.camera_pos.xyz), 1.0);
 }

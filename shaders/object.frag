@@ -60,6 +60,13 @@ layout(constant_id = 9) const float kCgPower = 5.0;
 // a the scene depth drawn there, reversed Z, 0 = nothing).
 layout(constant_id = 10) const bool kScreenRefraction = false;
 layout(binding = SNELL_BACKDROP_BINDING) uniform sampler2D backdrop;
+// Rough glass looks through the backdrop blurred by its lobe
+// (passes/glass_backdrop_pass.hpp): what was drawn, premultiplied by its
+// coverage w, and (w d, w) with d its distance from the camera, box-filtered
+// down to 1x1.
+layout(constant_id = 14) const bool kBlurredBackdrop = false;  // the scene has rough glass (ObjectsPass::Options)
+layout(binding = SNELL_BACKDROP_BLUR_BINDING) uniform sampler2D backdrop_blur;
+layout(binding = SNELL_BACKDROP_DISTANCE_BINDING) uniform sampler2D backdrop_distance;
 // Planar mirrors (ObjectsModule::add_mirror_views): a mirror with kind.w = 1
 // shows its mirror_view at this pixel, the other objects as the mirrored
 // camera saw them, premultiplied with their coverage in alpha; the
@@ -71,6 +78,7 @@ layout(binding = SNELL_MIRROR_VIEW_BINDING) uniform sampler2D mirror_view;
 // so rg / g at a level is the mean distance beyond the mirror of what was
 // drawn in that texel (g = 0: only the environment).
 layout(binding = SNELL_MIRROR_DISTANCE_BINDING) uniform sampler2D mirror_distance;
+layout(constant_id = 15) const bool kRoughMirrors = false;  // the scene has a rough planar mirror (ObjectsPass::Options)
 // environment.fog_density (the camera's passes): what is drawn at distance d
 // keeps T = exp(-density d) of its light and gains (1 - T) of the fog's
 // (FrameUniforms::sky_fog); additive light is only attenuated.
@@ -125,32 +133,39 @@ float own_cube_lod(samplerCube c, vec3 d) {
 // calibrated against a quadrature of the GGX lobe
 // (tests/render/rough_mirror_gpu_test.cpp).
 const float kLobeSpread = 2.0;
-float rough_mirror_level(float alpha, float eye, float d, float pixel) {
-  return log2(max(kLobeSpread * alpha * d / ((eye + d) * pixel), 1.0));
+// The level of a blurred chain (a mirror's view, the glass's backdrop) whose
+// texels span a lobe `spread` radians wide at what lies d beyond a surface
+// eye from the camera, pixel the radians one pixel spans there.
+float blur_level(float spread, float eye, float d, float pixel) {
+  return log2(max(spread * d / ((eye + d) * pixel), 1.0));
 }
 vec4 rough_mirror_view(float alpha, float pixel, vec3 n, vec3 r) {
+  const float spread = kLobeSpread * alpha;
   const vec2 uv = gl_FragCoord.xy * view.viewport.zw;
   const float eye = length(view.camera_pos.xyz - world_pos);
   const vec2 here = texelFetch(mirror_distance, ivec2(gl_FragCoord.xy), 0).rg;
   float d = here.g > 0.5 ? here.r / here.g : 0.0;
   if (here.g <= 0.5) {
-    float level = log2(max(kLobeSpread * alpha / pixel, 1.0));
+    float level = log2(max(spread / pixel, 1.0));
     for (int i = 0; i < 2; ++i) {
       const vec2 wd = textureLod(mirror_distance, uv, level).rg;
       if (wd.g <= 1e-4) break;  // nothing drawn in the footprint: nothing to blur
       d = wd.r / wd.g;
-      level = rough_mirror_level(alpha, eye, d, pixel);
+      level = blur_level(spread, eye, d, pixel);
     }
   }
   const float s = 1.0 - alpha;
   const vec3 dominant = normalize(mix(n, r, s * (sqrt(s) + alpha)));
   const vec4 clip = view.view_proj * vec4(world_pos + d * reflect(dominant, n), 1.0);  // unfolded through the mirror
   const vec2 at = clip.w > 0.0 ? clip.xy / clip.w * 0.5 + 0.5 : uv;
-  return textureLod(mirror_view, at, rough_mirror_level(alpha, eye, d, pixel));
+  return textureLod(mirror_view, at, blur_level(spread, eye, d, pixel));
 }
 
 // Glass: this pixel's roughness (set in main); 0 = sharp.
 float g_rough = 0.0;
+// The radians one pixel spans here (set in main where a rough lookup needs it).
+float g_pixel = 1e-5;
+
 
 // The light arriving along a unit direction: the object's own cube map, or
 // the environment and the sun's disk. Rough glass (g_rough > 0) sees the
@@ -183,6 +198,44 @@ vec4 backdrop_point(ivec2 c, out vec3 rgb) {
   return vec4(w.xyz / w.w, b.a);
 }
 
+// Rough glass under techniques.screen_refraction: the light arriving at p
+// along d through the backdrop blurred by the lobe. The lobe is the one the
+// environment is prefiltered with at this roughness (env_prefilter.comp),
+// about kPrefilterSpread alpha radians wide, so that an object behind the
+// glass blurs as the sky behind it does: blur_level's level, looked up where
+// p + t d projects, and the prefiltered environment fills what the blurred
+// backdrop does not cover. t: where the ray met the backdrop (arriving), or
+// 0 where it met nothing drawn; then the mean distance of what was drawn
+// within the widest footprint such a lobe can have, refined once, around
+// where the ray's direction vanishes. kPrefilterSpread is calibrated against
+// a quadrature of that lobe (tests/render/frosted_glass_gpu_test.cpp).
+const float kPrefilterSpread = 4.0;
+vec3 blurred_behind(vec3 p, vec3 d, bool own, float t) {
+  const float spread = kPrefilterSpread * g_rough * g_rough, eye = length(view.camera_pos.xyz - p);
+  vec2 uv = vec2(-1.0);
+  if (t <= 0.0) {
+    const vec4 far = view.view_proj * vec4(d, 0.0);
+    if (far.w > 0.0) {
+      uv = far.xy / far.w * 0.5 + 0.5;
+      float level = log2(max(spread / g_pixel, 1.0));
+      for (int i = 0; i < 2; ++i) {
+        const vec2 wd = textureLod(backdrop_distance, uv, level).rg;
+        if (wd.g <= 1e-4) break;  // nothing drawn in the footprint
+        t = max(wd.r / wd.g - eye, 0.0);
+        level = blur_level(spread, eye, t, g_pixel);
+      }
+    }
+  }
+  if (t > 0.0) {
+    const vec4 clip = view.view_proj * vec4(p + t * d, 1.0);
+    if (clip.w > 0.0) uv = clip.xy / clip.w * 0.5 + 0.5;
+  }
+  const vec3 env = seen_along(d, own);
+  if (uv.x < 0.0) return env;  // the direction leaves the screen: only the environment
+  const vec4 local = textureLod(backdrop_blur, uv, blur_level(spread, eye, t, g_pixel));
+  return local.rgb + (1.0 - local.a) * env;
+}
+
 // The light arriving at p along the unit direction d, p a point of the glass
 // (this pixel's surface point, or where the ray leaves the glass): with
 // kScreenRefraction what the backdrop shows where the ray meets it, else the
@@ -200,7 +253,8 @@ vec4 backdrop_point(ivec2 c, out vec3 rgb) {
 // with one index are the same lookup (dispersion 0 and a dispersion too small
 // to change an index render alike).
 vec3 arriving(vec3 p, vec3 d, bool own, inout float t, int steps) {
-  if (!kScreenRefraction || g_rough > 0.0) return seen_along(d, own);  // frosted: the prefiltered environment
+  // Rough glass without the blurred backdrop: the prefiltered environment alone.
+  if (!kScreenRefraction || (!kBlurredBackdrop && g_rough > 0.0)) return seen_along(d, own);
   vec3 seen;
   if (t <= 0.0) {
     const vec4 here = backdrop_point(ivec2(gl_FragCoord.xy), seen);
@@ -213,11 +267,11 @@ vec3 arriving(vec3 p, vec3 d, bool own, inout float t, int steps) {
     const vec4 s = backdrop_point(ivec2(uv * view.viewport.xy), seen);
     // Reversed Z: a larger depth is nearer the camera than this pixel's glass.
     if (s.w <= 0.0 || s.w > gl_FragCoord.z || dot(s.xyz - p, d) <= 0.0) break;
-    if (i == steps - 1) return seen;  // t stays the distance that found it
+    if (i == steps - 1) return kBlurredBackdrop && g_rough > 0.0 ? blurred_behind(p, d, own, t) : seen;  // t stays the distance that found it
     t = dot(s.xyz - p, d);
   }
   t = 0.0;
-  return seen_along(d, own);
+  return kBlurredBackdrop && g_rough > 0.0 ? blurred_behind(p, d, own, 0.0) : seen_along(d, own);
 }
 vec3 arriving(vec3 p, vec3 d, bool own) {
   float t = 0.0;
@@ -307,8 +361,12 @@ void main() {
     return;
   }
   const vec3 v = normalize(view.camera_pos.xyz - world_pos);
-  // The radians a pixel spans here (a rough planar mirror's blur; derivatives outside any branch).
-  const float pixel_angle = kPlanarMirrors && kKind == SNELL_MAT_MIRROR ? max(length(dFdx(v)), length(dFdy(v))) : 0.0;
+  // The radians a pixel spans here (a rough planar mirror's or rough glass's
+  // blur; derivatives outside any branch).
+  const float pixel_angle = (kRoughMirrors && kKind == SNELL_MAT_MIRROR) || (kBlurredBackdrop && kKind == SNELL_MAT_GLASS)
+                                ? max(max(length(dFdx(v)), length(dFdy(v))), 1e-5)
+                                : 1e-5;
+  g_pixel = pixel_angle;
   vec3 n = normalize(world_normal);
   const bool back = dot(n, v) < 0.0;  // a plane seen from below: its other side
   if (back) n = -n;
@@ -384,8 +442,8 @@ void main() {
     // A rough planar mirror: its blurred view over the environment, the seed's
     // composite local.rgb + (1 - local.a) env inside the lobe's split sum.
     float sun_seen = 1.0;
-    if (kPlanarMirrors && kind == SNELL_MAT_MIRROR && o.kind.w == 1) {
-      const vec4 local = rough_mirror_view(roughness * roughness, max(pixel_angle, 1e-5), n, r);
+    if (kRoughMirrors && kind == SNELL_MAT_MIRROR && o.kind.w == 1) {
+      const vec4 local = rough_mirror_view(roughness * roughness, pixel_angle, n, r);
       spec_env = local.rgb + (1.0 - local.a) * spec_env;
       sun_seen = 1.0 - local.a;
     }

@@ -292,15 +292,24 @@ ObjectsModule::ObjectsModule(const vk::Context& ctx, Executor& executor, const s
   const bool fog = scene.environment.fog_density > 0;
   opaque_pass_ = std::make_unique<passes::ObjectsPass>(
       ctx, Stage::Opaque, fresnel, param, samples, opaque_keys,
-      passes::ObjectsPass::Options{.double_refraction = twice, .dynamic_cubes = dynamic, .planar_mirrors = planar, .fog = fog});
+      passes::ObjectsPass::Options{.double_refraction = twice,
+                                   .dynamic_cubes = dynamic,
+                                   .planar_mirrors = planar,
+                                   .fog = fog,
+                                   .rough_mirrors = std::any_of(mirrors_.begin(), mirrors_.end(),
+                                                                [](const PlanarMirror& m) { return m.roughness > 0; })});
   if (screen) {
+    // Rough glass looks through the backdrop blurred by its lobe: the chains,
+    // and pipelines that read them (only then: the lookup is not free).
+    const bool rough = std::any_of(glass.begin(), glass.end(), [&](const passes::ObjectDraw& d) { return gpu[d.object].f0.w > 0; });
     screen_glass_pass_ = std::make_unique<passes::ObjectsPass>(
         ctx, Stage::Glass, fresnel, param, samples, keys_of(glass),
         passes::ObjectsPass::Options{.double_refraction = twice,
                                      .dynamic_cubes = dynamic,
                                      .fog = fog,
-                                     .screen_steps = uint32_t(tq.screen_refraction_steps)});
-    backdrop_pass_ = std::make_unique<passes::GlassBackdropPass>(ctx);
+                                     .screen_steps = uint32_t(tq.screen_refraction_steps),
+                                     .blurred_backdrop = rough});
+    backdrop_pass_ = std::make_unique<passes::GlassBackdropPass>(ctx, rough);
   }
   if (twice)  // the back faces' normal and distance, single-sample, for the glass to refract out of
     glass_back_pass_ = std::make_unique<passes::ObjectsPass>(ctx, Stage::Opaque, fresnel, param, VK_SAMPLE_COUNT_1_BIT,

@@ -22,7 +22,9 @@ ObjectsModule::Output ObjectsModule::add_screen_glass(graph::Graph& g, const pas
                                                       passes::ObjectInputs inputs, graph::ImageHandle hdr,
                                                       graph::ImageHandle depth) const {
   if (!screen_glass_pass_) fail(ErrorKind::Internal, "objects_glass: the objects were built without it");
-  inputs.backdrop = backdrop_pass_->add(g, view, hdr, depth);
+  const auto backdrop = backdrop_pass_->add(g, view, hdr, depth);
+  inputs.backdrop = backdrop.backdrop;
+  inputs.backdrop_blur = backdrop.blur, inputs.backdrop_distance = backdrop.distance;
   std::vector<passes::ObjectDraw> ordered;  // front to back, as add_opaque
   const auto order = objects::back_to_front(opaque_centres_, eye);
   for (auto it = order.rbegin(); it != order.rend(); ++it)

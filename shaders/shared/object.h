@@ -40,6 +40,8 @@ namespace snell::gpu {
 #define SNELL_MIRROR_VIEW_BINDING 17  // a planar mirror's view (mirror_view: premultiplied, alpha the coverage)
 #define SNELL_MIRROR_DISTANCE_BINDING 18  // a rough planar mirror's distance chain (passes/mirror_blur_pass.hpp)
 #define SNELL_BACKDROP_BINDING 16  // objects_glass: the frame behind the glass (rgb) and its depth (a; 0 = none)
+#define SNELL_BACKDROP_BLUR_BINDING 19      // objects_glass, rough glass: the backdrop's blurred chain
+#define SNELL_BACKDROP_DISTANCE_BINDING 20  // and its distance chain (passes/glass_backdrop_pass.hpp)
 
 // ObjectGpu.kind.x
 #define SNELL_MAT_OPAQUE 0

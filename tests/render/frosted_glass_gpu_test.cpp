@@ -1,0 +1,147 @@
+// Rough glass looking through the blurred backdrop (techniques.screen_refraction
+// with a roughness: passes/glass_backdrop_pass.hpp's chains, object.frag's
+// blurred_behind) against a double-precision quadrature of the lobe it
+// stands for.
+//
+// Rough glass refracts the environment prefiltered at its roughness
+// (env_prefilter.comp: the GGX lobe with n = v = r, l = reflect(-c, h),
+// h ~ D(h) (n.h), weighted by c.l). Through the backdrop it must blur what
+// is behind it by the same lobe, so that an object behind frosted glass
+// blurs as the sky behind it does. The scene: a white environment (radiance
+// 1), a frosted thin pane (thickness 0: light passes unbent along the view
+// ray c) and behind it a black panel (a custom metal of n = 1, k = 0 under
+// exact Fresnel) whose edge runs down the middle. The glass shows
+// F + (1 - F) (1 - a), a the blurred coverage, against 1 without the panel;
+// so a = (1 - render / render-without) / (1 - F), F exact for n = 1.5 (the
+// test's own formula), against the fraction of the lobe about c, from the
+// pane's point, that meets the panel (64 x 64 strata).
+//
+// Reported: the RMSE of that fraction over the pane's inner pixels, for the
+// blurred lookup, for a sharp one (0 or 1 along c) and for the environment
+// alone (0: what rough glass showed before).
+#include "engine/render/renderer.hpp"
+#include "tests/render/constant_env.hpp"
+#include "tests/render/render_test_util.hpp"
+#include "tests/support/vulkan_fixture.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+#include <fmt/format.h>
+
+namespace snell::test {
+namespace {
+
+constexpr int kW = 96, kH = 72;
+constexpr double kFov = 40;
+const glm::dvec3 kEye{0.3, 0.2, -3}, kTarget{0, 0, 1};
+// The pane: z = 0, |x| < 1.5, |y| < 1.2. The panel: z = panel_z, x in [0, 3], |y| < 2.
+constexpr double kPaneHalfW = 1.5, kPaneHalfH = 1.2;
+
+class FrostedGlassGpuTest : public VulkanTest {
+protected:
+  image::FloatImage render(const std::string& env, double roughness, double panel_z, bool panel) {
+    const std::string text = fmt::format(
+        R"({{ "camera": {{ "position": [{}, {}, {}], "target": [{}, {}, {}], "fov_y_deg": {} }},
+             "environment": {{ "type": "exr", "path": "{}" }}, "water": {{ "enabled": false }},
+             "techniques": {{ "fresnel": "exact" }}, "render": {{ "width": {}, "height": {} }},
+             "objects": [ {{ "name": "pane", "shape": "plane", "size": [3, 2.4], "rotation_deg": [-90, 0, 0],
+                            "material": {{ "type": "glass", "ior": 1.5, "roughness": {} }} }}{} ] }})",
+        kEye.x, kEye.y, kEye.z, kTarget.x, kTarget.y, kTarget.z, kFov, env, kW, kH, roughness,
+        panel ? fmt::format(R"(, {{ "name": "panel", "shape": "plane", "size": [3, 4], "position": [1.5, 0, {}],
+                                   "rotation_deg": [-90, 0, 0],
+                                   "material": {{ "type": "metal", "metal": "custom", "ior_complex": [[1, 0], [1, 0], [1, 0]] }} }})",
+                            panel_z)
+              : "");
+    return render::Renderer(ctx(), scene::load_scene_text(text, "frosted_glass.json")).capture(0.0).radiance;
+  }
+};
+
+bool hits_panel(const glm::dvec3& p, const glm::dvec3& d, double panel_z) {
+  if (d.z <= 1e-12) return false;
+  const glm::dvec3 q = p + d * ((panel_z - p.z) / d.z);
+  return q.x >= 0 && q.x <= 3 && std::abs(q.y) <= 2;
+}
+
+// The fraction of the prefiltering lobe about the unit direction c, from p, that meets the panel.
+double hidden_fraction(const glm::dvec3& p, const glm::dvec3& c, double roughness, double panel_z, int strata = 64) {
+  const double a = roughness * roughness, a2 = a * a;
+  // An orthonormal frame about c.
+  const glm::dvec3 t = glm::normalize(glm::cross(std::abs(c.y) < 0.9 ? glm::dvec3(0, 1, 0) : glm::dvec3(1, 0, 0), c));
+  const glm::dvec3 b = glm::cross(c, t);
+  double all = 0, hidden = 0;
+  for (int i = 0; i < strata; ++i)
+    for (int j = 0; j < strata; ++j) {
+      const double u1 = (i + 0.5) / strata, u2 = (j + 0.5) / strata;
+      const double tan2 = a2 * u1 / (1 - u1), cos_t = 1 / std::sqrt(1 + tan2), sin_t = std::sqrt(1 - cos_t * cos_t);
+      const double phi = 2 * std::numbers::pi * u2;
+      const glm::dvec3 h = sin_t * std::cos(phi) * t + sin_t * std::sin(phi) * b + cos_t * c;
+      const glm::dvec3 l = 2 * glm::dot(c, h) * h - c;
+      const double w = glm::dot(c, l);
+      if (w <= 0) continue;
+      all += w;
+      if (hits_panel(p, l, panel_z)) hidden += w;
+    }
+  return all > 0 ? hidden / all : 0;
+}
+
+// Unpolarised reflectance of a dielectric of index n at cos(incidence) ci, from outside.
+double fresnel(double ci, double n) {
+  const double st2 = (1 - ci * ci) / (n * n);
+  if (st2 >= 1) return 1;
+  const double ct = std::sqrt(1 - st2);
+  const double rs = (ci - n * ct) / (ci + n * ct), rp = (n * ci - ct) / (n * ci + ct);
+  return 0.5 * (rs * rs + rp * rp);
+}
+
+struct Errors {
+  double blurred = 0, sharp = 0, environment = 0;
+  int pixels = 0;
+};
+
+Errors compare(const image::FloatImage& with, const image::FloatImage& without, double roughness, double panel_z) {
+  Errors e;
+  for (int y = 0; y < kH; ++y)
+    for (int x = 0; x < kW; ++x) {
+      const glm::dvec3 d = pixel_ray(kEye, kTarget, {0, 1, 0}, kFov, kW, kH, x, y);
+      const glm::dvec3 p = kEye + d * (-kEye.z / d.z);
+      if (std::abs(p.x) > kPaneHalfW - 0.15 || std::abs(p.y) > kPaneHalfH - 0.15) continue;
+      const double free = without.at(x, y, 1), f = fresnel(d.z, 1.5);
+      if (!(free > 0)) continue;
+      const double got = (1 - with.at(x, y, 1) / free) / (1 - f);
+      const double want = hidden_fraction(p, d, roughness, panel_z);
+      const double sharp = hits_panel(p, d, panel_z) ? 1.0 : 0.0;
+      e.blurred += (got - want) * (got - want);
+      e.sharp += (sharp - want) * (sharp - want);
+      e.environment += want * want;
+      ++e.pixels;
+    }
+  const double n = std::max(e.pixels, 1);
+  e.blurred = std::sqrt(e.blurred / n), e.sharp = std::sqrt(e.sharp / n), e.environment = std::sqrt(e.environment / n);
+  return e;
+}
+
+TEST_F(FrostedGlassGpuTest, WhatIsBehindFrostedGlassBlursByItsLobe) {
+  const FunctionEnv env("frosted_glass", [](const glm::dvec3&) { return glm::dvec3(1.0); }, 32);
+  // Bounds: measured 0.0147, 0.0237, 0.0321 and 0.0547 on lavapipe
+  // (kPrefilterSpread 4), with a margin.
+  const struct {
+    double roughness, panel_z, bound;
+  } cases[] = {{0.15, 1.0, 0.025}, {0.3, 0.3, 0.035}, {0.3, 1.5, 0.045}, {0.5, 1.0, 0.08}};
+  for (const auto& c : cases) {
+    SCOPED_TRACE(fmt::format("roughness {}, panel {} m behind", c.roughness, c.panel_z));
+    const auto with = render(env.path(), c.roughness, c.panel_z, true);
+    const auto without = render(env.path(), c.roughness, c.panel_z, false);
+    const Errors e = compare(with, without, c.roughness, c.panel_z);
+    std::printf("  roughness %.2f, panel %.1f m behind, %d pixels: RMSE of the hidden fraction %.4f blurred, %.4f sharp, "
+                "%.4f environment only\n",
+                c.roughness, c.panel_z, e.pixels, e.blurred, e.sharp, e.environment);
+    EXPECT_GT(e.pixels, 2000);
+    EXPECT_LT(e.blurred, c.bound);
+    EXPECT_LT(e.blurred, 0.7 * std::min(e.sharp, e.environment));
+  }
+}
+
+} // namespace
+} // namespace snell::test
