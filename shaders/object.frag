@@ -36,10 +36,10 @@ layout(constant_id = 3) const int kAlpha = SNELL_ALPHA_OPAQUE;
 
 // What the pass writes (SNELL_OUTPUT_*, object.h):
 // - radiance: the shaded colour;
-// - water_refraction: radiance, with alpha the length of water the light
-//   crosses plus the camera's distance to the water surface (the distance from
-//   the camera plus the depth under the mean water plane that the sky's light
-//   comes down through; the water shader subtracts its own distance);
+// - water_refraction: the light as it reaches the water surface, absorbed on
+//   its way through the water, with the water body's own light over the rest
+//   of what the object covers, premultiplied, the coverage in alpha (the end
+//   of main);
 // - glass_back: the back faces' outward normal and their distance from the camera.
 layout(constant_id = 4) const int kOutput = SNELL_OUTPUT_RADIANCE;
 // techniques.refraction double: glass refracts again at the back face from glass_back.
@@ -137,7 +137,7 @@ const float kLobeSpread = 2.0;
 // texels span a lobe `spread` radians wide at what lies d beyond a surface
 // eye from the camera, pixel the radians one pixel spans there.
 float blur_level(float spread, float eye, float d, float pixel) {
-  return log2(max(spread * d / ((eye + d) * pixel), 1.0));
+  return log2(max(spread * d / (max(eye + d, 1e-4) * pixel), 1.0));  // a camera on the surface: no 0 / 0
 }
 vec4 rough_mirror_view(float alpha, float pixel, vec3 n, vec3 r) {
   const float spread = kLobeSpread * alpha;

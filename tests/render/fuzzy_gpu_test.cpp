@@ -122,5 +122,36 @@ TEST_F(FuzzyGpuTest, OnlyARoughPlaneMirrorBlursItsMirroredView) {
   EXPECT_FALSE(rough.count("mirror0/mip6"));
 }
 
+// Numerical stability of the blurred lookups: a rough plane mirror seen
+// from on its own plane and grazing, and rough glass (frosted pane and
+// ball, screen refraction over another object) with the camera inside the
+// ball and grazing the pane. No pixel is NaN or Inf.
+TEST_F(FuzzyGpuTest, TheBlurredLookupsStayFiniteOnExtremeViews) {
+  const FunctionEnv env("fuzzy_finite", [](const glm::dvec3& d) { return glm::dvec3(d.y > 0 ? 1.0 : 0.2); }, 32);
+  auto render_at = [&](const std::string& eye, const std::string& target) {
+    const std::string text = fmt::format(
+        R"({{ "camera": {{ "position": {}, "target": {} }}, "environment": {{ "type": "exr", "path": "{}" }},
+             "water": {{ "enabled": false }}, "render": {{ "width": 48, "height": 32 }},
+             "objects": [ {{ "name": "m", "shape": "plane", "size": [4, 4], "material": {{ "type": "mirror", "roughness": 0.4 }} }},
+                          {{ "name": "pane", "shape": "plane", "size": [1, 1], "position": [0, 0.6, 1], "rotation_deg": [-90, 0, 0],
+                             "material": {{ "type": "glass", "roughness": 0.3 }} }},
+                          {{ "name": "ball", "shape": "sphere", "radius": 0.5, "position": [1, 0.6, 0],
+                             "material": {{ "type": "glass", "ior": 1.5, "thickness": 1, "roughness": 0.6, "dispersion": 2 }} }},
+                          {{ "name": "b", "shape": "box", "size": [0.4, 0.4, 0.4], "position": [0, 0.2, 2] }} ] }})",
+        eye, target, env.path());
+    return render::Renderer(ctx(), scene::load_scene_text(text, "fuzzy_finite.json")).capture(0.0).radiance;
+  };
+  const std::pair<const char*, const char*> views[] = {
+      {"[0, 0, -3]", "[0, 0, 2]"},        // on the mirror's plane
+      {"[0, 0.001, -3]", "[0, 0, 2]"},    // grazing it
+      {"[1, 0.6, 0]", "[0, 0.6, 2]"},     // inside the rough ball
+      {"[-2, 0.6, 1]", "[2, 0.6, 1]"},    // along the pane's plane
+      {"[0, 2, 0]", "[0, 0, 0.01]"}};     // straight down onto the mirror
+  for (const auto& [eye, target] : views) {
+    SCOPED_TRACE(eye);
+    EXPECT_TRUE(rgb_stats(render_at(eye, target)).finite);
+  }
+}
+
 } // namespace
 } // namespace snell::test

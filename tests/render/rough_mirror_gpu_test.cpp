@@ -28,7 +28,6 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
-#include <optional>
 
 #include <fmt/format.h>
 
