@@ -21,6 +21,7 @@
 // alone (0: what rough glass showed before).
 #include "engine/render/renderer.hpp"
 #include "tests/render/constant_env.hpp"
+#include "tests/render/hidden_fraction_errors.hpp"
 #include "tests/render/render_test_util.hpp"
 #include "tests/support/vulkan_fixture.hpp"
 
@@ -95,13 +96,8 @@ double fresnel(double ci, double n) {
   return 0.5 * (rs * rs + rp * rp);
 }
 
-struct Errors {
-  double blurred = 0, sharp = 0, environment = 0;
-  int pixels = 0;
-};
-
-Errors compare(const image::FloatImage& with, const image::FloatImage& without, double roughness, double panel_z) {
-  Errors e;
+HiddenFractionErrors compare(const image::FloatImage& with, const image::FloatImage& without, double roughness, double panel_z) {
+  HiddenFractionErrors e;
   for (int y = 0; y < kH; ++y)
     for (int x = 0; x < kW; ++x) {
       const glm::dvec3 d = pixel_ray(kEye, kTarget, {0, 1, 0}, kFov, kW, kH, x, y);
@@ -112,14 +108,9 @@ Errors compare(const image::FloatImage& with, const image::FloatImage& without, 
       const double got = (1 - with.at(x, y, 1) / free) / (1 - f);
       const double want = hidden_fraction(p, d, roughness, panel_z);
       const double sharp = hits_panel(p, d, panel_z) ? 1.0 : 0.0;
-      e.blurred += (got - want) * (got - want);
-      e.sharp += (sharp - want) * (sharp - want);
-      e.environment += want * want;
-      ++e.pixels;
+      e.add(got, want, sharp);
     }
-  const double n = std::max(e.pixels, 1);
-  e.blurred = std::sqrt(e.blurred / n), e.sharp = std::sqrt(e.sharp / n), e.environment = std::sqrt(e.environment / n);
-  return e;
+  return e.finish();
 }
 
 TEST_F(FrostedGlassGpuTest, WhatIsBehindFrostedGlassBlursByItsLobe) {
@@ -133,7 +124,7 @@ TEST_F(FrostedGlassGpuTest, WhatIsBehindFrostedGlassBlursByItsLobe) {
     SCOPED_TRACE(fmt::format("roughness {}, panel {} m behind", c.roughness, c.panel_z));
     const auto with = render(env.path(), c.roughness, c.panel_z, true);
     const auto without = render(env.path(), c.roughness, c.panel_z, false);
-    const Errors e = compare(with, without, c.roughness, c.panel_z);
+    const HiddenFractionErrors e = compare(with, without, c.roughness, c.panel_z);
     std::printf("  roughness %.2f, panel %.1f m behind, %d pixels: RMSE of the hidden fraction %.4f blurred, %.4f sharp, "
                 "%.4f environment only\n",
                 c.roughness, c.panel_z, e.pixels, e.blurred, e.sharp, e.environment);

@@ -22,6 +22,7 @@
 // alone (frac 0: what a rough mirror showed before it had a view).
 #include "engine/render/renderer.hpp"
 #include "tests/render/constant_env.hpp"
+#include "tests/render/hidden_fraction_errors.hpp"
 #include "tests/render/render_test_util.hpp"
 #include "tests/support/vulkan_fixture.hpp"
 
@@ -91,13 +92,8 @@ double hidden_fraction(const glm::dvec3& p, const glm::dvec3& v, double roughnes
   return all > 0 ? hidden / all : 0;
 }
 
-struct Errors {
-  double blurred = 0, sharp = 0, environment = 0;
-  int pixels = 0;
-};
-
-Errors compare(const image::FloatImage& with, const image::FloatImage& without, double roughness) {
-  Errors e;
+HiddenFractionErrors compare(const image::FloatImage& with, const image::FloatImage& without, double roughness) {
+  HiddenFractionErrors e;
   for (int y = 0; y < kH; ++y)
     for (int x = 0; x < kW; ++x) {
       const glm::dvec3 d = pixel_ray(kEye, kTarget, {0, 1, 0}, kFov, kW, kH, x, y);
@@ -110,14 +106,9 @@ Errors compare(const image::FloatImage& with, const image::FloatImage& without, 
       const double got = 1 - with.at(x, y, 1) / free;
       const double want = hidden_fraction(p, -d, roughness);
       const double sharp = hits_panel(p, glm::dvec3(d.x, -d.y, d.z)) ? 1.0 : 0.0;
-      e.blurred += (got - want) * (got - want);
-      e.sharp += (sharp - want) * (sharp - want);
-      e.environment += want * want;
-      ++e.pixels;
+      e.add(got, want, sharp);
     }
-  const double n = std::max(e.pixels, 1);
-  e.blurred = std::sqrt(e.blurred / n), e.sharp = std::sqrt(e.sharp / n), e.environment = std::sqrt(e.environment / n);
-  return e;
+  return e.finish();
 }
 
 TEST_F(RoughMirrorGpuTest, TheBlurredViewFollowsTheLobeOfItsRoughness) {
@@ -133,7 +124,7 @@ TEST_F(RoughMirrorGpuTest, TheBlurredViewFollowsTheLobeOfItsRoughness) {
   for (const auto& c : cases) {
     SCOPED_TRACE(c.roughness);
     const auto with = render(env.path(), c.roughness, true), without = render(env.path(), c.roughness, false);
-    const Errors e = compare(with, without, c.roughness);
+    const HiddenFractionErrors e = compare(with, without, c.roughness);
     std::printf("  roughness %.2f, %d pixels: RMSE of the hidden fraction %.4f blurred, %.4f sharp, %.4f environment only\n",
                 c.roughness, e.pixels, e.blurred, e.sharp, e.environment);
     EXPECT_GT(e.pixels, 1500);
