@@ -25,12 +25,11 @@ MirrorBlurPass::MirrorBlurPass(const vk::Context& ctx)
       nearest_(vk::make_sampler(ctx, "mirror_blur nearest", VK_FILTER_NEAREST, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE)),
       ctx_(ctx) {}
 
-MirrorBlurPass::Output MirrorBlurPass::add(graph::Graph& g, const std::string& name, const ViewInputs& view,
-                                           graph::ImageHandle color, graph::ImageHandle mask,
-                                           const glm::vec4& plane) const {
+MirrorBlurPass::Output MirrorBlurPass::add(graph::Graph& g, const ViewInputs& view, graph::ImageHandle color,
+                                           graph::ImageHandle mask, const glm::vec4& plane) const {
   const uint32_t w = view.width, h = view.height, mips = blur_chain_mips(w, h);
-  auto blur = g.create_image(name + "_blur", {kColorFormat, w, h, 1, mips});
-  auto dist = g.create_image(name + "_distance", {kDistanceFormat, w, h, 1, mips});
+  auto blur = g.create_image("view_blur", {kColorFormat, w, h, 1, mips});
+  auto dist = g.create_image("view_distance", {kDistanceFormat, w, h, 1, mips});
   const graph::Subresource mip0{0, 1, 0, 1};
   {
     auto pass = g.add_pass("blur_base", graph::QueueType::Graphics);

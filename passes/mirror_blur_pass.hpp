@@ -15,8 +15,6 @@
 #include "engine/vk/pipeline.hpp"
 #include "passes/scene_inputs.hpp"
 
-#include <string>
-
 #include <glm/vec4.hpp>
 
 namespace snell::passes {
@@ -27,13 +25,14 @@ public:
   static constexpr VkFormat kDistanceFormat = VK_FORMAT_R16G16_SFLOAT;
   explicit MirrorBlurPass(const vk::Context& ctx);
   struct Output {
-    graph::ImageHandle color, distance;  // named <name>_blur and <name>_distance, full mip chains
+    graph::ImageHandle color, distance;  // view_blur and view_distance (under the caller's name scope), full mip chains
   };
-  // view: the mirrored view's inputs (its constants, size and the mirror's
-  // bounds); color, mask: the view's target and its depth-stencil as its
-  // last pass left them; plane: the mirror's (xyz unit normal, w offset).
-  Output add(graph::Graph& g, const std::string& name, const ViewInputs& view, graph::ImageHandle color,
-             graph::ImageHandle mask, const glm::vec4& plane) const;
+  // Declared under the mirror's name scope (mirror<k>/). view: the mirrored
+  // view's inputs (its constants, size and the mirror's bounds); color,
+  // mask: the view's target and its depth-stencil as its last pass left
+  // them; plane: the mirror's (xyz unit normal, w offset).
+  Output add(graph::Graph& g, const ViewInputs& view, graph::ImageHandle color, graph::ImageHandle mask,
+             const glm::vec4& plane) const;
 
 private:
   vk::Pipeline pipeline_;

@@ -108,7 +108,7 @@ VkImageView Executor::view(uint32_t image, graph::Subresource r, bool sampled) c
   auto range = range_of(p.spec, r);
   bool cube = p.spec.cube && range.baseArrayLayer % 6 == 0 && range.layerCount % 6 == 0 && range.levelCount >= 1 &&
               r.layer_count == graph::kAll;
-    // A depth-stencil image's depth alone for a shader; both aspects as an attachment.
+  // A depth-stencil image's depth alone for a shader; both aspects as an attachment.
   const bool depth_only = sampled && range.aspectMask == (VK_IMAGE_ASPECT_DEPTH_BIT | VK_IMAGE_ASPECT_STENCIL_BIT);
   ViewKey key{p.image, range.baseMipLevel, range.levelCount, range.baseArrayLayer, range.layerCount, cube, depth_only};
   auto it = views_.find(key);

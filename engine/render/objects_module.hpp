@@ -100,10 +100,9 @@ public:
     std::vector<graph::ImageHandle> views;
     std::vector<std::optional<graph::ImageHandle>> distances;  // a rough mirror's; none for a sharp one
   };
-  MirrorViews add_mirror_views(graph::Graph& g, const passes::SceneInputs& in,
-                                                   const passes::ViewInputs& view, const View& main,
-                                                   const passes::ObjectInputs& inputs,
-                                                   const MirrorViewMore& more = {}) const;
+  MirrorViews add_mirror_views(graph::Graph& g, const passes::SceneInputs& in, const passes::ViewInputs& view,
+                               const View& main, const passes::ObjectInputs& inputs,
+                               const MirrorViewMore& more = {}) const;
   // techniques.screen_refraction applies: a single-sample scene with glass
   // and something else for it to refract (another object that is not
   // blended, or water). add_opaque then leaves the glass out.

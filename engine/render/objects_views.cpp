@@ -34,9 +34,9 @@ ObjectsModule::Output ObjectsModule::add_screen_glass(graph::Graph& g, const pas
 }
 
 ObjectsModule::MirrorViews ObjectsModule::add_mirror_views(graph::Graph& g, const passes::SceneInputs& in,
-                                                                const passes::ViewInputs& view, const View& main,
-                                                                const passes::ObjectInputs& inputs,
-                                                                const MirrorViewMore& more) const {
+                                                           const passes::ViewInputs& view, const View& main,
+                                                           const passes::ObjectInputs& inputs,
+                                                           const MirrorViewMore& more) const {
   MirrorViews out;
   for (size_t k = 0; k < mirrors_.size(); ++k) {
     const PlanarMirror& m = mirrors_[k];
@@ -74,8 +74,8 @@ ObjectsModule::MirrorViews ObjectsModule::add_mirror_views(graph::Graph& g, cons
     std::memcpy(m.uniforms.mapped(), &u, sizeof(u));
     if (m.roughness > 0 && cam) {  // its view blurred, level by level, and the distances it shows
       const graph::NameScope scope(g, name);
-      const auto blurred = mirror_blur_pass_->add(g, name, vin, seen.hdr, seen.depth,
-                                                  glm::vec4(glm::vec3(front.normal), float(front.offset)));
+      const auto blurred =
+          mirror_blur_pass_->add(g, vin, seen.hdr, seen.depth, glm::vec4(glm::vec3(front.normal), float(front.offset)));
       out.views.push_back(blurred.color);
       out.distances.emplace_back(blurred.distance);
       continue;
