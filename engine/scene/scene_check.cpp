@@ -15,7 +15,7 @@ using json = nlohmann::json;
 
 std::string short_dump(const json& v) {
   std::string s = detail::message_dump(v);
-  if (s.size() > 80) s = s.substr(0, 77) + "...";
+  if (s.size() > 80) s.replace(77, std::string::npos, "...");  // in place (GCC 12 warns, wrongly, of substr + "...")
   return s;
 }
 

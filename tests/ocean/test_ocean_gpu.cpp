@@ -160,7 +160,9 @@ TEST_F(OceanGpu, ExtremeParametersStayFinite) {
     Ocean o(ctx(), executor_, p, "test");
     auto s = surface(o, 1234.5);
     EXPECT_TRUE(all_finite(s)) << "wind " << c.wind << " depth " << c.depth << " patch " << c.patch;
-    if (c.wind == 0.0) EXPECT_EQ(max_abs(s.height), 0.0);
+    if (c.wind == 0.0) {
+      EXPECT_EQ(max_abs(s.height), 0.0);
+    }
   }
 }
 
@@ -214,8 +216,9 @@ TEST_F(OceanGpu, CascadeBandsPartitionTheSpectrum) {
     for (int iz = 0; iz < g.n; ++iz)
       for (int ix = 0; ix < g.n; ++ix) {
         const double k = dk * std::hypot(double(water::wave_index(ix, g.n)), double(water::wave_index(iz, g.n)));
-        if (k < plan[i].band.k_min || k >= plan[i].band.k_max)
+        if (k < plan[i].band.k_min || k >= plan[i].band.k_max) {
           EXPECT_EQ(std::abs(g.h0[size_t(iz) * g.n + ix]), 0.0) << "cascade " << i << " k " << k;
+        }
       }
   }
   // The cascades' energies add up: over each cascade's band (to its own

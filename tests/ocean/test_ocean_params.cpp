@@ -43,7 +43,9 @@ TEST(OceanParams, LoopPeriodResolvesTheFundamental) {
     EXPECT_GE(t, 200.0);
     EXPECT_LE(t, 1e4);
     const double w = water::dispersion_omega(2.0 * 3.141592653589793 / patch, p.depth_m);
-    if (t < 1e4) EXPECT_GE(w * t / (2.0 * 3.141592653589793), 64.0 - 1e-9) << patch;
+    if (t < 1e4) {
+      EXPECT_GE(w * t / (2.0 * 3.141592653589793), 64.0 - 1e-9) << patch;
+    }
   }
 }
 

@@ -47,9 +47,13 @@ TEST(Frustum, SpheresFarFromTheEdgesAgreeWithTheirPoints) {
           const bool points = any_point_inside(vp, c, r);
           const bool test = sphere_in_frustum(vp, c, r);
           // Conservative: never false for a sphere with a point inside.
-          if (points) EXPECT_TRUE(test) << c.x << " " << c.y << " " << c.z;
+          if (points) {
+            EXPECT_TRUE(test) << c.x << " " << c.y << " " << c.z;
+          }
           // And exact away from the frustum's corners: a sphere well outside one plane is out.
-          if (!points && !sphere_in_frustum(vp, c, 1.5 * r + 0.5)) EXPECT_FALSE(test);
+          if (!points && !sphere_in_frustum(vp, c, 1.5 * r + 0.5)) {
+            EXPECT_FALSE(test);
+          }
           (test ? in : out)++;
         }
   EXPECT_GT(in, 100);

@@ -165,9 +165,12 @@ TEST_F(TransparencyGpuTest, AlphaToCoverageCoversTheAlphaFractionOfSamples) {
       EXPECT_NEAR(f, a, 0.25 + 0.03) << "u " << *u << " at " << x << "," << y;
       // Away from the steps, lavapipe's rule: its steps sit at each quarter or
       // just above it (measured: alpha 0.774 still covers 3 samples, 0.798 all 4).
-      if (lavapipe && std::abs(a * 4 - std::round(a * 4)) > 0.15)
+      if (lavapipe && std::abs(a * 4 - std::round(a * 4)) > 0.15) {
         EXPECT_NEAR(f, std::ceil(a * 4) / 4, 1e-3) << "alpha " << a << " u " << *u << " at " << x << "," << y;
-      if (last_u >= 0 && *u > last_u) EXPECT_GE(f, last_f - 1e-4) << "coverage fell along the ramp at x " << x;
+      }
+      if (last_u >= 0 && *u > last_u) {
+        EXPECT_GE(f, last_f - 1e-4) << "coverage fell along the ramp at x " << x;
+      }
       last_f = f, last_u = *u;
       ++tested;
     }

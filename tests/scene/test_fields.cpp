@@ -54,7 +54,8 @@ std::vector<json> candidates(const Field<Scene>& f, const json& def) {
     return {json::parse(R"([{"amplitude_m": 0.7, "wavelength_m": 7.5, "direction_deg": 45,
                               "speed_mps": 3, "steepness": 0.25}])")};
   case FieldType::Numbers:
-  case FieldType::ComplexIor: return {};  // entry fields only (tests/scene/test_objects.cpp)
+  case FieldType::ComplexIor:
+  case FieldType::Points: return {};  // entry fields only (tests/scene/test_objects.cpp)
   }
   return {};
 }
