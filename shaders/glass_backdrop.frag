@@ -11,6 +11,7 @@
 // the camera.
 #extension GL_GOOGLE_include_directive : require
 #include "shared/view.h"
+#include "view_point.glsl"
 layout(binding = 0) uniform sampler2D hdr;
 layout(binding = 1) uniform sampler2D depth;  // reversed Z: 0 = nothing drawn
 layout(std140, binding = 2) uniform View { ViewUniforms view; };
@@ -29,7 +30,6 @@ void main() {
   blur = vec4(0.0);
   distance = vec2(0.0);
   if (z <= 0.0) return;
-  const vec4 w = view.inv_view_proj * vec4(gl_FragCoord.xy * view.viewport.zw * 2.0 - 1.0, z, 1.0);
   blur = vec4(rgb, 1.0);
-  distance = vec2(length(w.xyz / w.w - view.camera_pos.xyz), 1.0);
+  distance = vec2(length(view_point(view, gl_FragCoord.xy, z) - view.camera_pos.xyz), 1.0);
 }

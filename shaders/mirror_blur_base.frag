@@ -9,6 +9,7 @@
 // mean distance of what was drawn in the texel's footprint.
 #extension GL_GOOGLE_include_directive : require
 #include "shared/view.h"
+#include "view_point.glsl"
 layout(binding = 0) uniform sampler2D view_color;
 layout(binding = 1) uniform sampler2D view_depth;  // reversed Z, the mirrored view's oblique projection: 0 = nothing
 layout(std140, binding = 2) uniform View { ViewUniforms view; };  // the mirrored view
@@ -23,8 +24,7 @@ void main() {
   const float z = texelFetch(view_depth, p, 0).r;
   distance = vec2(0.0);
   if (z <= 0.0) return;
-  const vec4 w = view.inv_view_proj * vec4(gl_FragCoord.xy * view.viewport.zw * 2.0 - 1.0, z, 1.0);
-  const vec3 x = w.xyz / w.w, u = normalize(x - view.camera_pos.xyz);
+  const vec3 x = view_point(view, gl_FragCoord.xy, z), u = normalize(x - view.camera_pos.xyz);
   // The ray from the mirrored eye crosses the plane, then runs on to x.
   const float c = abs(dot(plane.xyz, u));
   if (c < 1e-6) return;

@@ -23,6 +23,7 @@ layout(binding = SNELL_OCCLUSION_BINDING) uniform sampler2D occlusion_tex;
 layout(binding = SNELL_EMISSIVE_BINDING) uniform sampler2D emissive_tex;
 #include "environment.glsl"
 #include "env_param.glsl"
+#include "view_point.glsl"
 #include "object_shading.glsl"
 
 // techniques.fresnel for metals: 0 Schlick with the seed's R0, 1 exact (complex index), 2 cg (Schlick's form).
@@ -194,8 +195,7 @@ vec4 backdrop_point(ivec2 c, out vec3 rgb) {
   const vec4 b = texelFetch(backdrop, c, 0);
   rgb = b.rgb;
   if (b.a <= 0.0) return vec4(0.0);
-  const vec4 w = view.inv_view_proj * vec4((vec2(c) + 0.5) * view.viewport.zw * 2.0 - 1.0, b.a, 1.0);
-  return vec4(w.xyz / w.w, b.a);
+  return vec4(view_point(view, vec2(c) + 0.5, b.a), b.a);
 }
 
 // Rough glass under techniques.screen_refraction: the light arriving at p

@@ -288,6 +288,7 @@ ObjectsModule::ObjectsModule(const vk::Context& ctx, Executor& executor, const s
   const bool twice = !glass_draws_.empty();
   const bool dynamic = cubes > 0;
   const bool planar = !mirrors_.empty();
+  const bool rough_mirrors = std::any_of(mirrors_.begin(), mirrors_.end(), [](const PlanarMirror& m) { return m.roughness > 0; });
   // The camera's own passes: dynamic cubes, planar mirrors and fog apply there only.
   const bool fog = scene.environment.fog_density > 0;
   opaque_pass_ = std::make_unique<passes::ObjectsPass>(
@@ -296,8 +297,7 @@ ObjectsModule::ObjectsModule(const vk::Context& ctx, Executor& executor, const s
                                    .dynamic_cubes = dynamic,
                                    .planar_mirrors = planar,
                                    .fog = fog,
-                                   .rough_mirrors = std::any_of(mirrors_.begin(), mirrors_.end(),
-                                                                [](const PlanarMirror& m) { return m.roughness > 0; })});
+                                   .rough_mirrors = rough_mirrors});
   if (screen) {
     // Rough glass looks through the backdrop blurred by its lobe: the chains,
     // and pipelines that read them (only then: the lookup is not free).
@@ -325,7 +325,7 @@ ObjectsModule::ObjectsModule(const vk::Context& ctx, Executor& executor, const s
     if (d.key.second == SNELL_ALPHA_COVERAGE) d.key.second = SNELL_ALPHA_MASK;
   if (planar) {  // the mirrors' views: the same single-sample draws, stencil-tested
     mirror_mask_pass_ = std::make_unique<passes::MirrorMaskPass>(ctx);
-    if (std::any_of(mirrors_.begin(), mirrors_.end(), [](const PlanarMirror& m) { return m.roughness > 0; }))
+    if (rough_mirrors)  // their views blurred by their lobes
       mirror_blur_pass_ = std::make_unique<passes::MirrorBlurPass>(ctx);
     mirror_view_pass_ = std::make_unique<passes::ObjectsPass>(ctx, Stage::Opaque, fresnel, param, VK_SAMPLE_COUNT_1_BIT,
                                                               keys_of(water_view_draws_),

@@ -21,6 +21,7 @@
 // alone (0: what rough glass showed before).
 #include "engine/render/renderer.hpp"
 #include "tests/render/constant_env.hpp"
+#include "tests/render/ggx_reference.hpp"
 #include "tests/render/hidden_fraction_errors.hpp"
 #include "tests/render/render_test_util.hpp"
 #include "tests/support/vulkan_fixture.hpp"
@@ -67,17 +68,15 @@ bool hits_panel(const glm::dvec3& p, const glm::dvec3& d, double panel_z) {
 
 // The fraction of the prefiltering lobe about the unit direction c, from p, that meets the panel.
 double hidden_fraction(const glm::dvec3& p, const glm::dvec3& c, double roughness, double panel_z, int strata = 64) {
-  const double a = roughness * roughness, a2 = a * a;
+  const double a = roughness * roughness;
   // An orthonormal frame about c.
   const glm::dvec3 t = glm::normalize(glm::cross(std::abs(c.y) < 0.9 ? glm::dvec3(0, 1, 0) : glm::dvec3(1, 0, 0), c));
   const glm::dvec3 b = glm::cross(c, t);
   double all = 0, hidden = 0;
   for (int i = 0; i < strata; ++i)
     for (int j = 0; j < strata; ++j) {
-      const double u1 = (i + 0.5) / strata, u2 = (j + 0.5) / strata;
-      const double tan2 = a2 * u1 / (1 - u1), cos_t = 1 / std::sqrt(1 + tan2), sin_t = std::sqrt(1 - cos_t * cos_t);
-      const double phi = 2 * std::numbers::pi * u2;
-      const glm::dvec3 h = sin_t * std::cos(phi) * t + sin_t * std::sin(phi) * b + cos_t * c;
+      const glm::dvec3 hn = ggx_half_vector((i + 0.5) / strata, (j + 0.5) / strata, a);
+      const glm::dvec3 h = hn.x * t + hn.y * b + hn.z * c;
       const glm::dvec3 l = 2 * glm::dot(c, h) * h - c;
       const double w = glm::dot(c, l);
       if (w <= 0) continue;

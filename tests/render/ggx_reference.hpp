@@ -37,4 +37,13 @@ inline glm::dvec2 ggx_lobe_albedo(double nv, double roughness, int nt = 1200, in
   return {sa, sb};
 }
 
+// A GGX half vector in the frame of its normal (z = n.h) for the stratum
+// (u1, u2) in [0, 1)^2, drawn with density D(h) (n.h): tan^2 theta =
+// alpha^2 u1 / (1 - u1), phi = 2 pi u2 (Walter et al. 2007, eq. 35-36).
+inline glm::dvec3 ggx_half_vector(double u1, double u2, double alpha) {
+  const double tan2 = alpha * alpha * u1 / (1 - u1), cos_t = 1 / std::sqrt(1 + tan2);
+  const double sin_t = std::sqrt(1 - cos_t * cos_t), phi = 2 * std::numbers::pi * u2;
+  return {sin_t * std::cos(phi), sin_t * std::sin(phi), cos_t};
+}
+
 } // namespace snell::test

@@ -22,6 +22,7 @@
 // alone (frac 0: what a rough mirror showed before it had a view).
 #include "engine/render/renderer.hpp"
 #include "tests/render/constant_env.hpp"
+#include "tests/render/ggx_reference.hpp"
 #include "tests/render/hidden_fraction_errors.hpp"
 #include "tests/render/render_test_util.hpp"
 #include "tests/support/vulkan_fixture.hpp"
@@ -74,11 +75,9 @@ double hidden_fraction(const glm::dvec3& p, const glm::dvec3& v, double roughnes
   double all = 0, hidden = 0;
   for (int i = 0; i < strata; ++i)
     for (int j = 0; j < strata; ++j) {
-      const double u1 = (i + 0.5) / strata, u2 = (j + 0.5) / strata;
-      // h from D(h) (n.h): tan^2 theta = a^2 u1 / (1 - u1).
-      const double tan2 = a2 * u1 / (1 - u1), cos_t = 1 / std::sqrt(1 + tan2), sin_t = std::sqrt(1 - cos_t * cos_t);
-      const double phi = 2 * std::numbers::pi * u2;
-      const glm::dvec3 h(sin_t * std::cos(phi), cos_t, sin_t * std::sin(phi));
+      const glm::dvec3 hn = ggx_half_vector((i + 0.5) / strata, (j + 0.5) / strata, a);
+      const glm::dvec3 h(hn.x, hn.z, hn.y);  // the mirror's normal is +Y
+      const double cos_t = hn.z;
       const double vh = glm::dot(v, h);
       if (vh <= 0) continue;
       const glm::dvec3 l = 2 * vh * h - v;
