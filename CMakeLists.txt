@@ -14,6 +14,14 @@ option(SNELL_BUILD_BENCH "Build the benchmarks in bench/" ON)
 option(SNELL_BUILD_DEMO "Build the GLFW desktop demo" ON)
 option(SNELL_SANITIZE "AddressSanitizer + UndefinedBehaviorSanitizer build (scripts/run-sanitizers.sh)" OFF)
 option(SNELL_FUZZ "libFuzzer harnesses with ASan + UBSan; needs clang (scripts/run-fuzz.sh)" OFF)
+# A clean build compiles each target's files together, up to 8 to a unit
+# (CMake's unity build). Most of a file's compile time is the same headers
+# (nlohmann::json, GoogleTest, fmt, the standard library), which a unit parses
+# once for all its files: on a 2-core machine the build goes from about 15 to
+# about 7 minutes. Each file's local names therefore live in a namespace of
+# its own where another file of its target has the same ones. For an
+# edit-compile loop on one file, configure with -DSNELL_UNITY_BUILD=OFF.
+option(SNELL_UNITY_BUILD "Compile each target's files together, up to 8 to a unit (faster clean builds)" ON)
 set(SNELL_ASSETS_DIR "${CMAKE_SOURCE_DIR}/../shared/assets" CACHE PATH
     "Shared assets (openexr-images/...). Overridden at run time by SNELL_ASSETS_DIR.")
 
@@ -27,6 +35,11 @@ find_package(TinyGLTF REQUIRED)
 find_package(JPEG REQUIRED)  # libjpeg-turbo: texture JPEGs (engine/image/jpeg_decode.hpp)
 find_path(STB_INCLUDE_DIR stb_image_write.h PATH_SUFFIXES stb REQUIRED)
 find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
+
+if(SNELL_UNITY_BUILD AND NOT SNELL_FUZZ)  # the fuzz harnesses are one file each
+  set(CMAKE_UNITY_BUILD ON)
+  set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
+endif()
 
 add_compile_options(-Wall -Wextra -Wno-missing-field-initializers)
 if(SNELL_FUZZ)

@@ -1,6 +1,7 @@
 #include "water/projected_grid.hpp"
 
 #include "engine/core/error.hpp"
+#include "water/constants.hpp"
 
 #include <algorithm>
 #include <array>
@@ -15,7 +16,6 @@
 namespace snell::water {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr glm::dvec3 kUp{0.0, 1.0, 0.0};
 
 bool finite(double x) { return std::isfinite(x); }

@@ -1,7 +1,7 @@
 // compile() errors name the pass, the resource, the version and the call site.
 #include "graph_test_util.hpp"
 
-namespace snell::graph::test {
+namespace snell::graph::test::errors {
 namespace {
 
 using A = Access;
@@ -178,4 +178,4 @@ TEST(GraphErrors, AccessUnsupportedByQueue) {
 }
 
 } // namespace
-} // namespace snell::graph::test
+} // namespace snell::graph::test::errors

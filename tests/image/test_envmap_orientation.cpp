@@ -110,8 +110,6 @@ protected:
   Maps maps_;
 };
 
-} // namespace
-
 TEST_F(EnvmapOrientation, LayoutsAreDetected) {
   EXPECT_EQ(maps_.latlong.layout, EnvMap::Layout::LatLong);
   EXPECT_EQ(maps_.cube.layout, EnvMap::Layout::Cube);
@@ -183,3 +181,5 @@ TEST_F(EnvmapOrientation, LatLongAndCubeAgreeAtRandomDirections) {
   EXPECT_LT(p90, 0.08);
   EXPECT_GT(mean_m, 3 * mean_d);
 }
+
+} // namespace

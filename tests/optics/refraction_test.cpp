@@ -18,7 +18,7 @@
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
-namespace snell::optics {
+namespace snell::optics::refraction_test {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
@@ -112,4 +112,4 @@ TEST(Refraction, IndexOneIsUndeviatedAndGrazingIsFinite) {
 }
 
 } // namespace
-} // namespace snell::optics
+} // namespace snell::optics::refraction_test

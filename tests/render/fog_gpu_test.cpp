@@ -15,7 +15,7 @@
 
 #include <fmt/format.h>
 
-namespace snell::test {
+namespace snell::test::fog {
 namespace {
 
 const glm::dvec3 kL{0.2, 0.35, 0.6};
@@ -98,4 +98,4 @@ TEST_F(FogGpuTest, FogAddsNoPass) {
 }
 
 } // namespace
-} // namespace snell::test
+} // namespace snell::test::fog

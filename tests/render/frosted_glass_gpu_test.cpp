@@ -32,7 +32,7 @@
 
 #include <fmt/format.h>
 
-namespace snell::test {
+namespace snell::test::frosted_glass {
 namespace {
 
 constexpr int kW = 96, kH = 72;
@@ -134,4 +134,4 @@ TEST_F(FrostedGlassGpuTest, WhatIsBehindFrostedGlassBlursByItsLobe) {
 }
 
 } // namespace
-} // namespace snell::test
+} // namespace snell::test::frosted_glass

@@ -18,7 +18,7 @@
 #include <functional>
 #include <vector>
 
-namespace snell::test {
+namespace snell::test::render_pass {
 namespace {
 
 class RenderPassGpuTest : public VulkanTest {};
@@ -148,4 +148,4 @@ TEST_F(RenderPassGpuTest, LayeredClearOfTwoCubesSixFaces) {
 }
 
 } // namespace
-} // namespace snell::test
+} // namespace snell::test::render_pass

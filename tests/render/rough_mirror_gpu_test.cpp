@@ -33,7 +33,7 @@
 
 #include <fmt/format.h>
 
-namespace snell::test {
+namespace snell::test::rough_mirror {
 namespace {
 
 constexpr int kW = 96, kH = 72;
@@ -133,4 +133,4 @@ TEST_F(RoughMirrorGpuTest, TheBlurredViewFollowsTheLobeOfItsRoughness) {
 }
 
 } // namespace
-} // namespace snell::test
+} // namespace snell::test::rough_mirror

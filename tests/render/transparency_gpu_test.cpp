@@ -21,7 +21,7 @@
 #include <cmath>
 #include <filesystem>
 
-namespace snell::test {
+namespace snell::test::transparency {
 namespace {
 
 constexpr int kW = 48, kH = 48;
@@ -180,4 +180,4 @@ TEST_F(TransparencyGpuTest, AlphaToCoverageCoversTheAlphaFractionOfSamples) {
 }
 
 } // namespace
-} // namespace snell::test
+} // namespace snell::test::transparency

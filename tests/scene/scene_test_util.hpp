@@ -7,6 +7,7 @@
 #include <string>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 #include <unistd.h>
 
 #include "engine/core/error.hpp"
@@ -53,6 +54,13 @@ std::string error_of(F&& f) {
   }
   ADD_FAILURE() << "expected an error, none was thrown";
   return "";
+}
+
+// The nested object {"a": {"b": v}} for the path "a.b".
+inline nlohmann::json nest(const std::string& path, const nlohmann::json& v) {
+  const size_t dot = path.find('.');
+  if (dot == std::string::npos) return nlohmann::json{{path, v}};
+  return nlohmann::json{{path.substr(0, dot), nest(path.substr(dot + 1), v)}};
 }
 
 inline void expect_contains(const std::string& msg, std::initializer_list<std::string> parts) {

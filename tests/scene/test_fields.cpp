@@ -13,13 +13,7 @@ namespace {
 using json = nlohmann::json;
 using test::error_of;
 using test::expect_contains;
-
-// Nested object {"a": {"b": v}} for path "a.b".
-json nest(const std::string& path, const json& v) {
-  size_t dot = path.find('.');
-  if (dot == std::string::npos) return json{{path, v}};
-  return json{{path.substr(0, dot), nest(path.substr(dot + 1), v)}};
-}
+using test::nest;
 
 // Candidate non-default values for a field; the first one the loader accepts is used.
 std::vector<json> candidates(const Field<Scene>& f, const json& def) {

@@ -7,7 +7,7 @@
 #include "engine/scene/scene.hpp"
 #include "tests/scene/scene_test_util.hpp"
 
-namespace snell::scene {
+namespace snell::scene::files_test {
 namespace {
 namespace fs = std::filesystem;
 using json = nlohmann::json;
@@ -153,4 +153,4 @@ TEST(SceneFile, ShippedExrScenesPointIntoAssets) {
 }
 
 } // namespace
-} // namespace snell::scene
+} // namespace snell::scene::files_test

@@ -7,7 +7,7 @@
 
 #include <cmath>
 
-using namespace snell::scene;
+namespace snell::scene::motion_test {
 using json = nlohmann::json;
 
 namespace {
@@ -79,3 +79,5 @@ TEST(SceneMotion, BadMotionNamesTheField) {
   EXPECT_NE(error_of(mirror).find("cannot move"), std::string::npos) << error_of(mirror);
   EXPECT_EQ(error_of(with({{"velocity", json::array({1, 0, 0})}})), "");
 }
+
+} // namespace snell::scene::motion_test

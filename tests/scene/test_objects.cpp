@@ -5,11 +5,12 @@
 #include "engine/scene/scene_schema.hpp"
 #include "tests/scene/scene_test_util.hpp"
 
-namespace snell::scene {
+namespace snell::scene::objects_test {
 namespace {
 using json = nlohmann::json;
 using test::error_of;
 using test::expect_contains;
+using test::nest;
 
 // A non-default value for each object field, and what that field needs besides.
 struct Sample {
@@ -53,12 +54,6 @@ const std::vector<Sample> kSamples = {
      {}},
     {"motion.speed_mps", 2.5, {}},
 };
-
-json nest(const std::string& path, const json& v) {
-  const size_t dot = path.find('.');
-  if (dot == std::string::npos) return json{{path, v}};
-  return json{{path.substr(0, dot), nest(path.substr(dot + 1), v)}};
-}
 
 // The object's field as scene_to_json reports it.
 json field_of(const Scene& s, const std::string& path) {
@@ -297,4 +292,4 @@ TEST(SceneWater, ModelNoneTurnsTheWaterOff) {
 }
 
 } // namespace
-} // namespace snell::scene
+} // namespace snell::scene::objects_test

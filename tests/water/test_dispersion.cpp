@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-using namespace snell::water;
+namespace snell::water::dispersion_test {
 
 namespace {
 constexpr double g = 9.81;
@@ -63,3 +63,5 @@ TEST(Dispersion, Monotonic) {
     prev = w;
   }
 }
+
+} // namespace snell::water::dispersion_test
