@@ -61,6 +61,14 @@ ObjectsModule::Sphere enclosing(const ObjectsModule::Sphere& a, const ObjectsMod
   return {a.centre + (b.centre - a.centre) * ((r - a.radius) / d), r};
 }
 
+// The split sum's table depends on nothing but its size: computed once per
+// process (4 M GGX samples, about 0.3 s on one core), so that a renderer built
+// again (the demo on resize, the tests' many scenes) does not redo it.
+const std::vector<float>& split_sum_table() {
+  static const std::vector<float> table = brdf_table(ObjectsModule::kBrdfTableSize);
+  return table;
+}
+
 } // namespace
 
 bool ObjectsModule::is_screen_glass(const passes::ObjectDraw& d) { return d.key.first == SNELL_MAT_GLASS; }
@@ -252,7 +260,7 @@ ObjectsModule::ObjectsModule(const vk::Context& ctx, Executor& executor, const s
   std::memcpy(ibl_.mapped(), &ibl, sizeof(ibl));
   prefiltered_ = make_prefiltered_cube(ctx, environment);  // filled by the first frame (import())
   prefilter_pass_ = std::make_unique<passes::EnvPrefilterPass>(ctx);
-  const std::vector<float> table = brdf_table(kBrdfTableSize);
+  const std::vector<float>& table = split_sum_table();
   vk::ImageSpec lut{VK_FORMAT_R32G32_SFLOAT, kBrdfTableSize, kBrdfTableSize, 1, 1, VK_SAMPLE_COUNT_1_BIT, false,
                     VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT};
   brdf_lut_ = vk::Image(ctx, lut, "brdf_lut");
