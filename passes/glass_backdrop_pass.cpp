@@ -1,4 +1,5 @@
 #include "passes/glass_backdrop_pass.hpp"
+#include "engine/core/error.hpp"
 #include "passes/background_pass.hpp"
 #include "passes/blur_chain.hpp"
 #include "passes/render_targets.hpp"
@@ -19,7 +20,8 @@ GlassBackdropPass::GlassBackdropPass(const vk::Context& ctx, bool chains)
         const auto fs = VK_SHADER_STAGE_FRAGMENT_BIT;
         d.bindings = {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, fs},
                       {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, fs},
-                      {2, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, fs}};
+                      {2, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, fs},
+                      {3, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, fs}};
         d.color_formats = {BackgroundPass::kHdrFormat};
         if (chains) d.color_formats.insert(d.color_formats.end(), {kBlurFormat, kDistanceFormat});
         d.specialization = {chains ? 1u : 0u};
@@ -29,13 +31,16 @@ GlassBackdropPass::GlassBackdropPass(const vk::Context& ctx, bool chains)
       ctx_(ctx) {}
 
 GlassBackdropPass::Output GlassBackdropPass::add(graph::Graph& g, const ViewInputs& view, graph::ImageHandle hdr,
-                                                 graph::ImageHandle depth) const {
+                                                 graph::ImageHandle depth,
+                                                 std::optional<graph::ImageHandle> glass_front) const {
+  if (chains_ && !glass_front) fail(ErrorKind::Internal, "glass_backdrop: built with chains, given no glass_front");
   const uint32_t w = view.width, h = view.height, mips = blur_chain_mips(w, h);
   Output out{g.create_image("glass_backdrop", {BackgroundPass::kHdrFormat, w, h}), std::nullopt, std::nullopt};
   auto pass = g.add_pass("glass_backdrop", graph::QueueType::Graphics);
   pass.read(view.uniforms, Access::UniformBufferRead);
   pass.read(hdr, Access::SampledFragment);
   pass.read(depth, Access::SampledFragment);
+  if (chains_) pass.read(*glass_front, Access::SampledFragment);
   out.backdrop = pass.write(out.backdrop, Access::ColorAttachmentWrite);
   // The fullscreen triangle writes every pixel of each.
   graph::RenderPassDecl decl{.color = {{out.backdrop, graph::Load::Discard}}};
@@ -49,13 +54,14 @@ GlassBackdropPass::Output GlassBackdropPass::add(graph::Graph& g, const ViewInpu
     decl.color.push_back({*out.distance, graph::Load::Discard});
   }
   pass.render_pass(decl);
-  pass.execute([this, view, hdr, depth](const graph::PassResources& r, VkCommandBuffer cmd) {
+  pass.execute([this, view, hdr, depth, glass_front](const graph::PassResources& r, VkCommandBuffer cmd) {
     r.begin_rendering(cmd);
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.pipeline);
     vk::PushDescriptors()
         .sampled(0, r.view(hdr), nearest_.get())
         .sampled(1, r.view(depth), nearest_.get())
         .uniform_buffer(2, r.buffer(view.uniforms))
+        .sampled(3, r.view(chains_ ? *glass_front : hdr), nearest_.get())  // without chains, unread: a stand-in
         .push(ctx_, cmd, pipeline_);
     vkCmdDraw(cmd, 3, 1, 0, 0);
     vkCmdEndRendering(cmd);

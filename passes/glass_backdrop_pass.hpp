@@ -11,7 +11,9 @@
 // glass_backdrop_blur (RGBA16F: the radiance of what was drawn, premultiplied
 // by w, w = 1 where something was, in alpha) and glass_backdrop_distance
 // (RG16F: w d and w, d the distance from the camera); then glass_backdrop/mip<m>
-// blits their levels down to 1x1 (passes/blur_chain.hpp).
+// blits their levels down to 1x1 (passes/blur_chain.hpp). It then also reads
+// glass_front (the rough glass's front faces, distance in alpha): what lies in
+// front of that glass is left out of both chains.
 #include "engine/vk/pipeline.hpp"
 #include "passes/scene_inputs.hpp"
 
@@ -28,7 +30,9 @@ public:
     graph::ImageHandle backdrop;                       // glass_backdrop
     std::optional<graph::ImageHandle> blur, distance;  // with chains: glass_backdrop_blur, glass_backdrop_distance
   };
-  Output add(graph::Graph& g, const ViewInputs& view, graph::ImageHandle hdr, graph::ImageHandle depth) const;
+  // glass_front: with chains, the glass_front pass's target (required).
+  Output add(graph::Graph& g, const ViewInputs& view, graph::ImageHandle hdr, graph::ImageHandle depth,
+             std::optional<graph::ImageHandle> glass_front = {}) const;
 
 private:
   bool chains_;

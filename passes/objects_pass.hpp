@@ -18,6 +18,9 @@
 // - glass_back (techniques.refraction double) draws the glass objects' back
 //   faces before objects_opaque: their outward normal and distance, which the
 //   glass then refracts out of (Wyman 2005).
+// - glass_front (rough glass under techniques.screen_refraction) draws the
+//   rough glass's front faces before glass_backdrop: their outward normal and
+//   distance, so that its blur leaves out what lies in front of the glass.
 // - objects_glass (techniques.screen_refraction) draws the glass after the
 //   background, over the frame, depth-tested and writing depth, refracting
 //   the frame as it stood before it (ObjectInputs::backdrop,

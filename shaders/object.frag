@@ -41,7 +41,9 @@ layout(constant_id = 3) const int kAlpha = SNELL_ALPHA_OPAQUE;
 //   its way through the water, with the water body's own light over the rest
 //   of what the object covers, premultiplied, the coverage in alpha (the end
 //   of main);
-// - glass_back: the back faces' outward normal and their distance from the camera.
+// - glass_back: the back faces' outward normal and their distance from the camera;
+// - glass_front: the same of the front faces (rough glass under screen
+//   refraction, which blurs only what lies behind it: glass_backdrop.frag).
 layout(constant_id = 4) const int kOutput = SNELL_OUTPUT_RADIANCE;
 // techniques.refraction double: glass refracts again at the back face from glass_back.
 layout(constant_id = 5) const bool kDoubleRefraction = false;
@@ -356,7 +358,7 @@ vec3 refracted_twice(ObjectGpu o, vec3 n, vec3 v, vec3 r) {
 
 void main() {
   const ObjectGpu o = objects[object];
-  if (kOutput == SNELL_OUTPUT_BACK_FACES) {  // glass_back: drawn with front faces culled
+  if (kOutput == SNELL_OUTPUT_BACK_FACES || kOutput == SNELL_OUTPUT_FRONT_FACES) {  // glass_back culls front faces
     radiance = vec4(normalize(world_normal), length(view.camera_pos.xyz - world_pos));
     return;
   }

@@ -309,7 +309,9 @@ ObjectsModule::ObjectsModule(const vk::Context& ctx, Executor& executor, const s
   if (screen) {
     // Rough glass looks through the backdrop blurred by its lobe: the chains,
     // and pipelines that read them (only then: the lookup is not free).
-    const bool rough = std::any_of(glass.begin(), glass.end(), [&](const passes::ObjectDraw& d) { return gpu[d.object].f0.w > 0; });
+    for (const auto& d : glass)
+      if (gpu[d.object].f0.w > 0) rough_glass_draws_.push_back(d);
+    const bool rough = !rough_glass_draws_.empty();
     screen_glass_pass_ = std::make_unique<passes::ObjectsPass>(
         ctx, Stage::Glass, fresnel, param, samples, keys_of(glass),
         passes::ObjectsPass::Options{.double_refraction = twice,
@@ -318,6 +320,10 @@ ObjectsModule::ObjectsModule(const vk::Context& ctx, Executor& executor, const s
                                      .screen_steps = uint32_t(tq.screen_refraction_steps),
                                      .blurred_backdrop = rough});
     backdrop_pass_ = std::make_unique<passes::GlassBackdropPass>(ctx, rough);
+    if (rough)  // where the rough glass is and how far: the chains leave out what is in front of it
+      glass_front_pass_ = std::make_unique<passes::ObjectsPass>(ctx, Stage::Opaque, fresnel, param, VK_SAMPLE_COUNT_1_BIT,
+                                                                keys_of(rough_glass_draws_),
+                                                                passes::ObjectsPass::Options{.output = SNELL_OUTPUT_FRONT_FACES});
   }
   if (twice)  // the back faces' normal and distance, single-sample, for the glass to refract out of
     glass_back_pass_ = std::make_unique<passes::ObjectsPass>(ctx, Stage::Opaque, fresnel, param, VK_SAMPLE_COUNT_1_BIT,

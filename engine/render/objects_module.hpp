@@ -184,6 +184,9 @@ private:
   // techniques.screen_refraction: the glass's own pass and the copy it refracts.
   std::unique_ptr<passes::ObjectsPass> screen_glass_pass_;
   std::unique_ptr<passes::GlassBackdropPass> backdrop_pass_;
+  // Rough glass among it: its front faces (glass_front), which its blur is cut at.
+  std::unique_ptr<passes::ObjectsPass> glass_front_pass_;
+  std::vector<passes::ObjectDraw> rough_glass_draws_;
   // techniques.planar_mirrors: each plane-shaped mirror, its mask and view passes.
   struct PlanarMirror {
     uint32_t owner = 0;                     // objects.N

@@ -22,7 +22,10 @@ ObjectsModule::Output ObjectsModule::add_screen_glass(graph::Graph& g, const pas
                                                       passes::ObjectInputs inputs, graph::ImageHandle hdr,
                                                       graph::ImageHandle depth) const {
   if (!screen_glass_pass_) fail(ErrorKind::Internal, "objects_glass: the objects were built without it");
-  const auto backdrop = backdrop_pass_->add(g, view, hdr, depth);
+  std::optional<graph::ImageHandle> front;  // rough glass: where it is, which its blur is cut at
+  if (glass_front_pass_)
+    front = glass_front_pass_->add_offscreen(g, "glass_front", in, view, inputs, rough_glass_draws_).hdr;
+  const auto backdrop = backdrop_pass_->add(g, view, hdr, depth, front);
   inputs.backdrop = backdrop.backdrop;
   inputs.backdrop_blur = backdrop.blur, inputs.backdrop_distance = backdrop.distance;
   std::vector<passes::ObjectDraw> ordered;  // front to back, as add_opaque

@@ -36,6 +36,7 @@ namespace snell::gpu {
 #define SNELL_OUTPUT_RADIANCE 0    // the shaded colour
 #define SNELL_OUTPUT_UNDER_WATER 1  // the light reaching the water surface, premultiplied, coverage in alpha (water_refraction)
 #define SNELL_OUTPUT_BACK_FACES 2  // outward normal and distance of back faces (glass_back)
+#define SNELL_OUTPUT_FRONT_FACES 3  // the same of front faces (glass_front: where rough glass is, for its blur)
 #define SNELL_GLASS_BACK_BINDING 15
 #define SNELL_MIRROR_VIEW_BINDING 17  // a planar mirror's view (mirror_view: premultiplied, alpha the coverage)
 #define SNELL_MIRROR_DISTANCE_BINDING 18  // a rough planar mirror's distance chain (passes/mirror_blur_pass.hpp)

@@ -26,6 +26,7 @@
 #include "tests/render/render_test_util.hpp"
 #include "tests/support/vulkan_fixture.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -131,6 +132,108 @@ TEST_F(FrostedGlassGpuTest, WhatIsBehindFrostedGlassBlursByItsLobe) {
     EXPECT_LT(e.blurred, c.bound);
     EXPECT_LT(e.blurred, 0.7 * std::min(e.sharp, e.environment));
   }
+}
+
+// An object in front of rough glass never blurs into what the glass shows
+// (glass_front: glass_backdrop leaves it out of the chains). The scene: the
+// white environment, a wall behind the pane that reflects it (a conductor of
+// reflectance 0.998 at normal incidence, polished, so that the blur has
+// something drawn to reach)
+// and a small black square 1 m in front of the pane, within its outline on
+// the screen. Away from the square (and its neighbouring pixels), the pane
+// must show what it shows without it: the lobe's footprint there does cross
+// the square's outline, so a blur that took the square in would darken it.
+// Where the square hid the wall, the chains hold the environment, which the
+// wall matches to within its reflectance (0.2%). Measured on lavapipe: 0.0007
+// at roughness 0.3 and 0.5, against 0.40 when the chains take the square in;
+// bound 0.005.
+TEST_F(FrostedGlassGpuTest, AnObjectInFrontOfFrostedGlassNeverBlursIntoIt) {
+  const FunctionEnv env("frosted_front", [](const glm::dvec3&) { return glm::dvec3(1.0); }, 32);
+  const glm::dvec3 square{0.2, 0.1, -1.0};
+  constexpr double kHalf = 0.3;
+  auto scene = [&](double roughness, bool occluder) {
+    const std::string text = fmt::format(
+        R"({{ "camera": {{ "position": [{}, {}, {}], "target": [{}, {}, {}], "fov_y_deg": {} }},
+             "environment": {{ "type": "exr", "path": "{}" }}, "water": {{ "enabled": false }},
+             "techniques": {{ "fresnel": "exact" }}, "render": {{ "width": {}, "height": {} }},
+             "objects": [ {{ "name": "pane", "shape": "plane", "size": [3, 2.4], "rotation_deg": [-90, 0, 0],
+                            "material": {{ "type": "glass", "ior": 1.5, "roughness": {} }} }},
+                          {{ "name": "wall", "shape": "plane", "size": [12, 12], "position": [0, 0, 1], "rotation_deg": [-90, 0, 0],
+                            "material": {{ "type": "metal", "metal": "custom", "ior_complex": [[0.05, 10], [0.05, 10], [0.05, 10]], "roughness": 0 }} }}{} ] }})",
+        kEye.x, kEye.y, kEye.z, kTarget.x, kTarget.y, kTarget.z, kFov, env.path(), kW, kH, roughness,
+        occluder ? fmt::format(R"(, {{ "name": "square", "shape": "plane", "size": [{}, {}], "position": [{}, {}, {}],
+                                      "rotation_deg": [-90, 0, 0],
+                                      "material": {{ "type": "metal", "metal": "custom", "ior_complex": [[1, 0], [1, 0], [1, 0]] }} }})",
+                               2 * kHalf, 2 * kHalf, square.x, square.y, square.z)
+                 : "");
+    return render::Renderer(ctx(), scene::load_scene_text(text, "frosted_front.json")).capture(0.0).radiance;
+  };
+  auto covers = [&](int x, int y) {  // the square covers the pixel or a neighbour
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        const glm::dvec3 d = pixel_ray(kEye, kTarget, {0, 1, 0}, kFov, kW, kH, x + dx, y + dy);
+        const glm::dvec3 q = kEye + d * ((square.z - kEye.z) / d.z);
+        if (std::abs(q.x - square.x) <= kHalf && std::abs(q.y - square.y) <= kHalf) return true;
+      }
+    return false;
+  };
+  for (const double roughness : {0.3, 0.5}) {
+    SCOPED_TRACE(fmt::format("roughness {}", roughness));
+    const auto with = scene(roughness, true), without = scene(roughness, false);
+    int compared = 0, covered = 0, near = 0;
+    double worst = 0;
+    for (int y = 0; y < kH; ++y)
+      for (int x = 0; x < kW; ++x) {
+        const glm::dvec3 d = pixel_ray(kEye, kTarget, {0, 1, 0}, kFov, kW, kH, x, y);
+        const glm::dvec3 p = kEye + d * (-kEye.z / d.z);
+        if (std::abs(p.x) > kPaneHalfW - 0.15 || std::abs(p.y) > kPaneHalfH - 0.15) continue;
+        if (covers(x, y)) {
+          ++covered;
+          continue;
+        }
+        const glm::dvec3 q = kEye + d * ((square.z - kEye.z) / d.z);  // within 0.3 m of the square's outline
+        near += std::max(std::abs(q.x - square.x), std::abs(q.y - square.y)) < kHalf + 0.3;
+        ++compared;
+        for (uint32_t k = 0; k < 3; ++k) {
+          const double e = std::abs(double(with.at(x, y, k)) - without.at(x, y, k)) / without.at(x, y, k);
+          worst = std::max(worst, e);
+        }
+      }
+    std::printf("  roughness %.1f: %d pane pixels compared (%d near the square), %d by it; worst relative difference %.4f\n",
+                roughness, compared, near, covered, worst);
+    EXPECT_GT(compared, 2000);
+    EXPECT_GT(near, 300);
+    EXPECT_GT(covered, 150);
+    EXPECT_LT(worst, 0.005);
+  }
+}
+
+// glass_front is drawn only for rough glass under screen refraction: a sharp
+// pane, or rough glass refracting the environment alone, has none.
+TEST_F(FrostedGlassGpuTest, OnlyRoughGlassUnderScreenRefractionDrawsItsFrontFaces) {
+  auto passes = [&](double roughness, bool screen) {
+    const std::string text = fmt::format(
+        R"({{ "camera": {{ "position": [0, 0, -3], "target": [0, 0, 1] }}, "water": {{ "enabled": false }},
+             "techniques": {{ "screen_refraction": {} }}, "render": {{ "width": 32, "height": 24 }},
+             "objects": [ {{ "name": "pane", "shape": "plane", "size": [3, 2.4], "rotation_deg": [-90, 0, 0],
+                            "material": {{ "type": "glass", "roughness": {} }} }},
+                          {{ "name": "box", "shape": "box", "position": [0, 0, 2], "material": {{ "type": "opaque" }} }} ] }})",
+        screen, roughness);
+    std::vector<std::string> names;
+    for (const auto& p : render::Renderer(ctx(), scene::load_scene_text(text, "front.json")).capture(0.0).passes)
+      names.push_back(p.name);
+    return names;
+  };
+  auto has = [](const std::vector<std::string>& names, const std::string& n) {
+    return std::find(names.begin(), names.end(), n) != names.end();
+  };
+  const auto rough = passes(0.3, true), sharp = passes(0, true), alone = passes(0.3, false);
+  EXPECT_TRUE(has(rough, "glass_front"));
+  EXPECT_TRUE(has(rough, "glass_backdrop"));
+  EXPECT_FALSE(has(sharp, "glass_front"));
+  EXPECT_TRUE(has(sharp, "glass_backdrop"));
+  EXPECT_FALSE(has(alone, "glass_front"));
+  EXPECT_FALSE(has(alone, "glass_backdrop"));
 }
 
 } // namespace
