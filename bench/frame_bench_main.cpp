@@ -151,7 +151,6 @@ int run(int argc, char** argv) {
   if (auto v = args.value("frames")) o.frames = cli::parse_int(*v, "--frames", 1, 100000);
   if (auto v = args.value("warmup")) o.warmup = cli::parse_int(*v, "--warmup", 0, 100000);
   o.overrides = args.all("set");
-  scene::load_scene_text("{}", "(every scene)", o.overrides);  // a bad --set fails here, not per scene
   const double threshold = args.value("threshold") ? cli::parse_double(*args.value("threshold"), "--threshold", 0, 1e6) / 100 : 0.1;
   std::vector<cli::Size> sizes;
   std::stringstream ss(args.get("sizes", "320x180,640x360,1280x720,1920x1080"));
@@ -159,6 +158,10 @@ int run(int argc, char** argv) {
   std::vector<fs::path> scenes;
   for (const auto& s : args.positionals()) scenes.emplace_back(s);
   if (scenes.empty()) scenes = bundled_scenes();
+  // A --set that does not fit a scene (a bad value, an entry it lacks) fails
+  // here, naming that scene, before anything is measured. The floor pass has
+  // no scene: the overrides are the scenes' only.
+  for (const auto& s : scenes) scene::load_scene(s, o.overrides);
   nlohmann::json old;
   if (auto f = args.value("compare")) {
     std::ifstream in(*f);

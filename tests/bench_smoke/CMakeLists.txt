@@ -18,6 +18,13 @@ if(SNELL_BUILD_BENCH)
            --warmup 0 --set render.msaa=4)
   add_test(NAME bench.frame_variant_bad COMMAND ${EXPECT} 2 "render.msaa = 3 is out of range"
            -- $<TARGET_FILE:snell-bench-frame> --set render.msaa=3)
+  # An override of an entry the scene has, where the floor pass has no scene to take it.
+  add_test(NAME bench.frame_variant_entry COMMAND ${EXPECT} 0 "looking-through\\[objects.1.material.roughness=0.3\\] +64x36 objects_opaque"
+           -- $<TARGET_FILE:snell-bench-frame> ${CMAKE_SOURCE_DIR}/scenes/looking-through.json --sizes 64x36 --frames 1
+           --warmup 0 --set objects.1.material.roughness=0.3)
+  add_test(NAME bench.frame_variant_missing_entry COMMAND ${EXPECT} 2 "looking-through.json.*index 5 out of range"
+           -- $<TARGET_FILE:snell-bench-frame> ${CMAKE_SOURCE_DIR}/scenes/looking-through.json --sizes 64x36
+           --set objects.5.radius=1)
   # A stored run that was a million times slower: nothing regressed, exit 0.
   add_test(NAME bench.frame_compare_faster COMMAND ${EXPECT} 0 "0 row.s. slower" -- $<TARGET_FILE:snell-bench-frame>
            ${CMAKE_SOURCE_DIR}/scenes/default.json --sizes 64x36 --frames 1 --warmup 0
@@ -33,7 +40,8 @@ if(SNELL_BUILD_BENCH)
   target_link_libraries(snell_frame_compare_tests PRIVATE nlohmann_json::nlohmann_json fmt::fmt GTest::gtest_main)
   gtest_discover_tests(snell_frame_compare_tests PROPERTIES LABELS "bench")
   set_tests_properties(bench.ocean_help bench.ocean_smoke bench.fft_help bench.fft_smoke bench.frame_help
-                       bench.frame_smoke bench.frame_variant bench.frame_variant_bad bench.frame_compare_faster bench.frame_compare_regression bench.frame_compare_missing
+                       bench.frame_smoke bench.frame_variant bench.frame_variant_bad bench.frame_variant_entry bench.frame_variant_missing_entry
+                       bench.frame_compare_faster bench.frame_compare_regression bench.frame_compare_missing
                        PROPERTIES
                        LABELS "bench" ENVIRONMENT "XDG_RUNTIME_DIR=/tmp")
 endif()
