@@ -18,4 +18,4 @@ add_library(snell_passes STATIC
   mirror_mask_pass.cpp
   mirror_blur_pass.cpp
   blur_chain.cpp)
-target_link_libraries(snell_passes PUBLIC snell_graph snell_vk snell_shaders snell_shader_headers snell_objects glm::glm)
+target_link_libraries(snell_passes PUBLIC snell_graph snell_vk snell_shaders snell_shaders_multiview snell_shader_headers snell_objects glm::glm)

@@ -4,7 +4,12 @@
 #include "passes/water_surface_pass.hpp"
 
 #include <cstdint>
+#include <span>
+
+#include <fmt/format.h>
+#include "engine/core/error.hpp"
 #include "shaders/background.frag.spv.h"
+#include "shaders/background_multiview.frag.spv.h"
 #include "shaders/fullscreen.vert.spv.h"
 
 namespace snell::passes {
@@ -13,10 +18,12 @@ using graph::Access;
 
 namespace {
 
-vk::Pipeline make_pipeline(const vk::Context& ctx, bool behind, VkSampleCountFlagBits samples) {
+vk::Pipeline make_pipeline(const vk::Context& ctx, bool behind, VkSampleCountFlagBits samples, bool multiview = false) {
   vk::GraphicsPipelineDesc d;
   d.vertex_spirv = snell_spv_fullscreen_vert;
-  d.fragment_spirv = snell_spv_background_frag;
+  d.fragment_spirv = multiview ? std::span<const uint32_t>(snell_spv_background_multiview_frag)
+                               : std::span<const uint32_t>(snell_spv_background_frag);
+  d.view_mask = multiview ? 0x3fu : 0u;  // a dynamic cube's six faces
   d.bindings = {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_FRAGMENT_BIT},
                 {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
                 {SNELL_VIEW_BINDING, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_FRAGMENT_BIT}};
@@ -29,16 +36,29 @@ vk::Pipeline make_pipeline(const vk::Context& ctx, bool behind, VkSampleCountFla
     d.depth_compare = VK_COMPARE_OP_GREATER_OR_EQUAL;
     d.samples = samples;  // behind the scene's (multisampled) geometry
   }
-  return vk::make_graphics_pipeline(ctx, behind ? "background (behind)" : "background", d);
+  return vk::make_graphics_pipeline(
+      ctx, fmt::format("background{}{}", behind ? " (behind)" : "", multiview ? " (multiview)" : ""), d);
 }
 
 } // namespace
 
-BackgroundPass::BackgroundPass(const vk::Context& ctx, VkSampleCountFlagBits samples)
+BackgroundPass::BackgroundPass(const vk::Context& ctx, VkSampleCountFlagBits samples, bool multiview)
     : pipeline_(make_pipeline(ctx, false, VK_SAMPLE_COUNT_1_BIT)),
       behind_pipeline_(make_pipeline(ctx, true, samples)),
       ctx_(ctx) {
   if (samples != VK_SAMPLE_COUNT_1_BIT) behind_single_ = make_pipeline(ctx, true, VK_SAMPLE_COUNT_1_BIT);
+  if (multiview) {
+    multiview_ = make_pipeline(ctx, false, VK_SAMPLE_COUNT_1_BIT, true);
+    multiview_behind_ = make_pipeline(ctx, true, VK_SAMPLE_COUNT_1_BIT, true);
+  }
+}
+
+const vk::Pipeline& BackgroundPass::multiview_pipeline(const ViewInputs& view, bool behind) const {
+  const vk::Pipeline& p = behind ? multiview_behind_ : multiview_;
+  if (view.view_mask != 0x3f || p.pipeline.get() == VK_NULL_HANDLE)
+    fail(ErrorKind::Internal, "background: view mask {:#x}, built {}with the six-view pipelines", view.view_mask,
+         p.pipeline.get() == VK_NULL_HANDLE ? "without " : "");
+  return p;
 }
 
 graph::ImageHandle BackgroundPass::create_target(graph::Graph& g, const ViewInputs& view) {
@@ -69,10 +89,12 @@ graph::ImageHandle BackgroundPass::add(graph::Graph& g, const SceneInputs& in, c
   pass.read(view.uniforms, Access::UniformBufferRead);
   pass.read(in.environment, Access::SampledFragment);
   hdr = pass.write(hdr, Access::ColorAttachmentWrite);
-  pass.render_pass({.color = {{hdr, graph::Load::Discard}}});  // the fullscreen triangle writes every pixel
-  pass.execute([this, in, view](const graph::PassResources& r, VkCommandBuffer cmd) {
+  // The fullscreen triangle writes every pixel.
+  pass.render_pass({.color = {{hdr, graph::Load::Discard}}, .view_mask = view.view_mask});
+  const vk::Pipeline& pipeline = view.view_mask ? multiview_pipeline(view, false) : pipeline_;
+  pass.execute([this, in, view, &pipeline](const graph::PassResources& r, VkCommandBuffer cmd) {
     r.begin_rendering(cmd);
-    draw(cmd, pipeline_, r, in, view);
+    draw(cmd, pipeline, r, in, view);
   });
   return hdr;
 }
@@ -89,9 +111,11 @@ graph::ImageHandle BackgroundPass::add_behind(graph::Graph& g, const SceneInputs
   std::optional<graph::ImageHandle> resolved;
   if (resolve_into) resolved = pass.write(*resolve_into, Access::ResolveWrite);
   const bool single = g.image_desc(hdr.index).samples == VK_SAMPLE_COUNT_1_BIT && behind_single_.pipeline.get() != VK_NULL_HANDLE;
-  const vk::Pipeline& pipeline = single ? behind_single_ : behind_pipeline_;
+  const vk::Pipeline& pipeline = view.view_mask ? multiview_pipeline(view, true) : single ? behind_single_ : behind_pipeline_;
   // Resolving: the samples are not stored when nothing reads them later.
-  pass.render_pass({.color = {{.image = hdr, .resolve = resolved}}, .depth = graph::DepthAttachment{depth}});
+  pass.render_pass({.color = {{.image = hdr, .resolve = resolved}},
+                    .depth = graph::DepthAttachment{depth},
+                    .view_mask = view.view_mask});
   pass.execute([this, in, view, &pipeline](const graph::PassResources& r, VkCommandBuffer cmd) {
     r.begin_rendering(cmd);
     draw(cmd, pipeline, r, in, view);

@@ -15,7 +15,10 @@ namespace snell::passes {
 class BackgroundPass {
 public:
   // samples: the scene's MSAA, for drawing behind multisampled geometry.
-  explicit BackgroundPass(const vk::Context& ctx, VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT);
+  // multiview: also the pipelines that draw a dynamic cube's six faces at
+  // once (ViewInputs::view_mask 0x3f), which add and add_behind use for such a view.
+  explicit BackgroundPass(const vk::Context& ctx, VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT,
+                          bool multiview = false);
   // The multisampled target geometry draws into when render.msaa > 1 (transient).
   static graph::ImageHandle create_msaa_target(graph::Graph& g, const ViewInputs& view, VkSampleCountFlagBits samples);
   // The HDR target this frame's passes draw into (transient).
@@ -35,6 +38,8 @@ private:
             const ViewInputs& view) const;
   vk::Pipeline pipeline_, behind_pipeline_;
   vk::Pipeline behind_single_;  // behind single-sample geometry (dynamic cube faces) when the scene's is multisampled
+  vk::Pipeline multiview_, multiview_behind_;  // a dynamic cube's six faces at once
+  const vk::Pipeline& multiview_pipeline(const ViewInputs& view, bool behind) const;
   const vk::Context& ctx_;
 };
 

@@ -13,8 +13,10 @@
 namespace snell::passes {
 
 // Returns the cube's new version. face: 0..5 (the Vulkan layer order).
+// layers > 1: the target's layers 0..layers-1 into faces face.. (the six
+// faces of a multiview pass, engine/render/cube_multiview.hpp).
 graph::ImageHandle add_cube_face_copy_pass(graph::Graph& g, graph::ImageHandle face_target, graph::ImageHandle cube,
-                                           uint32_t face, uint32_t size);
+                                           uint32_t face, uint32_t size, uint32_t layers = 1);
 
 // Mips 1..mips-1 of `faces`, level by level (one pass a level). filter: the
 // blit's (linear where the format allows it). Returns the cube's new version.

@@ -6,6 +6,8 @@
 #include "engine/objects/mesh.hpp"
 #include "shaders/object.frag.spv.h"
 #include "shaders/object.vert.spv.h"
+#include "shaders/object_multiview.frag.spv.h"
+#include "shaders/object_multiview.vert.spv.h"
 #include "shaders/object_inner.vert.spv.h"
 #include "shaders/shared/object.h"
 #include "shaders/shared/view.h"
@@ -54,7 +56,10 @@ void set_object_vertex_input(vk::GraphicsPipelineDesc& d) {
 ObjectsPass::ObjectsPass(const vk::Context& ctx, Stage stage, const FresnelChoice& fresnel, uint32_t env_param,
                          VkSampleCountFlagBits samples, const std::vector<ObjectPipelineKey>& keys, const Options& opt)
     : ctx_(ctx), stage_(stage), cull_front_(opt.output == SNELL_OUTPUT_BACK_FACES), double_(opt.double_refraction),
-      cubes_(opt.dynamic_cubes), backdrop_(stage == Stage::Glass), mirrors_(opt.planar_mirrors), masked_(opt.masked) {
+      cubes_(opt.dynamic_cubes), backdrop_(stage == Stage::Glass), mirrors_(opt.planar_mirrors), masked_(opt.masked),
+      view_mask_(opt.multiview ? 0x3fu : 0u) {
+  if (opt.multiview && (stage != Stage::Opaque || samples != VK_SAMPLE_COUNT_1_BIT || opt.double_refraction || opt.masked))
+    fail(ErrorKind::Internal, "objects: multiview pipelines are opaque, single-sample, without double refraction");
   const uint32_t output = opt.output;
   const bool double_refraction = opt.double_refraction, dynamic_cubes = opt.dynamic_cubes, masked = opt.masked;
   for (const ObjectPipelineKey& key : keys) {
@@ -63,9 +68,12 @@ ObjectsPass::ObjectsPass(const vk::Context& ctx, Stage stage, const FresnelChoic
     if (blended != (stage == Stage::Blend))
       fail(ErrorKind::Internal, "objects: alpha handling {} in the {} pass", alpha, blended ? "opaque" : "blend");
     vk::GraphicsPipelineDesc d;
-    d.vertex_spirv = double_refraction ? std::span<const uint32_t>(snell_spv_object_inner_vert)
-                                       : std::span<const uint32_t>(snell_spv_object_vert);
-    d.fragment_spirv = snell_spv_object_frag;
+    d.vertex_spirv = opt.multiview          ? std::span<const uint32_t>(snell_spv_object_multiview_vert)
+                     : double_refraction ? std::span<const uint32_t>(snell_spv_object_inner_vert)
+                                         : std::span<const uint32_t>(snell_spv_object_vert);
+    d.fragment_spirv = opt.multiview ? std::span<const uint32_t>(snell_spv_object_multiview_frag)
+                                     : std::span<const uint32_t>(snell_spv_object_frag);
+    d.view_mask = view_mask_;
     const auto vf = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
     const auto fs = VK_SHADER_STAGE_FRAGMENT_BIT;
     d.bindings = {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, fs},
@@ -226,7 +234,12 @@ ObjectsPass::Output ObjectsPass::add(graph::Graph& g, const SceneInputs& in, con
   // colour is loaded only where an earlier pass drew; depth is cleared where
   // nothing wrote it. Glass and blend draw over the frame: loaded; blend tests
   // depth read-only and resolves the samples at the end.
-  pass.render_pass({.color = {{.image = hdr, .resolve = resolved}}, .depth = graph::DepthAttachment{depth}});
+  if (view.view_mask != view_mask_)
+    fail(ErrorKind::Internal, "objects: view mask {:#x}, its pipelines were built for {:#x}", view.view_mask,
+         view_mask_);
+  pass.render_pass({.color = {{.image = hdr, .resolve = resolved}},
+                    .depth = graph::DepthAttachment{depth},
+                    .view_mask = view.view_mask});
   pass.execute([this, in, view, o, draws](const graph::PassResources& r, VkCommandBuffer cmd) {
     r.begin_rendering(cmd);
     set_front_face(cmd, view);

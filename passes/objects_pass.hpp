@@ -117,6 +117,10 @@ public:
     uint32_t screen_steps = 3;    // Stage Glass: techniques.screen_refraction_steps
     bool blurred_backdrop = false;  // Stage Glass: rough glass looks through ObjectInputs::backdrop_blur
     bool rough_mirrors = false;     // with planar_mirrors: some mirror's view is a blurred chain (mirror_distances)
+    // A dynamic cube's six faces at once (ViewInputs::view_mask 0x3f): the
+    // multiview variants of the shaders (shaders/view_block.glsl). Opaque and
+    // single-sample only, without double refraction.
+    bool multiview = false;
   };
   // fresnel: techniques.fresnel, for metals (Schlick with the seed's R0, the
   // exact conductor Fresnel, or for cg Schlick's form) and for glass seen from
@@ -174,6 +178,7 @@ private:
   bool backdrop_ = false;    // objects_glass: reads ObjectInputs::backdrop
   bool mirrors_ = false;     // reads ObjectInputs::mirrors
   bool masked_ = false;      // add_masked: the stencil-tested pipelines
+  uint32_t view_mask_ = 0;   // Options::multiview: the six views
   std::vector<std::pair<ObjectPipelineKey, vk::Pipeline>> pipelines_;
 };
 

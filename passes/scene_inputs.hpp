@@ -30,6 +30,10 @@ struct ViewInputs {
   // bounds on the camera's screen, in pixels): the passes that draw it
   // scissor to it (set_view_scissor). Unset: all of them.
   std::optional<VkRect2D> scissor;
+  // Multiview (a dynamic cube's six faces in one pass, engine/render/cube_multiview.hpp):
+  // the views drawn at once, the targets one layer each and `uniforms` one
+  // ViewUniforms per view; the pipelines must be built with the same mask. 0: one view.
+  uint32_t view_mask = 0;
 };
 
 // The reads every pass that shades for a view declares: the frame and view

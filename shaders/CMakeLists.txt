@@ -15,5 +15,9 @@ snell_add_shaders(TARGET snell_shaders SOURCES
   glass_backdrop.frag stencil_mark.frag mirror_blur_base.frag
   optics_probe.comp material_probe.comp
   ripples_rest.comp ripples_rhs.comp ripples_rows.comp ripples_cols.comp ripples_surface.comp)
+# A dynamic cube's six faces in one multiview pass (engine/render/cube_multiview.hpp):
+# the view constants are one per view, indexed by gl_ViewIndex (view_block.glsl).
+snell_add_shaders(TARGET snell_shaders_multiview VARIANT multiview DEFINES SNELL_MULTIVIEW SOURCES
+  background.frag object.vert object.frag)
 add_library(snell_shader_headers INTERFACE)
 target_include_directories(snell_shader_headers INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -2,10 +2,12 @@
 // Background: the environment seen through each pixel (camera rays from the
 // inverse view-projection), with the sun disk for the analytic sky.
 #extension GL_GOOGLE_include_directive : require
+#ifdef SNELL_MULTIVIEW
+#extension GL_EXT_multiview : require
+#endif
 #include "shared/frame.h"
-#include "shared/view.h"
+#include "view_block.glsl"
 layout(std140, binding = 0) uniform Frame { FrameUniforms frame; };
-layout(std140, binding = SNELL_VIEW_BINDING) uniform View { ViewUniforms view; };
 layout(binding = 1) uniform samplerCube env_cube;
 #include "environment.glsl"
 

@@ -2,12 +2,14 @@
 // Objects (opaque, metal, mirror, glass, transparent; see object_shading.glsl).
 // One pipeline per (material kind, alpha handling) present in the scene.
 #extension GL_GOOGLE_include_directive : require
+#ifdef SNELL_MULTIVIEW
+#extension GL_EXT_multiview : require
+#endif
 #include "shared/frame.h"
 #include "shared/object.h"
-#include "shared/view.h"
+#include "view_block.glsl"
 #include "common.glsl"
 layout(std140, binding = 0) uniform Frame { FrameUniforms frame; };
-layout(std140, binding = SNELL_VIEW_BINDING) uniform View { ViewUniforms view; };
 layout(std430, binding = SNELL_OBJECTS_BINDING) readonly buffer Objects { ObjectGpu objects[]; };
 layout(std140, binding = SNELL_IBL_BINDING) uniform Ibl { IblUniforms ibl; };
 layout(binding = 1) uniform samplerCube env_cube;     // the environment (mirrors, glass)

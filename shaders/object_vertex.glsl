@@ -6,8 +6,7 @@
 #ifndef SNELL_OBJECT_VERTEX_GLSL
 #define SNELL_OBJECT_VERTEX_GLSL
 #include "shared/object.h"
-#include "shared/view.h"
-layout(std140, binding = SNELL_VIEW_BINDING) uniform View { ViewUniforms view; };
+#include "view_block.glsl"
 layout(std430, binding = SNELL_OBJECTS_BINDING) readonly buffer Objects { ObjectGpu objects[]; };
 
 layout(location = 0) in vec3 in_position;

@@ -111,6 +111,7 @@ int render_command(int argc, const char* const* argv) {
                                                                                : nlohmann::json(median(gpu[pt.name]))},
                             {"cpu_ms", median(cpu[pt.name])}});
   pj["culled"] = last.culled;
+  if (!renderer.cube_faces().empty()) pj["cube_faces"] = renderer.cube_faces();
   if (scene.water.enabled)
     pj["water_grid"] = {{"visible", last.grid_visible}, {"on_screen_fraction", last.grid_on_screen}};
   image::write_text_atomically(out_dir / "passes.json", pj.dump(2) + "\n");

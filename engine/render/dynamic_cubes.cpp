@@ -56,6 +56,8 @@ DynamicCubes::DynamicCubes(const vk::Context& ctx, const scene::Scene& scene)
     for (uint32_t f = 0; f < 6; ++f)
       c.view_uniforms[f] = vk::Buffer(ctx, sizeof(gpu::ViewUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
                                       vk::MemoryUse::Upload, fmt::format("{}/{}/view_uniforms", c.name, cube_face_name(f)));
+    c.multiview_uniforms = vk::Buffer(ctx, 6 * sizeof(gpu::ViewUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
+                                      vk::MemoryUse::Upload, c.name + "/multiview/view_uniforms");
     cubes_.push_back(std::move(c));
   }
 }
@@ -65,7 +67,8 @@ void DynamicCubes::move_to(double t) {
     if (c.motion.moves()) c.centre = c.position + scene::motion_offset(c.motion, t);
 }
 
-std::vector<graph::ImageHandle> DynamicCubes::add(graph::Graph& g, const DrawFace& draw_face) {
+std::vector<graph::ImageHandle> DynamicCubes::add(graph::Graph& g, const DrawFace& draw_face,
+                                                  const DrawFaces& draw_faces) {
   std::vector<graph::ImageHandle> out;
   faces_rendered_ = 0;
   for (Cube& c : cubes_) {
@@ -75,6 +78,31 @@ std::vector<graph::ImageHandle> DynamicCubes::add(graph::Graph& g, const DrawFac
     auto cube = g.import_history(c.name, graph::ImageDesc{s.format, s.width, s.height, 6, c.mips, s.samples, true},
                                  initial, kSampledInFragment, c.image.get());
     const std::vector<uint32_t> faces = scene::cube_faces_for_frame(c.update, c.frames);
+    if (multiview_ && draw_faces && faces.size() == 6) {  // all six in one multiview pass
+      {
+        const graph::NameScope scope(g, c.name + "/multiview");
+        bool mirrored = false;
+        for (uint32_t f = 0; f < 6; ++f) {
+          const CubeFaceCamera cam = cube_face_camera(c.centre, f, kNear, far_);
+          if (f > 0 && cam.mirrored != mirrored)  // one front face for all six views
+            fail(ErrorKind::Internal, "{}: its faces' cameras differ in handedness", c.name);
+          mirrored = cam.mirrored;
+          View view;
+          view.camera = cam.camera;
+          view.width = view.height = c.size;
+          const gpu::ViewUniforms u = make_view_uniforms(view);
+          std::memcpy(static_cast<char*>(c.multiview_uniforms.mapped()) + f * sizeof(u), &u, sizeof(u));
+        }
+        passes::ViewInputs vin{import_owned(g, "view_uniforms", c.multiview_uniforms, kHostWritten, {}), c.size, c.size,
+                               mirrored};
+        vin.view_mask = 0x3f;
+        cube = passes::add_cube_face_copy_pass(g, draw_faces(vin, c.object), cube, 0, c.size, 6);
+        faces_rendered_ += 6;
+      }
+      const graph::NameScope scope(g, c.name);
+      out.push_back(passes::add_cube_mip_passes(g, cube, faces, c.size, c.mips, blit_filter_));
+      continue;
+    }
     for (const uint32_t f : faces) {
       const graph::NameScope scope(g, fmt::format("{}/{}", c.name, cube_face_name(f)));
       const CubeFaceCamera cam = cube_face_camera(c.centre, f, kNear, far_);

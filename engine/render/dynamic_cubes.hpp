@@ -41,9 +41,16 @@ public:
   // camera (the water projects its grid into it), `without` the object whose
   // cube it is.
   using DrawFace = std::function<graph::ImageHandle(const passes::ViewInputs& vin, View& view, uint32_t without)>;
+  // The six faces at once (engine/render/cube_multiview.hpp): `vin` has six
+  // views (view_mask 0x3f), the targets six layers; returns the final target.
+  using DrawFaces = std::function<graph::ImageHandle(const passes::ViewInputs& vin, uint32_t without)>;
   // This frame's faces of every cube, and the cubes by slot for the objects'
-  // draws (ObjectInputs::cubes). The same until commit_frame().
-  std::vector<graph::ImageHandle> add(graph::Graph& g, const DrawFace& draw_face);
+  // draws (ObjectInputs::cubes). The same until commit_frame(). With
+  // use_multiview(true) and draw_faces, a frame that renders all six faces of
+  // a cube renders them in one multiview pass.
+  std::vector<graph::ImageHandle> add(graph::Graph& g, const DrawFace& draw_face, const DrawFaces& draw_faces = {});
+  void use_multiview(bool on) { multiview_ = on; }
+  bool multiview() const { return multiview_; }
   // The frame built last was submitted whole: each cube's update schedule
   // moves on (a frame only built, or one timing a pass alone, leaves it, so the
   // next frame neither skips faces nor reads a cube nothing has filled).
@@ -72,6 +79,7 @@ private:
     scene::CubeUpdate update;
     vk::Image image;
     std::array<vk::Buffer, 6> view_uniforms;
+    vk::Buffer multiview_uniforms;  // the six faces' ViewUniforms, for a multiview pass
     uint64_t frames = 0;  // frames submitted so far
   };
   std::vector<Cube> cubes_;
@@ -79,6 +87,7 @@ private:
   double water_height_ = 0;
   bool water_ = false;
   uint32_t faces_rendered_ = 0;
+  bool multiview_ = false;
   VkFilter blit_filter_ = VK_FILTER_LINEAR;
 };
 

@@ -11,7 +11,6 @@
 namespace snell::render {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
 
 // The direction a paraboloid layer (seen from +Z for layer 0) holds at (a, b)
 // in [-1, 1]^2, a^2 + b^2 <= 1: (2a, 2b, 1 - a^2 - b^2) / (1 + a^2 + b^2).
@@ -39,7 +38,7 @@ EnvUv env_uv(EnvParam p, const glm::dvec3& d) {
       if (d.z >= 0) return {0, {(d.x / (1 + d.z) + 1) / 2, (d.y / (1 + d.z) + 1) / 2}};
       return {1, {(-d.x / (1 - d.z) + 1) / 2, (d.y / (1 - d.z) + 1) / 2}};
     case EnvParam::LatLong:
-      return {0, {std::atan2(d.x, d.z) / (2 * kPi) + 0.5, std::acos(std::clamp(d.y, -1.0, 1.0)) / kPi}};
+      return {0, {std::atan2(d.x, d.z) / (2 * std::numbers::pi) + 0.5, std::acos(std::clamp(d.y, -1.0, 1.0)) / std::numbers::pi}};
     case EnvParam::Cube: break;
   }
   fail(ErrorKind::Internal, "env_uv: no map for parameterization '{}'", to_string(p));
@@ -60,7 +59,7 @@ glm::dvec3 env_dir(EnvParam p, const EnvUv& at) {
       return at.layer == 0 ? d : glm::dvec3(-d.x, d.y, -d.z);
     }
     case EnvParam::LatLong: {
-      const double phi = (at.uv.x - 0.5) * 2 * kPi, theta = std::clamp(at.uv.y, 0.0, 1.0) * kPi;
+      const double phi = (at.uv.x - 0.5) * 2 * std::numbers::pi, theta = std::clamp(at.uv.y, 0.0, 1.0) * std::numbers::pi;
       return {std::sin(theta) * std::sin(phi), std::cos(theta), std::sin(theta) * std::cos(phi)};
     }
     case EnvParam::Cube: break;

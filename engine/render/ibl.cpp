@@ -8,7 +8,6 @@
 
 namespace snell::render {
 namespace {
-constexpr double kPi = std::numbers::pi;
 
 // Real spherical harmonics Y_lm, l <= 2 (Ramamoorthi & Hanrahan 2001, eq. 3).
 std::array<double, 9> sh_basis(const glm::dvec3& d) {
@@ -54,7 +53,8 @@ Sh9 sh9_irradiance(const CubeFaces& cube) {
         for (int i = 0; i < 9; ++i) l[i] += rad * (y_lm[i] * w);
       }
   // Convolution with the clamped cosine: A_0 = pi, A_1 = 2 pi / 3, A_2 = pi / 4.
-  const double a[9] = {kPi, 2 * kPi / 3, 2 * kPi / 3, 2 * kPi / 3, kPi / 4, kPi / 4, kPi / 4, kPi / 4, kPi / 4};
+  constexpr double pi = std::numbers::pi;
+  const double a[9] = {pi, 2 * pi / 3, 2 * pi / 3, 2 * pi / 3, pi / 4, pi / 4, pi / 4, pi / 4, pi / 4};
   for (int i = 0; i < 9; ++i) l[i] *= a[i];
   return l;
 }
@@ -75,7 +75,7 @@ glm::dvec2 split_sum(double nv, double roughness, uint32_t samples) {
     // GGX importance sampling of h (pdf D(h) n.h), l = reflect(-v, h).
     const double u1 = (i + 0.5) / samples, u2 = radical_inverse(i);
     const double cos_h = std::sqrt((1.0 - u1) / (1.0 + (a * a - 1.0) * u1));
-    const double sin_h = std::sqrt(std::max(0.0, 1.0 - cos_h * cos_h)), phi = 2.0 * kPi * u2;
+    const double sin_h = std::sqrt(std::max(0.0, 1.0 - cos_h * cos_h)), phi = 2.0 * std::numbers::pi * u2;
     const glm::dvec3 h(sin_h * std::cos(phi), sin_h * std::sin(phi), cos_h);
     const double vh = glm::dot(v, h);
     const glm::dvec3 l = 2.0 * vh * h - v;

@@ -4,6 +4,7 @@
 #include "engine/objects/blend_order.hpp"
 #include "engine/objects/inner_distance.hpp"
 #include "engine/objects/mesh.hpp"
+#include "engine/render/cube_multiview.hpp"
 #include "engine/render/external_states.hpp"
 #include "engine/render/frustum.hpp"
 #include "engine/render/graph_import.hpp"
@@ -59,6 +60,14 @@ ObjectsModule::Sphere enclosing(const ObjectsModule::Sphere& a, const ObjectsMod
   if (d + a.radius <= b.radius) return b;
   const double r = 0.5 * (d + a.radius + b.radius);
   return {a.centre + (b.centre - a.centre) * ((r - a.radius) / d), r};
+}
+
+// The pipelines a pass needs for its draws: each (kind, alpha) once, in order.
+std::vector<passes::ObjectPipelineKey> pipeline_keys(const std::vector<passes::ObjectDraw>& draws) {
+  std::vector<passes::ObjectPipelineKey> keys;
+  for (const auto& d : draws)
+    if (std::find(keys.begin(), keys.end(), d.key) == keys.end()) keys.push_back(d.key);
+  return keys;
 }
 
 // The split sum's table depends on nothing but its size: computed once per
@@ -274,12 +283,7 @@ ObjectsModule::ObjectsModule(const vk::Context& ctx, Executor& executor, const s
                                                  key >= 9 ? VK_FILTER_NEAREST : VK_FILTER_LINEAR, modes[(key / 3) % 3],
                                                  VK_LOD_CLAMP_NONE, modes[key % 3]));
   const auto& tq = scene.techniques;
-  auto keys_of = [](const std::vector<passes::ObjectDraw>& draws) {
-    std::vector<passes::ObjectPipelineKey> keys;
-    for (const auto& d : draws)
-      if (std::find(keys.begin(), keys.end(), d.key) == keys.end()) keys.push_back(d.key);
-    return keys;
-  };
+  const auto keys_of = &pipeline_keys;
   using Stage = passes::ObjectsPass::Stage;
   const passes::FresnelChoice fresnel = scene_fresnel(tq);
   const auto param = uint32_t(scene.environment.parameterization);
@@ -353,6 +357,10 @@ ObjectsModule::ObjectsModule(const vk::Context& ctx, Executor& executor, const s
   if (dynamic && !water_view_draws_.empty())
     cube_face_pass_ = std::make_unique<passes::ObjectsPass>(ctx, Stage::Opaque, fresnel, param, VK_SAMPLE_COUNT_1_BIT,
                                                             keys_of(water_view_draws_), passes::ObjectsPass::Options{});
+  cube_multiview_ = dynamic && !water_view_draws_.empty() && blend_draws_.empty() && !scene.water.enabled &&
+                   scene.techniques.cube_faces != scene::Techniques::CubeFaces::SixPasses &&
+                   cube_multiview_supported(ctx);
+  fresnel_ = fresnel, env_param_ = param;
   if (dynamic && !blend_draws_.empty())
     cube_face_blend_pass_ = std::make_unique<passes::ObjectsPass>(ctx, Stage::Blend, fresnel, param,
                                                                   VK_SAMPLE_COUNT_1_BIT, keys_of(blend_draws_),
@@ -441,6 +449,28 @@ ObjectsModule::Output ObjectsModule::add_cube_face(graph::Graph& g, const passes
       ordered.push_back(water_view_draws_[*it]);
   if (ordered.empty() || !cube_face_pass_) return {hdr, depth, {}};  // nothing else to see: the water and sky clear
   const auto out = cube_face_pass_->add(g, in, view, inputs, ordered, hdr, depth);
+  return {out.hdr, out.depth, {}};
+}
+
+void ObjectsModule::build_cube_multiview() {
+  if (!cube_multiview_) fail(ErrorKind::Internal, "cube faces in one pass: the scene's faces do not allow it");
+  if (!cube_faces_pass_)
+    cube_faces_pass_ = std::make_unique<passes::ObjectsPass>(ctx_, passes::ObjectsPass::Stage::Opaque, fresnel_,
+                                                             env_param_, VK_SAMPLE_COUNT_1_BIT,
+                                                             pipeline_keys(water_view_draws_),
+                                                             passes::ObjectsPass::Options{.multiview = true});
+}
+
+ObjectsModule::Output ObjectsModule::add_cube_faces(graph::Graph& g, const passes::SceneInputs& in,
+                                                    const passes::ViewInputs& view, const passes::ObjectInputs& inputs,
+                                                    uint32_t without, graph::ImageHandle hdr,
+                                                    graph::ImageHandle depth) const {
+  if (!cube_faces_pass_) fail(ErrorKind::Internal, "cube faces in one pass: build_cube_multiview() was not called");
+  std::vector<passes::ObjectDraw> draws;
+  for (const auto& d : water_view_draws_)
+    if (d.owner != without) draws.push_back(d);
+  if (draws.empty()) return {hdr, depth, {}};  // nothing else to see: the sky clears
+  const auto out = cube_faces_pass_->add(g, in, view, inputs, draws, hdr, depth);
   return {out.hdr, out.depth, {}};
 }
 

@@ -76,6 +76,20 @@ public:
                                            const passes::ObjectInputs& inputs, uint32_t without,
                                            graph::ImageHandle hdr, graph::ImageHandle depth, bool depth_written) const;
   bool has_blended() const { return !blend_draws_.empty(); }
+  // A dynamic cube's six faces at once (`view` has six views, the targets six
+  // layers; engine/render/cube_multiview.hpp): the same objects as
+  // add_cube_face, every one, as the faces' frusta together see all around.
+  // Only after build_cube_multiview().
+  Output add_cube_faces(graph::Graph& g, const passes::SceneInputs& in, const passes::ViewInputs& view,
+                        const passes::ObjectInputs& inputs, uint32_t without, graph::ImageHandle hdr,
+                        graph::ImageHandle depth) const;
+  // The scene's dynamic cubes may render their faces in one multiview pass:
+  // their faces hold objects and sky alone (no water, no blended objects),
+  // the device can draw six views and techniques.cube_faces is not six-passes.
+  bool cube_multiview_allowed() const { return cube_multiview_; }
+  // Builds the six-view pipelines (once multiview is chosen: they are not
+  // compiled for a device that fails the self-test).
+  void build_cube_multiview();
   // techniques.planar_mirrors: the scene has a plane-shaped mirror.
   bool has_planar_mirrors() const { return !mirrors_.empty(); }
   // Each planar mirror's view of this frame for the camera's `main` view
@@ -205,6 +219,10 @@ private:
   std::unique_ptr<passes::ObjectsPass> water_view_passes_[2];
   std::unique_ptr<passes::ObjectsPass> water_view_blend_passes_[2];  // the blended objects in them (<view>/objects_blend)
   std::unique_ptr<passes::ObjectsPass> cube_face_pass_;  // objects.N.cube_map: the other objects in its faces
+  std::unique_ptr<passes::ObjectsPass> cube_faces_pass_;  // the same, six faces in one multiview pass
+  bool cube_multiview_ = false;  // cube_multiview_allowed()
+  passes::FresnelChoice fresnel_;  // techniques.fresnel and the environment's parameterization, for
+  uint32_t env_param_ = 0;         // the pipelines built later (build_cube_multiview)
   std::unique_ptr<passes::ObjectsPass> cube_face_blend_pass_;  // and the blended ones over them
   std::vector<passes::ObjectDraw> water_view_draws_;  // opaque_draws_ with coverage drawn as a mask
   // World-space vertical extent of the objects that are not blended (empty: +inf, -inf).

@@ -2,6 +2,7 @@
 #include "engine/core/error.hpp"
 #include "engine/image/exr_read.hpp"
 #include "engine/render/camera.hpp"
+#include "engine/render/cube_multiview.hpp"
 #include "engine/render/dynamic_cubes.hpp"
 #include "engine/render/env_cube.hpp"
 #include "engine/render/external_states.hpp"
@@ -53,7 +54,8 @@ Renderer::Renderer(const vk::Context& ctx, const scene::Scene& scene, VkFormat d
                               vk::MemoryUse::Upload, "view_uniforms");
   readback_ = vk::Buffer(ctx, VkDeviceSize(width_) * height_ * 16, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                          vk::MemoryUse::Readback, "capture_readback");
-  background_pass_ = std::make_unique<passes::BackgroundPass>(ctx, samples());
+  const bool cube_multiview = objects_ && objects_->cube_multiview_allowed();
+  background_pass_ = std::make_unique<passes::BackgroundPass>(ctx, samples(), cube_multiview);
   tonemap_pass_ = std::make_unique<passes::TonemapPass>(ctx, display_format);
   if (WaterModule::needed(scene_)) {
     // The water's views of the objects, each when an object is on its side of the water.
@@ -65,9 +67,40 @@ Renderer::Renderer(const vk::Context& ctx, const scene::Scene& scene, VkFormat d
                                            water_refraction_ != nullptr, DynamicCubes::needed(scene_),
                                            objects_ && objects_->has_planar_mirrors());
   }
-  if (objects_ && DynamicCubes::needed(scene_)) cubes_ = std::make_unique<DynamicCubes>(ctx, scene_);
+  if (objects_ && DynamicCubes::needed(scene_)) {
+    cubes_ = std::make_unique<DynamicCubes>(ctx, scene_);
+    choose_cube_faces();
+  }
   if (water_ && water_->ripples()) set_ripple_sources();
 }
+
+void Renderer::choose_cube_faces() {
+  using CF = scene::Techniques::CubeFaces;
+  const CF asked = scene_.techniques.cube_faces;
+  if (!objects_->cube_multiview_allowed()) {
+    cube_faces_ = asked == CF::SixPasses                 ? "six passes (techniques.cube_faces)"
+                  : !cube_multiview_supported(ctx_)      ? "six passes (the device has no six-view multiview)"
+                                                         : "six passes (the faces hold water or blended objects)";
+    return;
+  }
+  if (asked == CF::Multiview) {
+    objects_->build_cube_multiview();
+    cubes_->use_multiview(true);
+    cube_faces_ = "multiview (techniques.cube_faces, without the self-test)";
+    return;
+  }
+  // The start-up self-test, at the largest cube's size.
+  uint32_t size = 0;
+  for (size_t k = 0; k < DynamicCubes::owners(scene_).size(); ++k) size = std::max(size, cubes_->size(k));
+  const CubeMultiviewCheck check = check_cube_multiview(ctx_, executor_, *background_pass_, environment_,
+                                                        linear_clamp_.get(), make_frame_uniforms(scene_, {}), size);
+  if (check.passed()) objects_->build_cube_multiview();
+  cubes_->use_multiview(check.passed());
+  cube_faces_ = fmt::format("{} (the multiview self-test {})", check.passed() ? "multiview" : "six passes",
+                            check.describe());
+}
+
+bool Renderer::cube_faces_multiview() const { return cubes_ && cubes_->multiview(); }
 
 void Renderer::set_ripple_sources() {
   // Each moving object's bounding sphere, where it crosses the mean water plane (water::waterline_dip).
@@ -234,7 +267,15 @@ FrameGraph Renderer::build_frame(double t, bool capture, const std::optional<Dis
       // The blended objects over it all, as in the camera's view.
       return objects_->add_cube_face_blended(g, in, fv, face.camera, object_inputs, without, ft, fd, drawn);
     };
-    object_inputs.cubes = cubes_->add(g, draw_face);
+    // All six faces in one multiview pass (engine/render/cube_multiview.hpp): the other objects and the sky.
+    const auto draw_faces = [&](const passes::ViewInputs& fv, uint32_t without) {
+      auto ft = g.create_image("target", {passes::BackgroundPass::kHdrFormat, fv.width, fv.height, 6});
+      auto fd = g.create_image("depth", {passes::kSceneDepthFormat, fv.width, fv.height, 6});
+      const auto o = objects_->add_cube_faces(g, in, fv, object_inputs, without, ft, fd);
+      return o.hdr != ft ? background_pass_->add_behind(g, in, fv, o.hdr, o.depth) : background_pass_->add(g, in, fv, ft);
+    };
+    object_inputs.cubes = cubes_->add(g, draw_face, cubes_->multiview() ? DynamicCubes::DrawFaces(draw_faces)
+                                                                        : DynamicCubes::DrawFaces{});
   }
   if (objects_) {
     geometry_targets();

@@ -76,6 +76,11 @@ public:
   // last frame, 6 faces of RGBA (DynamicCubes::read), and its face size.
   std::vector<float> read_dynamic_cube(size_t k);
   uint32_t dynamic_cube_size(size_t k) const;
+  // How the dynamic cubes render their faces (engine/render/cube_multiview.hpp):
+  // "six passes" or "multiview", and why: the start-up self-test's result, or
+  // what ruled multiview out. Empty without dynamic cubes.
+  const std::string& cube_faces() const { return cube_faces_; }
+  bool cube_faces_multiview() const;
   FrameGraph build_frame(double t, bool capture, const std::optional<DisplayTarget>& display);
   // Writes per-frame constants and records the compiled frame into cmd,
   // which the caller then submits: what a frame moves on (the ripples, the
@@ -108,6 +113,7 @@ private:
   CubeFaces upload_environment();  // returns the cube as uploaded (the objects' irradiance reads it)
   VkSampleCountFlagBits samples() const;  // render.msaa
   void set_ripple_sources();  // water.ripples: the moving objects force them
+  void choose_cube_faces();   // objects.N.cube_map: six passes or multiview (cube_multiview.hpp)
   void commit_frame();        // the frame built last was submitted whole (record())
 
   const vk::Context& ctx_;
@@ -129,6 +135,7 @@ private:
   std::unique_ptr<WaterModule> water_;
   std::unique_ptr<WaterView> water_reflection_, water_refraction_;  // the objects seen by the water
   std::unique_ptr<DynamicCubes> cubes_;  // objects.N.cube_map
+  std::string cube_faces_;               // how they render their faces, and why
   std::vector<std::string> warnings_;
 };
 

@@ -208,6 +208,12 @@ struct Techniques {
   // add_mirror_views); false: the environment (or its cube map) only, as
   // other mirrors.
   bool planar_mirrors = true;
+  // How a dynamic cube map renders its six faces: auto (in one multiview
+  // pass where the device passes a start-up self-test and the faces hold
+  // only objects and sky; six passes otherwise), six-passes, or multiview
+  // (forced where it can be, even on a device that fails the self-test: for
+  // tests and measurement). engine/render/cube_multiview.hpp.
+  enum class CubeFaces { Auto, SixPasses, Multiview } cube_faces = CubeFaces::Auto;
 };
 
 struct Render {

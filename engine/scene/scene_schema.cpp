@@ -85,6 +85,10 @@ constexpr Names<Techniques::Refraction, 3> kRefractions{{{Techniques::Refraction
                                                          {Techniques::Refraction::Double, "double"},
                                                          {Techniques::Refraction::Reference, "reference"}}};
 
+constexpr Names<Techniques::CubeFaces, 3> kCubeFaces{{{Techniques::CubeFaces::Auto, "auto"},
+                                                      {Techniques::CubeFaces::SixPasses, "six-passes"},
+                                                      {Techniques::CubeFaces::Multiview, "multiview"}}};
+
 constexpr Names<Object::Shape, 4> kShapes{{{Object::Shape::Sphere, "sphere"},
                                             {Object::Shape::Box, "box"},
                                             {Object::Shape::Plane, "plane"},
@@ -426,6 +430,10 @@ std::vector<Field<Scene>> build_scene_fields() {
       row("techniques.planar_mirrors", &S::techniques, &T::planar_mirrors, boolean(),
           "plane-shaped mirrors reflect the other objects through a mirrored view drawn inside the mirror's "
           "outline (the stencil method); false: the environment (or its cube map) only"),
+      enum_row("techniques.cube_faces", &S::techniques, &T::cube_faces, kCubeFaces,
+               "dynamic cube maps' faces: auto (one multiview pass where the device passes a start-up self-test "
+               "and the faces hold only objects and sky, else six passes), six-passes, or multiview (forced where "
+               "the faces allow it, even on a device that fails the self-test)"),
 
       row("render.width", &S::render, &R::width, integer(1, 16384), "image width (px)"),
       row("render.height", &S::render, &R::height, integer(1, 16384), "image height (px)"),

@@ -154,7 +154,9 @@ snell_cli_test(report_unknown_family 2 "unknown family 'foam'; known: fft, grid,
                --out ${TMP}/report_bad --families fresnel,foam)
 snell_cli_test(report_needs_out 2 "--out DIR is required" ${SNELL_BIN} report)
 add_test(NAME cli.report_quick COMMAND ${SNELL_BIN} report --quick --validate --out ${TMP}/report)
+# COST: the longest test (70-90 s on 2 cores) starts first under ctest -j, so
+# that a fresh clone, with no timings of earlier runs, does not end on it.
 set_tests_properties(cli.report_quick PROPERTIES LABELS cli ENVIRONMENT "XDG_RUNTIME_DIR=/tmp" TIMEOUT 300
-                     FIXTURES_SETUP snell_report)
+                     FIXTURES_SETUP snell_report COST 90)
 add_test(NAME cli.report_quick_checks COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_report.py ${TMP}/report)
 set_tests_properties(cli.report_quick_checks PROPERTIES LABELS cli FIXTURES_REQUIRED snell_report SKIP_RETURN_CODE 77)

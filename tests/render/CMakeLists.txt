@@ -5,7 +5,7 @@ add_executable(snell_render_tests renderer_test.cpp env_param_gpu_test.cpp msaa_
   water_views_gpu_test.cpp glass_gpu_test.cpp dynamic_cubes_gpu_test.cpp sampler_array_gpu_test.cpp
   foam_gpu_test.cpp screen_refraction_gpu_test.cpp planar_mirror_gpu_test.cpp fog_gpu_test.cpp
   fuzzy_gpu_test.cpp render_pass_gpu_test.cpp rough_mirror_gpu_test.cpp frosted_glass_gpu_test.cpp
-  optics_edges_gpu_test.cpp ripples_gpu_test.cpp motion_gpu_test.cpp material_probe_gpu_test.cpp)
+  optics_edges_gpu_test.cpp ripples_gpu_test.cpp motion_gpu_test.cpp material_probe_gpu_test.cpp cube_multiview_gpu_test.cpp)
 # Probes only the tests use.
 snell_add_shaders(TARGET snell_test_shaders SOURCES shaders/cube_probe.comp shaders/array_probe.comp shaders/two_targets.frag)
 target_link_libraries(snell_render_tests PRIVATE snell_render snell_trace snell_optics snell_gltf snell_test_support snell_test_shaders OpenEXR::OpenEXR GTest::gtest_main)

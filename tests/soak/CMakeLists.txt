@@ -3,5 +3,7 @@
 # the driver's allocations too), so the resident set there says nothing of ours.
 if(NOT SNELL_SANITIZE)
   add_test(NAME soak.render_and_demo_200 COMMAND ${CMAKE_SOURCE_DIR}/scripts/soak.sh 200 ${CMAKE_BINARY_DIR})
-  set_tests_properties(soak.render_and_demo_200 PROPERTIES LABELS soak ENVIRONMENT XDG_RUNTIME_DIR=/tmp TIMEOUT 300)
+  # COST: one of the longest (45-50 s), started early under ctest -j (see cli.report_quick).
+  set_tests_properties(soak.render_and_demo_200 PROPERTIES LABELS soak ENVIRONMENT XDG_RUNTIME_DIR=/tmp TIMEOUT 300
+                       COST 50)
 endif()
