@@ -4,7 +4,8 @@
 //   a forced multiview cube equals the six-pass cube texel by texel, as this
 //   test compares them itself: the self-test's verdict holds for the cube the
 //   scene renders, on whatever device runs it (lavapipe 22.3 draws only view
-//   0 of six, so here it is six passes);
+//   0 of six, so here it is six passes); and view 0, which any device draws,
+//   equals the six-pass face exactly, objects and all;
 // - the passes each mode schedules, and the cases that rule multiview out
 //   (water, blended objects, a policy that renders fewer than six faces a
 //   frame, six-passes asked for), each named in cube_faces();
@@ -15,6 +16,7 @@
 #include "tests/support/vulkan_fixture.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -59,15 +61,23 @@ TEST_F(CubeMultiviewGpuTest, AutoIsMultiviewExactlyWhereItRendersTheSixPassCube)
   six.capture(0.0), forced.capture(0.0), automatic.capture(0.0);
   const std::vector<float> a = six.read_dynamic_cube(0), b = forced.read_dynamic_cube(0);
   ASSERT_EQ(a.size(), b.size());
-  size_t differing = 0;
+  const size_t face = a.size() / 6;
+  std::array<size_t, 6> differing{};
   for (size_t i = 0; i < a.size(); i += 4) {
     bool same = true;
     for (size_t c = 0; c < 4; ++c) same = same && std::abs(a[i + c] - b[i + c]) <= 1e-4f * std::max(1.0f, std::abs(a[i + c]));
-    differing += !same;
+    differing[i / face] += !same;
   }
-  std::printf("  %s: forced multiview against six passes, %zu of %zu texels differ; auto: %s\n",
-              ctx().device_name().c_str(), differing, a.size() / 4, automatic.cube_faces().c_str());
-  EXPECT_EQ(automatic.cube_faces_multiview(), differing == 0) << automatic.cube_faces();
+  size_t all = 0;
+  for (const size_t n : differing) all += n;
+  std::printf("  %s: forced multiview against six passes, %zu of %zu texels differ (by face %zu %zu %zu %zu %zu %zu); "
+              "auto: %s\n",
+              ctx().device_name().c_str(), all, a.size() / 4, differing[0], differing[1], differing[2], differing[3],
+              differing[4], differing[5], automatic.cube_faces().c_str());
+  EXPECT_EQ(automatic.cube_faces_multiview(), all == 0) << automatic.cube_faces();
+  // View 0 is drawn wherever multiview draws at all (lavapipe draws only it):
+  // there the six-view pipelines must give exactly what the face's own pass does.
+  EXPECT_EQ(differing[0], 0u) << "+X, view 0";
   EXPECT_TRUE(contains(automatic.cube_faces(), "self-test")) << automatic.cube_faces();
   EXPECT_TRUE(forced.cube_faces_multiview());
   EXPECT_FALSE(six.cube_faces_multiview());
