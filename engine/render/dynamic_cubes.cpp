@@ -78,47 +78,24 @@ std::vector<graph::ImageHandle> DynamicCubes::add(graph::Graph& g, const DrawFac
     auto cube = g.import_history(c.name, graph::ImageDesc{s.format, s.width, s.height, 6, c.mips, s.samples, true},
                                  initial, kSampledInFragment, c.image.get());
     const std::vector<uint32_t> faces = scene::cube_faces_for_frame(c.update, c.frames);
-    if (multiview_ && draw_faces && faces.size() == 6) {  // all six in one multiview pass
-      {
-        const graph::NameScope scope(g, c.name + "/multiview");
-        bool mirrored = false;
-        for (uint32_t f = 0; f < 6; ++f) {
-          const CubeFaceCamera cam = cube_face_camera(c.centre, f, kNear, far_);
-          if (f > 0 && cam.mirrored != mirrored)  // one front face for all six views
-            fail(ErrorKind::Internal, "{}: its faces' cameras differ in handedness", c.name);
-          mirrored = cam.mirrored;
-          View view;
-          view.camera = cam.camera;
-          view.width = view.height = c.size;
-          const gpu::ViewUniforms u = make_view_uniforms(view);
-          std::memcpy(static_cast<char*>(c.multiview_uniforms.mapped()) + f * sizeof(u), &u, sizeof(u));
-        }
-        passes::ViewInputs vin{import_owned(g, "view_uniforms", c.multiview_uniforms, kHostWritten, {}), c.size, c.size,
-                               mirrored};
-        vin.view_mask = 0x3f;
-        cube = passes::add_cube_face_copy_pass(g, draw_faces(vin, c.object), cube, 0, c.size, 6);
-        faces_rendered_ += 6;
+    if (multiview_ && draw_faces && faces.size() == 6) cube = add_in_one_pass(g, c, cube, draw_faces);
+    else
+      for (const uint32_t f : faces) {
+        const graph::NameScope scope(g, fmt::format("{}/{}", c.name, cube_face_name(f)));
+        const CubeFaceCamera cam = cube_face_camera(c.centre, f, kNear, far_);
+        View view;
+        view.camera = cam.camera;
+        view.width = view.height = c.size;
+        view.under_water = water_ && c.centre.y < water_height_;
+        const auto uniforms = import_owned(g, "view_uniforms", c.view_uniforms[f], kHostWritten, {});
+        const passes::ViewInputs vin{uniforms, c.size, c.size, cam.mirrored};
+        const graph::ImageHandle target = draw_face(vin, view, c.object);
+        // The water (if drawn) has projected its grid into view.grid by now.
+        const gpu::ViewUniforms u = make_view_uniforms(view);
+        std::memcpy(c.view_uniforms[f].mapped(), &u, sizeof(u));
+        cube = passes::add_cube_face_copy_pass(g, target, cube, f, c.size);
+        ++faces_rendered_;
       }
-      const graph::NameScope scope(g, c.name);
-      out.push_back(passes::add_cube_mip_passes(g, cube, faces, c.size, c.mips, blit_filter_));
-      continue;
-    }
-    for (const uint32_t f : faces) {
-      const graph::NameScope scope(g, fmt::format("{}/{}", c.name, cube_face_name(f)));
-      const CubeFaceCamera cam = cube_face_camera(c.centre, f, kNear, far_);
-      View view;
-      view.camera = cam.camera;
-      view.width = view.height = c.size;
-      view.under_water = water_ && c.centre.y < water_height_;
-      const auto uniforms = import_owned(g, "view_uniforms", c.view_uniforms[f], kHostWritten, {});
-      const passes::ViewInputs vin{uniforms, c.size, c.size, cam.mirrored};
-      const graph::ImageHandle target = draw_face(vin, view, c.object);
-      // The water (if drawn) has projected its grid into view.grid by now.
-      const gpu::ViewUniforms u = make_view_uniforms(view);
-      std::memcpy(c.view_uniforms[f].mapped(), &u, sizeof(u));
-      cube = passes::add_cube_face_copy_pass(g, target, cube, f, c.size);
-      ++faces_rendered_;
-    }
     {
       const graph::NameScope scope(g, c.name);
       cube = passes::add_cube_mip_passes(g, cube, faces, c.size, c.mips, blit_filter_);
@@ -126,6 +103,28 @@ std::vector<graph::ImageHandle> DynamicCubes::add(graph::Graph& g, const DrawFac
     out.push_back(cube);
   }
   return out;
+}
+
+graph::ImageHandle DynamicCubes::add_in_one_pass(graph::Graph& g, Cube& c, graph::ImageHandle cube,
+                                                const DrawFaces& draw_faces) {
+  const graph::NameScope scope(g, c.name + "/multiview");
+  bool mirrored = false;
+  for (uint32_t f = 0; f < 6; ++f) {
+    const CubeFaceCamera cam = cube_face_camera(c.centre, f, kNear, far_);
+    if (f > 0 && cam.mirrored != mirrored)  // one front face for all six views
+      fail(ErrorKind::Internal, "{}: its faces' cameras differ in handedness", c.name);
+    mirrored = cam.mirrored;
+    View view;
+    view.camera = cam.camera;
+    view.width = view.height = c.size;
+    const gpu::ViewUniforms u = make_view_uniforms(view);
+    std::memcpy(static_cast<char*>(c.multiview_uniforms.mapped()) + f * sizeof(u), &u, sizeof(u));
+  }
+  passes::ViewInputs vin{import_owned(g, "view_uniforms", c.multiview_uniforms, kHostWritten, {}), c.size, c.size,
+                         mirrored};
+  vin.view_mask = 0x3f;
+  faces_rendered_ += 6;
+  return passes::add_cube_face_copy_pass(g, draw_faces(vin, c.object), cube, 0, c.size, 6);
 }
 
 void DynamicCubes::commit_frame() {

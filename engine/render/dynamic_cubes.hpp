@@ -82,6 +82,8 @@ private:
     vk::Buffer multiview_uniforms;  // the six faces' ViewUniforms, for a multiview pass
     uint64_t frames = 0;  // frames submitted so far
   };
+  // All six faces of c in one multiview pass (draw_faces); returns the cube's new version.
+  graph::ImageHandle add_in_one_pass(graph::Graph& g, Cube& c, graph::ImageHandle cube, const DrawFaces& draw_faces);
   std::vector<Cube> cubes_;
   double far_ = 5000;
   double water_height_ = 0;

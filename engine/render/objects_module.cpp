@@ -283,7 +283,6 @@ ObjectsModule::ObjectsModule(const vk::Context& ctx, Executor& executor, const s
                                                  key >= 9 ? VK_FILTER_NEAREST : VK_FILTER_LINEAR, modes[(key / 3) % 3],
                                                  VK_LOD_CLAMP_NONE, modes[key % 3]));
   const auto& tq = scene.techniques;
-  const auto keys_of = &pipeline_keys;
   using Stage = passes::ObjectsPass::Stage;
   const passes::FresnelChoice fresnel = scene_fresnel(tq);
   const auto param = uint32_t(scene.environment.parameterization);
@@ -295,7 +294,7 @@ ObjectsModule::ObjectsModule(const vk::Context& ctx, Executor& executor, const s
   for (const auto& d : opaque_draws_) (is_screen_glass(d) ? glass : others).push_back(d);
   const bool screen = tq.screen_refraction && samples == VK_SAMPLE_COUNT_1_BIT && !glass.empty() &&
                       (!others.empty() || scene.water.enabled);
-  auto opaque_keys = keys_of(screen ? others : opaque_draws_);
+  auto opaque_keys = pipeline_keys(screen ? others : opaque_draws_);
   if (opaque_keys.empty()) opaque_keys.push_back({SNELL_MAT_OPAQUE, SNELL_ALPHA_OPAQUE});
   const bool twice = !glass_draws_.empty();
   const bool dynamic = cubes > 0;
@@ -317,7 +316,7 @@ ObjectsModule::ObjectsModule(const vk::Context& ctx, Executor& executor, const s
       if (gpu[d.object].f0.w > 0) rough_glass_draws_.push_back(d);
     const bool rough = !rough_glass_draws_.empty();
     screen_glass_pass_ = std::make_unique<passes::ObjectsPass>(
-        ctx, Stage::Glass, fresnel, param, samples, keys_of(glass),
+        ctx, Stage::Glass, fresnel, param, samples, pipeline_keys(glass),
         passes::ObjectsPass::Options{.double_refraction = twice,
                                      .dynamic_cubes = dynamic,
                                      .fog = fog,
@@ -326,15 +325,15 @@ ObjectsModule::ObjectsModule(const vk::Context& ctx, Executor& executor, const s
     backdrop_pass_ = std::make_unique<passes::GlassBackdropPass>(ctx, rough);
     if (rough)  // where the rough glass is and how far: the chains leave out what is in front of it
       glass_front_pass_ = std::make_unique<passes::ObjectsPass>(ctx, Stage::Opaque, fresnel, param, VK_SAMPLE_COUNT_1_BIT,
-                                                                keys_of(rough_glass_draws_),
+                                                                pipeline_keys(rough_glass_draws_),
                                                                 passes::ObjectsPass::Options{.output = SNELL_OUTPUT_FRONT_FACES});
   }
   if (twice)  // the back faces' normal and distance, single-sample, for the glass to refract out of
     glass_back_pass_ = std::make_unique<passes::ObjectsPass>(ctx, Stage::Opaque, fresnel, param, VK_SAMPLE_COUNT_1_BIT,
-                                                             keys_of(glass_draws_),
+                                                             pipeline_keys(glass_draws_),
                                                              passes::ObjectsPass::Options{.output = SNELL_OUTPUT_BACK_FACES});
   if (!blend_draws_.empty())
-    blend_pass_ = std::make_unique<passes::ObjectsPass>(ctx, Stage::Blend, fresnel, param, samples, keys_of(blend_draws_),
+    blend_pass_ = std::make_unique<passes::ObjectsPass>(ctx, Stage::Blend, fresnel, param, samples, pipeline_keys(blend_draws_),
                                                         passes::ObjectsPass::Options{.dynamic_cubes = dynamic, .fog = fog});
   // The water's views: one sample, so alpha-to-coverage has no samples to
   // cover and is tested as a mask at the object's cutoff, writing alpha 1.
@@ -346,24 +345,24 @@ ObjectsModule::ObjectsModule(const vk::Context& ctx, Executor& executor, const s
     if (rough_mirrors)  // their views blurred by their lobes
       mirror_blur_pass_ = std::make_unique<passes::MirrorBlurPass>(ctx);
     mirror_view_pass_ = std::make_unique<passes::ObjectsPass>(ctx, Stage::Opaque, fresnel, param, VK_SAMPLE_COUNT_1_BIT,
-                                                              keys_of(water_view_draws_),
+                                                              pipeline_keys(water_view_draws_),
                                                               passes::ObjectsPass::Options{.masked = true});
     if (!blend_draws_.empty())  // and the blended objects over them, back to front
       mirror_blend_pass_ = std::make_unique<passes::ObjectsPass>(ctx, Stage::Blend, fresnel, param,
-                                                                 VK_SAMPLE_COUNT_1_BIT, keys_of(blend_draws_),
+                                                                 VK_SAMPLE_COUNT_1_BIT, pipeline_keys(blend_draws_),
                                                                  passes::ObjectsPass::Options{.masked = true});
   }
   // The cube maps' faces: the same single-sample draws, every object in the environment.
   if (dynamic && !water_view_draws_.empty())
     cube_face_pass_ = std::make_unique<passes::ObjectsPass>(ctx, Stage::Opaque, fresnel, param, VK_SAMPLE_COUNT_1_BIT,
-                                                            keys_of(water_view_draws_), passes::ObjectsPass::Options{});
+                                                            pipeline_keys(water_view_draws_), passes::ObjectsPass::Options{});
   cube_multiview_ = dynamic && !water_view_draws_.empty() && blend_draws_.empty() && !scene.water.enabled &&
                    scene.techniques.cube_faces != scene::Techniques::CubeFaces::SixPasses &&
                    cube_multiview_supported(ctx);
   fresnel_ = fresnel, env_param_ = param;
   if (dynamic && !blend_draws_.empty())
     cube_face_blend_pass_ = std::make_unique<passes::ObjectsPass>(ctx, Stage::Blend, fresnel, param,
-                                                                  VK_SAMPLE_COUNT_1_BIT, keys_of(blend_draws_),
+                                                                  VK_SAMPLE_COUNT_1_BIT, pipeline_keys(blend_draws_),
                                                                   passes::ObjectsPass::Options{});
   const auto& w = scene.water;
   const bool wanted[2] = {w.enabled && w.reflection_enabled && std::max(highest_y_, highest_blend_y_) > w.height_m,
@@ -374,14 +373,14 @@ ObjectsModule::ObjectsModule(const vk::Context& ctx, Executor& executor, const s
   for (int k = 0; k < 2; ++k)
     if (wanted[k] && blended_in[k] && !blend_draws_.empty())
       water_view_blend_passes_[k] = std::make_unique<passes::ObjectsPass>(
-          ctx, Stage::Blend, fresnel, param, VK_SAMPLE_COUNT_1_BIT, keys_of(blend_draws_),
+          ctx, Stage::Blend, fresnel, param, VK_SAMPLE_COUNT_1_BIT, pipeline_keys(blend_draws_),
           passes::ObjectsPass::Options{.output = uint32_t(WaterViewKind(k) == WaterViewKind::Refraction
                                                               ? SNELL_OUTPUT_UNDER_WATER
                                                               : SNELL_OUTPUT_RADIANCE)});
   for (int k = 0; k < 2; ++k)
     if (wanted[k])
       water_view_passes_[k] = std::make_unique<passes::ObjectsPass>(
-          ctx, Stage::Opaque, fresnel, param, VK_SAMPLE_COUNT_1_BIT, keys_of(water_view_draws_),
+          ctx, Stage::Opaque, fresnel, param, VK_SAMPLE_COUNT_1_BIT, pipeline_keys(water_view_draws_),
           passes::ObjectsPass::Options{.output = uint32_t(WaterViewKind(k) == WaterViewKind::Refraction
                                                               ? SNELL_OUTPUT_UNDER_WATER
                                                               : SNELL_OUTPUT_RADIANCE)});

@@ -44,20 +44,26 @@ constexpr double kPaneHalfW = 1.5, kPaneHalfH = 1.2;
 
 class FrostedGlassGpuTest : public VulkanTest {
 protected:
-  image::FloatImage render(const std::string& env, double roughness, double panel_z, bool panel) {
+  // The pane at the roughness in the environment `env`, seen from kEye, with
+  // `more` (", {object}, ...") beside it.
+  image::FloatImage render_pane(const std::string& env, double roughness, const std::string& more) {
     const std::string text = fmt::format(
         R"({{ "camera": {{ "position": [{}, {}, {}], "target": [{}, {}, {}], "fov_y_deg": {} }},
              "environment": {{ "type": "exr", "path": "{}" }}, "water": {{ "enabled": false }},
              "techniques": {{ "fresnel": "exact" }}, "render": {{ "width": {}, "height": {} }},
              "objects": [ {{ "name": "pane", "shape": "plane", "size": [3, 2.4], "rotation_deg": [-90, 0, 0],
                             "material": {{ "type": "glass", "ior": 1.5, "roughness": {} }} }}{} ] }})",
-        kEye.x, kEye.y, kEye.z, kTarget.x, kTarget.y, kTarget.z, kFov, env, kW, kH, roughness,
-        panel ? fmt::format(R"(, {{ "name": "panel", "shape": "plane", "size": [3, 4], "position": [1.5, 0, {}],
+        kEye.x, kEye.y, kEye.z, kTarget.x, kTarget.y, kTarget.z, kFov, env, kW, kH, roughness, more);
+    return render::Renderer(ctx(), scene::load_scene_text(text, "frosted_glass.json")).capture(0.0).radiance;
+  }
+  // The pane, and with `panel` the black panel panel_z behind it.
+  image::FloatImage render(const std::string& env, double roughness, double panel_z, bool panel) {
+    return render_pane(env, roughness,
+                       panel ? fmt::format(R"(, {{ "name": "panel", "shape": "plane", "size": [3, 4], "position": [1.5, 0, {}],
                                    "rotation_deg": [-90, 0, 0],
                                    "material": {{ "type": "metal", "metal": "custom", "ior_complex": [[1, 0], [1, 0], [1, 0]] }} }})",
-                            panel_z)
-              : "");
-    return render::Renderer(ctx(), scene::load_scene_text(text, "frosted_glass.json")).capture(0.0).radiance;
+                                           panel_z)
+                             : "");
   }
 };
 
@@ -152,21 +158,15 @@ TEST_F(FrostedGlassGpuTest, AnObjectInFrontOfFrostedGlassNeverBlursIntoIt) {
   const glm::dvec3 square{0.2, 0.1, -1.0};
   constexpr double kHalf = 0.3;
   auto scene = [&](double roughness, bool occluder) {
-    const std::string text = fmt::format(
-        R"({{ "camera": {{ "position": [{}, {}, {}], "target": [{}, {}, {}], "fov_y_deg": {} }},
-             "environment": {{ "type": "exr", "path": "{}" }}, "water": {{ "enabled": false }},
-             "techniques": {{ "fresnel": "exact" }}, "render": {{ "width": {}, "height": {} }},
-             "objects": [ {{ "name": "pane", "shape": "plane", "size": [3, 2.4], "rotation_deg": [-90, 0, 0],
-                            "material": {{ "type": "glass", "ior": 1.5, "roughness": {} }} }},
-                          {{ "name": "wall", "shape": "plane", "size": [12, 12], "position": [0, 0, 1], "rotation_deg": [-90, 0, 0],
-                            "material": {{ "type": "metal", "metal": "custom", "ior_complex": [[0.05, 10], [0.05, 10], [0.05, 10]], "roughness": 0 }} }}{} ] }})",
-        kEye.x, kEye.y, kEye.z, kTarget.x, kTarget.y, kTarget.z, kFov, env.path(), kW, kH, roughness,
-        occluder ? fmt::format(R"(, {{ "name": "square", "shape": "plane", "size": [{}, {}], "position": [{}, {}, {}],
+    const std::string wall =
+        R"(, { "name": "wall", "shape": "plane", "size": [12, 12], "position": [0, 0, 1], "rotation_deg": [-90, 0, 0],
+              "material": { "type": "metal", "metal": "custom", "ior_complex": [[0.05, 10], [0.05, 10], [0.05, 10]], "roughness": 0 } })";
+    return render_pane(env.path(), roughness,
+                       wall + (occluder ? fmt::format(R"(, {{ "name": "square", "shape": "plane", "size": [{}, {}], "position": [{}, {}, {}],
                                       "rotation_deg": [-90, 0, 0],
                                       "material": {{ "type": "metal", "metal": "custom", "ior_complex": [[1, 0], [1, 0], [1, 0]] }} }})",
-                               2 * kHalf, 2 * kHalf, square.x, square.y, square.z)
-                 : "");
-    return render::Renderer(ctx(), scene::load_scene_text(text, "frosted_front.json")).capture(0.0).radiance;
+                                                      2 * kHalf, 2 * kHalf, square.x, square.y, square.z)
+                                        : ""));
   };
   auto covers = [&](int x, int y) {  // the square covers the pixel or a neighbour
     for (int dy = -1; dy <= 1; ++dy)
